@@ -1,0 +1,429 @@
+"""Scenario files: a human-written TOML description of one run.
+
+Every key, its unit, default and source is listed in `SCHEMA` below and documented in
+the README ("Scenario format"). `parse` validates everything up front and raises
+`ScenarioError` with one line naming the key, the value and what is allowed.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import tomllib
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from lsan_mj.layout import Layout, LayoutError
+
+__all__ = [
+    "ScenarioError",
+    "Scenario",
+    "ControllerConfig",
+    "ObjectsConfig",
+    "ActuatorConfig",
+    "TwinConfig",
+    "TrackerConfig",
+    "CONTROLLERS",
+    "OBJECT_SHAPES",
+    "load",
+    "parse",
+]
+
+CONTROLLERS = ("funnel", "distributed", "wave", "single-cell")
+OBJECT_SHAPES = ("sphere", "box", "cylinder", "half-sphere")
+_REQUIRED = object()
+
+
+class ScenarioError(ValueError):
+    """A scenario that cannot be run; the message names the key, the value and the rule."""
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class ControllerConfig:
+    """The control law and its parameters (paper, Section "Multi-Cell Control")."""
+
+    name: str = "wave"
+    """One of `CONTROLLERS`."""
+    a: float = 0.5
+    """Share of the stroke spent along x; ``a + b = 1`` (paper: "a and b are positive
+    percentiles"). The paper does not state its split; 0.5 is our default."""
+    b: float = 0.5
+    """Share of the stroke spent along y."""
+    period: float = 0.05
+    """Control period, seconds, zero-order hold. Not stated in the paper; 0.05 s is our
+    default (the prototype ran its law at 11 Hz, paper "Experimental Prototype")."""
+    target: tuple[float, float] | None = None
+    """Single-cell law: reference point ``(x_r, y_r)``, metres; default the cell centre."""
+    gain: tuple[float, float] | None = None
+    """Single-cell law: ``(K_x, K_y)``, m/m; default ``(l/2W, l/2L)``, the paper's bound."""
+    saturation: tuple[float, float] | None = None
+    """Single-cell law: ``(M_x, M_y)``, metres; default ``(W, L)`` (the paper's sat_W, sat_L)."""
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class ObjectsConfig:
+    """The conveyed objects."""
+
+    positions: np.ndarray
+    """``(N, 2)`` initial positions, metres; objects start at rest."""
+    viscous_friction: float = 0.1
+    """``b_f``, viscous friction per unit mass, 1/s (paper, "Numerical Simulations")."""
+    mass: float = 1.0
+    """Mass of each object, kg (paper, "Numerical Simulations")."""
+    shape: str = "sphere"
+    """Twin only: one of `OBJECT_SHAPES`."""
+    size: float = 0.1
+    """Twin only: radius (sphere, cylinder, half-sphere) or half side (box), metres."""
+    friction: float = 0.02
+    """Twin only: Coulomb friction coefficient of the object-panel pair, exactly as
+    configured. Default 0.02, below the shallowest slope the laws make on the paper's
+    S(5,6) (funnel along y: tan = 0.5 m / 5 / 2 m = 0.05)."""
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class ActuatorConfig:
+    """Actuator dynamics. The paper's model takes ``Z = Z_com`` (all zeros here)."""
+
+    time_constant: float = 0.0
+    """First-order lag ``tau``, seconds (paper, "Overview": tau dZ/dt + Z = Z_com); 0: none."""
+    speed_limit: float = 0.0
+    """Largest tip speed, m/s; 0: none. Firgelli L12-I: 0.023 m/s (paper, "Prototype")."""
+    force_limit: float = 0.0
+    """Twin only: largest actuator force, N; 0: none. Firgelli L12-I: 43 N."""
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class TwinConfig:
+    """MuJoCo twin settings (ignored by the analytic engine)."""
+
+    timestep: float = 0.002
+    """Physics timestep, seconds."""
+    cone: str = "elliptic"
+    """Friction cone, "pyramidal" or "elliptic" (MuJoCo option ``cone``)."""
+    impratio: float = 1.0
+    """Frictional-to-normal impedance ratio (MuJoCo option ``impratio``)."""
+    noslip_iterations: int = 0
+    """Noslip solver iterations (MuJoCo option ``noslip_iterations``); 0: off."""
+    solref: tuple[float, float] = (0.02, 1.0)
+    """Contact ``(timeconst s, dampratio)`` (MuJoCo ``solref``; MuJoCo's default)."""
+    wall_restitution: float = 1.0
+    """Restitution of the walls at the margins, 0..1; 1 = elastic as in the paper."""
+    wall_height: float = 0.0
+    """Height of the walls above the highest actuator tip, metres; 0: automatic."""
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class TrackerConfig:
+    """How the controller sees the objects (the prototype: overhead webcam, 7 Hz)."""
+
+    rate: float = 0.0
+    """Samples per second; 0: a fresh sample at every control step."""
+    delay: float = 0.0
+    """Latency from capture to the controller, seconds."""
+    noise: float = 0.0
+    """Standard deviation of Gaussian position noise per axis, metres."""
+    seed: int = 0
+    """Seed of the noise."""
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class Scenario:
+    """One validated run description. Build with `load` or `parse`."""
+
+    layout: Layout
+    reference: tuple[int, int]
+    """0-based ``(i, j)`` of the reference cell (the file holds the paper's 1-based (I, J))."""
+    controller: ControllerConfig
+    objects: ObjectsConfig
+    actuators: ActuatorConfig = ActuatorConfig()
+    twin: TwinConfig = TwinConfig()
+    tracker: TrackerConfig = TrackerConfig()
+    gravity: float = 9.81
+    """m/s^2."""
+    duration: float = 600.0
+    """Simulated time, seconds."""
+    name: str = "scenario"
+    text: str = ""
+    """The TOML source this scenario was parsed from (saved with every result)."""
+
+    @property
+    def n_objects(self) -> int:
+        return len(self.objects.positions)
+
+    def replace(self, **changes: Any) -> Scenario:
+        """A copy with whole fields replaced (``scenario.replace(duration=10.0)``)."""
+        return dataclasses.replace(self, **changes)
+
+    def with_controller(self, **changes: Any) -> Scenario:
+        """A copy with some controller settings replaced (``with_controller(name="funnel")``)."""
+        return self.replace(controller=dataclasses.replace(self.controller, **changes))
+
+    def with_objects(self, **changes: Any) -> Scenario:
+        """A copy with some object settings replaced."""
+        return self.replace(objects=dataclasses.replace(self.objects, **changes))
+
+
+# ---------------------------------------------------------------------------------------
+# Schema: section -> key -> (default, checker). Checkers raise _Bad(allowed) on a bad value.
+
+
+class _Bad(Exception):
+    pass
+
+
+def _num(lo=-math.inf, hi=math.inf, *, lo_open=False, integer=False):
+    def check(v):
+        what = "an integer" if integer else "a number"
+        if isinstance(v, bool) or not isinstance(v, int | float) or (integer and
+                                                                      not isinstance(v, int)):
+            raise _Bad(what)
+        if not math.isfinite(v) or v < lo or v > hi or (lo_open and v == lo):
+            rng = f"{'>' if lo_open else '>='} {lo:g}" if hi == math.inf else f"in [{lo:g}, {hi:g}]"
+            raise _Bad(f"{what} {rng}")
+        return int(v) if integer else float(v)
+
+    return check
+
+
+def _choice(options):
+    def check(v):
+        if v not in options:
+            raise _Bad("one of " + ", ".join(repr(o) for o in options))
+        return v
+
+    return check
+
+
+def _pair(item):
+    def check(v):
+        if not isinstance(v, list) or len(v) != 2:
+            raise _Bad("a list of two values")
+        return tuple(item(x) for x in v)
+
+    return check
+
+
+def _string(v):
+    if not isinstance(v, str):
+        raise _Bad("a string")
+    return v
+
+
+_POS = _num(0.0, lo_open=True)
+_NONNEG = _num(0.0)
+
+SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
+    "scenario": {"name": ("scenario", _string)},
+    "surface": {
+        "columns": (None, _num(1, integer=True)),
+        "rows": (None, _num(1, integer=True)),
+        "mask": (None, _string),
+        "preset": (None, _choice(("prototype-t",))),
+        "cell": ([2.0, 2.0], _pair(_POS)),  # W, L m (paper: 200 cm x 200 cm)
+        "stroke": (1.0, _POS),  # l m (paper: 100 cm)
+    },
+    "reference": {"cell": (_REQUIRED, _pair(_num(1, integer=True)))},
+    "controller": {
+        "name": ("wave", _choice(CONTROLLERS)),
+        "a": (None, _num(0.0, 1.0)),
+        "b": (None, _num(0.0, 1.0)),
+        "period": (0.05, _POS),
+        "target": (None, _pair(_num())),
+        "gain": (None, _pair(_NONNEG)),
+        "saturation": (None, _pair(_POS)),
+    },
+    "objects": {
+        "positions": (None, None),  # checked in _objects
+        "count": (None, _num(1, integer=True)),
+        "seed": (0, _num(0, integer=True)),
+        "viscous_friction": (0.1, _NONNEG),  # b_f 1/s (paper)
+        "mass": (1.0, _POS),  # kg (paper)
+        "shape": ("sphere", _choice(OBJECT_SHAPES)),
+        "size": (0.1, _POS),
+        "friction": (0.02, _NONNEG),
+    },
+    "actuators": {
+        "time_constant": (0.0, _NONNEG),
+        "speed_limit": (0.0, _NONNEG),
+        "force_limit": (0.0, _NONNEG),
+    },
+    "physics": {"gravity": (9.81, _NONNEG)},
+    "run": {"duration": (600.0, _POS)},
+    "twin": {
+        "timestep": (0.002, _POS),
+        "cone": ("elliptic", _choice(("pyramidal", "elliptic"))),
+        "impratio": (1.0, _num(1.0)),
+        "noslip_iterations": (0, _num(0, integer=True)),
+        "solref": ([0.02, 1.0], _pair(_POS)),
+        "wall_restitution": (1.0, _num(0.0, 1.0)),
+        "wall_height": (0.0, _NONNEG),
+    },
+    "tracker": {
+        "rate": (0.0, _NONNEG),
+        "delay": (0.0, _NONNEG),
+        "noise": (0.0, _NONNEG),
+        "seed": (0, _num(0, integer=True)),
+    },
+}
+
+
+def load(path: str | Path) -> Scenario:
+    """Read and validate a scenario file."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise ScenarioError(f"{path}: cannot read scenario file ({e.strerror})") from None
+    return parse(text, source=str(path), name=path.stem)
+
+
+def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Scenario:
+    """Validate a scenario given as TOML text."""
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as e:
+        raise ScenarioError(f"{source}: not valid TOML ({e})") from None
+    cfg = _validate(raw, source)
+
+    def fail(key, value, allowed):
+        return ScenarioError(f"{source}: {key} = {_show(value)}: {allowed}")
+
+    s, obj, ctl = cfg["surface"], cfg["objects"], cfg["controller"]
+    layout = _layout(s, source, fail)
+
+    ref = cfg["reference"]["cell"]
+    ref0 = (ref[0] - 1, ref[1] - 1)
+    if not (ref0[0] < layout.n and ref0[1] < layout.m):
+        raise fail("[reference] cell", list(ref), f"must lie on the surface: I in 1..{layout.n}, "
+                   f"J in 1..{layout.m}")
+    if not layout.mask[ref0]:
+        raise fail("[reference] cell", list(ref), "is a hole in the mask; pick a cell marked '#'")
+
+    a, b = ctl["a"], ctl["b"]
+    if a is None and b is None:
+        a = b = 0.5
+    elif a is None:
+        a = 1.0 - b
+    elif b is None:
+        b = 1.0 - a
+    if abs(a + b - 1.0) > 1e-9:
+        raise fail("[controller] a + b", a + b, f"must equal 1 (a = {a:g}, b = {b:g})")
+    if ctl["name"] == "single-cell" and (layout.n, layout.m) != (1, 1):
+        raise fail("[controller] name", "single-cell",
+                   f"needs a surface of one cell, this one is S({layout.n},{layout.m})")
+    controller = ControllerConfig(
+        name=ctl["name"], a=a, b=b, period=ctl["period"], target=ctl["target"],
+        gain=ctl["gain"], saturation=ctl["saturation"],
+    )
+    if controller.target is not None and not layout.contains(np.array(controller.target)):
+        raise fail("[controller] target", list(controller.target), "must lie on the cell")
+
+    positions = _positions(obj, layout, fail)
+    if ctl["name"] == "single-cell" and len(positions) != 1:
+        raise fail("[objects] count", len(positions), "single-cell drives exactly one object")
+    objects = ObjectsConfig(
+        positions=positions, viscous_friction=obj["viscous_friction"], mass=obj["mass"],
+        shape=obj["shape"], size=obj["size"], friction=obj["friction"],
+    )
+    duration = cfg["run"]["duration"]
+    if duration < controller.period:
+        raise fail("[run] duration", duration, f"must be at least one control period "
+                   f"({controller.period:g} s)")
+    return Scenario(
+        layout=layout, reference=ref0, controller=controller, objects=objects,
+        actuators=ActuatorConfig(**cfg["actuators"]),
+        twin=TwinConfig(**cfg["twin"]),
+        tracker=TrackerConfig(**cfg["tracker"]),
+        gravity=cfg["physics"]["gravity"], duration=duration,
+        name=name or cfg["scenario"]["name"], text=text,
+    )
+
+
+def _validate(raw: dict, source: str) -> dict[str, dict[str, Any]]:
+    out = {}
+    for section in raw:
+        if section not in SCHEMA:
+            raise ScenarioError(f"{source}: unknown section [{section}]; allowed: "
+                                + ", ".join(f"[{s}]" for s in SCHEMA))
+        if not isinstance(raw[section], dict):
+            raise ScenarioError(f"{source}: [{section}] must be a table")
+    for section, keys in SCHEMA.items():
+        given = raw.get(section, {})
+        for key in given:
+            if key not in keys:
+                raise ScenarioError(f"{source}: unknown key [{section}] {key}; allowed: "
+                                    + ", ".join(keys))
+        values = {}
+        for key, (default, check) in keys.items():
+            if key not in given:
+                if default is _REQUIRED:
+                    raise ScenarioError(f"{source}: [{section}] {key} is required")
+                values[key] = tuple(default) if isinstance(default, list) else default
+                continue
+            if check is None:
+                values[key] = given[key]
+                continue
+            try:
+                values[key] = check(given[key])
+            except _Bad as e:
+                raise ScenarioError(f"{source}: [{section}] {key} = {_show(given[key])}: "
+                                    f"must be {e}") from None
+        out[section] = values
+    return out
+
+
+def _layout(s, source, fail) -> Layout:
+    kwargs = dict(cell_size=s["cell"], stroke=s["stroke"])
+    shape_keys = [k for k in ("mask", "preset") if s[k] is not None]
+    grid_keys = [k for k in ("columns", "rows") if s[k] is not None]
+    if len(shape_keys) > 1 or (shape_keys and grid_keys):
+        raise fail("[surface] " + " and ".join(shape_keys + grid_keys), "both given",
+                   "give either columns and rows, or mask, or preset")
+    try:
+        if s["mask"] is not None:
+            return Layout.from_text(s["mask"], **kwargs)
+        if s["preset"] is not None:
+            return Layout.prototype(**kwargs)
+        if len(grid_keys) != 2:
+            raise fail("[surface] columns/rows", "missing",
+                       "give both columns and rows, or a mask, or preset = \"prototype-t\"")
+        return Layout.grid(s["columns"], s["rows"], **kwargs)
+    except LayoutError as e:
+        raise ScenarioError(f"{source}: [surface]: {e}") from None
+
+
+def _positions(obj, layout, fail) -> np.ndarray:
+    if obj["positions"] is not None and obj["count"] is not None:
+        raise fail("[objects] positions and count", "both given", "give one of them")
+    if obj["positions"] is not None:
+        p = obj["positions"]
+        ok = (isinstance(p, list) and p and all(
+            isinstance(q, list) and len(q) == 2 and all(
+                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+                for v in q) for q in p))
+        if not ok:
+            raise fail("[objects] positions", p, "must be a non-empty list of [x, y] in metres")
+        pos = np.array(p, float)
+        outside = ~layout.contains(pos)
+        if outside.any():
+            k = int(np.argmax(outside))
+            ex, ey = layout.extent
+            raise fail(f"[objects] positions[{k}]", p[k], f"lies off the surface (cells cover "
+                       f"x in [0, {ex:g}], y in [0, {ey:g}] m, holes excluded)")
+        return pos
+    count = obj["count"] if obj["count"] is not None else 20
+    return random_positions(layout, count, np.random.default_rng(obj["seed"]))
+
+
+def random_positions(layout: Layout, count: int, rng: np.random.Generator) -> np.ndarray:
+    """``(count, 2)`` positions uniform over the cells of a layout, metres."""
+    cells = layout.cells[rng.integers(len(layout.cells), size=count)]
+    return (cells + rng.uniform(size=(count, 2))) * np.array(layout.cell_size)
+
+
+def _show(v) -> str:
+    if isinstance(v, str):
+        return repr(v) if "\n" not in v else repr(v[:40] + "...")
+    return str(v)
