@@ -115,7 +115,7 @@ def eom(
       ``(..., 2)`` acceleration, m/s^2.
     """
     ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
-    forcing = gravity * ct * cp * np.stack([cp * st, -sp], -1)
+    forcing = (gravity * ct * cp)[..., None] * np.stack([cp * st, -sp], -1)
     return forcing - np.asarray(viscous_friction)[..., None] * np.asarray(velocity)
 
 

@@ -144,6 +144,9 @@ class Scenario:
     """m/s^2."""
     duration: float = 600.0
     """Simulated time, seconds."""
+    max_step: float | None = None
+    """Analytic engine: longest integration piece, seconds; default the control period
+    (exact without actuator lag)."""
     name: str = "scenario"
     text: str = ""
     """The TOML source this scenario was parsed from (saved with every result)."""
@@ -250,7 +253,7 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "force_limit": (0.0, _NONNEG),
     },
     "physics": {"gravity": (9.81, _NONNEG)},
-    "run": {"duration": (600.0, _POS)},
+    "run": {"duration": (600.0, _POS), "max_step": (None, _POS)},
     "twin": {
         "timestep": (0.002, _POS),
         "cone": ("elliptic", _choice(("pyramidal", "elliptic"))),
@@ -269,9 +272,20 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
 }
 
 
+BUILTIN = Path(__file__).parent / "scenarios"
+"""Folder of the built-in scenarios (``lsan run paper_s56`` finds ``paper_s56.toml`` here)."""
+
+
+def builtin_names() -> list[str]:
+    """Names of the built-in scenarios."""
+    return sorted(p.stem for p in BUILTIN.glob("*.toml"))
+
+
 def load(path: str | Path) -> Scenario:
-    """Read and validate a scenario file."""
+    """Read and validate a scenario file, or a built-in scenario by name."""
     path = Path(path)
+    if not path.exists() and (BUILTIN / f"{path.name}.toml").exists():
+        path = BUILTIN / f"{path.name}.toml"
     try:
         text = path.read_text()
     except OSError as e:
@@ -336,7 +350,7 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
         actuators=ActuatorConfig(**cfg["actuators"]),
         twin=TwinConfig(**cfg["twin"]),
         tracker=TrackerConfig(**cfg["tracker"]),
-        gravity=cfg["physics"]["gravity"], duration=duration,
+        gravity=cfg["physics"]["gravity"], duration=duration, max_step=cfg["run"]["max_step"],
         name=name or cfg["scenario"]["name"], text=text,
     )
 

@@ -1,0 +1,78 @@
+"""Arrival bookkeeping shared by every engine: who is inside the reference cell, since when.
+
+Definitions (used in every result file):
+
+* an object is *inside* while its (x, y) lies on the reference cell's footprint;
+* ``arrival_times[k]``: the earliest time after which object ``k`` stays inside until the
+  end of the run (the time of its last entry; 0 if it starts inside and never leaves;
+  None if it ends outside);
+* ``converged_at``: the earliest time after which every object stays inside until the
+  end, i.e. the largest arrival time (None if any object ends outside);
+* ``first_all_inside``: the first time at which all objects are inside at once (None if
+  never).
+
+The analytic engine reports entries at exactly located events; the twin samples every
+physics step, so its times carry that resolution.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lsan_mj.layout import Layout
+
+__all__ = ["ArrivalTracker"]
+
+
+class ArrivalTracker:
+    """Per-object inside/outside state for a batch ``(B, N)`` of runs."""
+
+    def __init__(self, layout: Layout, reference: tuple[int, int], shape: tuple[int, int]):
+        w, l_ = layout.cell_size
+        i, j = reference
+        self._lo = np.array([i * w, j * l_])
+        self._hi = self._lo + np.array([w, l_])
+        self.inside = np.zeros(shape, bool)
+        self.last_entry = np.full(shape, np.nan)
+        self.first_all_inside = np.full(shape[0], np.nan)
+
+    def is_inside(self, positions: np.ndarray) -> np.ndarray:
+        """``(..., 2)`` positions to ``(...)`` bool: on the reference cell's footprint."""
+        return ((positions >= self._lo) & (positions <= self._hi)).all(-1)
+
+    def update(self, t: float | np.ndarray, inside: np.ndarray,
+               entered: np.ndarray | None = None) -> None:
+        """Record the state at time ``t`` (scalar, or ``(B, N)`` per-object entry times).
+
+        ``entered`` marks objects whose last entry happened at ``t``; by default those that
+        were outside at the previous update and are inside now.
+        """
+        if entered is None:
+            entered = inside & ~self.inside
+        self.last_entry = np.where(entered, t, self.last_entry)
+        self.inside = inside.copy()
+        newly = inside.all(-1) & np.isnan(self.first_all_inside)
+        if newly.any():
+            # The last object in completes the set.
+            self.first_all_inside[newly] = np.nanmax(self.last_entry[newly], -1)
+
+    def observe(self, t: float, positions: np.ndarray) -> None:
+        """`update` from positions ``(B, N, 2)`` sampled at time ``t``."""
+        self.update(t, self.is_inside(positions))
+
+    def summary(self, b: int = 0) -> dict:
+        """Result-file fields of run ``b``: arrival_times, converged_at, first_all_inside."""
+        arrivals = [float(t) if ok else None
+                    for t, ok in zip(self.last_entry[b], self.inside[b], strict=True)]
+        done = all(a is not None for a in arrivals)
+        fai = self.first_all_inside[b]
+        return {
+            "converged_at": max(arrivals) if done else None,
+            "first_all_inside": None if np.isnan(fai) else float(fai),
+            "arrival_times": arrivals,
+        }
+
+    def converged_at(self) -> np.ndarray:
+        """``(B,)`` converged_at of every run; NaN where some object ends outside."""
+        return np.where(self.inside.all(-1), np.nanmax(
+            np.where(self.inside, self.last_entry, -np.inf), -1), np.nan)

@@ -1,0 +1,549 @@
+"""The MuJoCo model of a surface: actuators, hinged panels, seams, objects and walls.
+
+Built with `mujoco.MjSpec` only (no XML text is composed here); `to_xml` writes the files
+in ``models/``. Element names (stable, used by `lsan_mj.twin` and the tests; 0-based
+indices as in `lsan_mj.layout`):
+
+* ``tip_{ia}_{ja}`` body, ``slide_{ia}_{ja}`` vertical slide joint (range ``[0, l]``) and
+  ``act_{ia}_{ja}`` position actuator of actuator ``(ia, ja)``;
+* ``cell_{i}_{j}`` panel body of cell ``(i, j)``, a child of its SW actuator tip through
+  hinges ``pitch_{i}_{j}`` (about y) and ``roll_{i}_{j}`` (about the rotated x), so the
+  panel's rotation is ``R = Ry(theta) Rx(phi)`` (eq. ``rotation_matrix_euler``);
+* ``shoe_{i}_{j}_{c}`` (``c`` = 1 SE, 2 NE, 3 NW) a small body on the panel with two slide
+  joints ``shoe_{i}_{j}_{c}_x``/``_y`` in the panel plane, tied to the corner's actuator
+  tip by the ``connect`` equality ``corner_{i}_{j}_{c}``: net one point-on-plane
+  constraint per corner, so the model has ``actuators - cells`` DOF (`Layout.dof`) and a
+  command that breaks planarity (eq. ``4-1``) shows up as equality residuals (efc) and
+  actuator forces;
+* ``obj_{k}`` object body with free joint ``obj_{k}`` (translation, damped by the paper's
+  viscous friction), ``obj_{k}_shell`` its shape on an undamped ball joint ``obj_{k}_spin``
+  at the centre of mass, geom ``obj_{k}``;
+* ``wall_{w}`` walls along every boundary edge of the mask (outer margins and holes).
+
+With ``open_chain=True`` each panel instead rides on its own vertical slide
+``oc_z_{i}_{j}`` and hinges ``pitch_{i}_{j}``/``roll_{i}_{j}``, driven directly by
+actuators ``oc_z_{i}_{j}``, ``oc_pitch_{i}_{j}``, ``oc_roll_{i}_{j}`` (no shared tips, no
+equalities); the benchmark uses it to price the panel mechanism.
+
+Design notes, every number with its source: ``docs/seams.md`` and ``models/README.md``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import mujoco
+import numpy as np
+
+from lsan_mj.layout import CORNERS, Layout
+from lsan_mj.scenario import Scenario
+
+__all__ = [
+    "ActuatorParams",
+    "PanelParams",
+    "actuator_params",
+    "panel_params",
+    "object_geometry",
+    "build_spec",
+    "build_model",
+    "to_xml",
+    "CORNER_NAMES",
+]
+
+CORNER_NAMES = ("SW", "SE", "NE", "NW")
+
+# -- physical constants (unit, source) ------------------------------------------------------
+
+# Panel areal density, kg/m^2: 4 mm corrugated polypropylene sheet ("Coroplast"), about
+# 0.7 kg/m^2 (the prototype's panels are corrugated plastic, paper "Experimental Prototype";
+# manufacturer sheets list 4 mm sheet at 650-800 g/m^2). Used for every surface.
+PANEL_AREAL_DENSITY = 0.7
+# Panel thickness as a fraction of the shorter cell side (geometry only; 2 cm on the
+# paper's 2 m cells, 3 mm on the prototype's 0.3 m cells, close to the 4 mm sheet).
+PANEL_THICKNESS_RATIO = 0.01
+# Moving mass of one actuator rod, kg: the Firgelli L12 100 mm model weighs 56 g in all
+# (datasheet "L12 Series Miniature Linear Motion", mass); we put 30 g on the moving rod.
+TIP_MASS = 0.03
+# Mass of a corner shoe (a small slider under the panel), kg; the same as a rod tip.
+SHOE_MASS = 0.03
+# Servo lag of the actuator's inner position loop, in physics timesteps: the slide is an
+# overdamped servo (joint damping d, stiffness kp = d / tau_s) with tau_s = 5 timesteps,
+# fast against every commanded lag and stable with the explicit kp (kp dt / d = 0.2).
+SERVO_LAG_STEPS = 5
+# Static sag the servo may show under its mean load when no speed limit sets kp, metres.
+SERVO_SAG = 1e-4
+# Equality (corner connect) solref, in timesteps: 2 dt is the stiffest MuJoCo accepts
+# without its solref safety clamp (MuJoCo docs, "Solver parameters": timeconst >= 2 dt).
+EQ_SOLREF_STEPS = 2.0
+EQ_SOLIMP = (0.95, 0.99, 0.001)  # near-rigid connects (MuJoCo docs, "solimp")
+# Wall contact: the contact's spring period in timesteps (solref given as -stiffness,
+# -damping; MuJoCo docs "Solver parameters", negative solref), resolved by 20 steps.
+WALL_PERIOD_STEPS = 20.0
+WALL_SOLIMP = (0.99, 0.99, 0.001)
+# Puck (cylinder) half-height as a fraction of its radius: a puck 2 r wide, r/2 tall.
+PUCK_HALF_HEIGHT = 0.25
+# Share of an object's mass on its spinning shell; the rest sits on the damped carrier.
+SHELL_MASS_FRACTION = 1e-3
+# Carrier's rotational inertia relative to the object's (it only has to be non-zero).
+CARRIER_INERTIA_FRACTION = 1e-3
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class ActuatorParams:
+    """Servo parameters of every surface actuator (derived by `actuator_params`)."""
+
+    kp: float
+    """Servo stiffness, N/m."""
+    damping: float
+    """Slide joint damping d, N s/m; the no-load speed at the force limit is F / d."""
+    force_limit: float
+    """Largest actuator force F, N."""
+    time_constant: float
+    """First-order lag of the command (`position` actuator ``timeconst``), s; 0 = none."""
+    servo_lag: float
+    """Lag of the inner loop, d / kp, s."""
+    armature: float = 0.0
+    """Reflected inertia on the slide, kg."""
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class PanelParams:
+    """Geometry and mass of every panel (derived by `panel_params`)."""
+
+    mass: float
+    """kg."""
+    thickness: float
+    """m."""
+    lo: tuple[float, float]
+    """Lower corner of the collision plate in the panel frame (x, y), m."""
+    hi: tuple[float, float]
+    """Upper corner of the collision plate in the panel frame (x, y), m."""
+
+
+def panel_params(layout: Layout, *, seam: str = "overlap") -> PanelParams:
+    """Panel plate size for a seam design.
+
+    ``seam = "overlap"`` (the default, docs/seams.md): each plate covers its cell's
+    horizontal footprint at every tilt the stroke allows, so adjacent plates overlap when
+    level and never open a gap. ``"exact"``: the plate is the cell's nominal ``W x L``
+    (gaps open at seams when cells tilt); kept for the seam study.
+    """
+    w, l_ = layout.cell_size
+    thickness = PANEL_THICKNESS_RATIO * min(w, l_)
+    mass = PANEL_AREAL_DENSITY * w * l_
+    if seam == "exact":
+        return PanelParams(mass=mass, thickness=thickness, lo=(0.0, 0.0), hi=(w, l_))
+    if seam != "overlap":
+        raise ValueError(f"seam must be 'overlap' or 'exact', got {seam!r}")
+    # The footprint's corners in the panel frame over every drop pair the stroke allows.
+    d = np.linspace(-layout.stroke, layout.stroke, 41)
+    dz1, dz2 = np.meshgrid(d, d, indexing="ij")
+    theta = np.arctan(dz1 / w)
+    phi = np.arctan(-(dz2 / l_) * np.cos(theta))
+    ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
+    rot = np.stack([np.stack([ct, st * sp, cp * st], -1), np.stack([0 * ct, cp, -sp], -1),
+                    np.stack([-st, ct * sp, ct * cp], -1)], -2)
+    corners = []
+    for cx, cy in ((0, 0), (w, 0), (w, l_), (0, l_)):
+        # Point of the cell's plane above (cx, cy): z = -DZ1 x / W - DZ2 y / L.
+        p = np.stack(np.broadcast_arrays(cx, cy, -dz1 * cx / w - dz2 * cy / l_), -1)
+        corners.append(np.einsum("...ji,...j->...i", rot, p))
+    c = np.stack(corners)
+    lo = (float(c[..., 0].min()), float(c[..., 1].min()))
+    hi = (float(c[..., 0].max()), float(c[..., 1].max()))
+    return PanelParams(mass=mass, thickness=thickness, lo=lo, hi=hi)
+
+
+def object_geometry(shape: str, size: float) -> tuple[float, float]:
+    """``(rest height of the centre of mass above the surface, shell inertia scale)``.
+
+    Rest height in metres for a shape resting on its flat face (box, puck, half-sphere
+    dome up) or on its pole (sphere). Second value: the body's largest principal moment
+    of inertia per unit mass, m^2 (textbook solids).
+    """
+    r = size
+    if shape == "sphere":
+        return r, 0.4 * r * r
+    if shape == "box":
+        return r, (2.0 / 3.0) * r * r  # cube of half side r: I = m (2r)^2 / 6
+    if shape == "cylinder":
+        h = PUCK_HALF_HEIGHT * r
+        return h, 0.25 * r * r + (2 * h) ** 2 / 12.0
+    if shape == "half-sphere":
+        return 3.0 * r / 8.0, 0.4 * r * r  # centroid 3r/8 above the flat face
+    raise ValueError(f"unknown object shape {shape!r}")
+
+
+def actuator_params(scenario: Scenario) -> ActuatorParams:
+    """Servo parameters from ``scenario.actuators`` (see models/README.md).
+
+    * speed limit v > 0: the slide is a DC-motor-like overdamped servo; damping
+      ``d = F / v`` so the no-load speed at the force limit is exactly v (a datasheet's
+      speed is the no-load speed), ``kp = d / tau_s``;
+    * no speed limit: ``kp`` from a static sag of `SERVO_SAG` under the mean load,
+      ``d = kp tau_s``;
+    * force limit 0: ``F = max(4 x the weight one actuator can carry, kp l)``, i.e. the
+      servo never saturates inside the stroke and the actuator is a linear lag.
+    """
+    layout, act, obj = scenario.layout, scenario.actuators, scenario.objects
+    g = max(scenario.gravity, 1e-9)
+    dt = scenario.twin.timestep
+    tau_s = SERVO_LAG_STEPS * dt
+    pp = panel_params(layout)
+    n_obj = scenario.n_objects
+    mean_load = g * (TIP_MASS + pp.mass + obj.mass * n_obj / len(layout.cells))
+    carry = g * (TIP_MASS + 3 * SHOE_MASS + 4 * pp.mass + obj.mass * n_obj)
+    if act.speed_limit > 0:
+        force = act.force_limit if act.force_limit > 0 else 4.0 * carry
+        damping = force / act.speed_limit
+        kp = damping / tau_s
+    else:
+        kp = mean_load / SERVO_SAG
+        damping = kp * tau_s
+        force = act.force_limit if act.force_limit > 0 else max(4.0 * carry, kp * layout.stroke)
+    return ActuatorParams(kp=kp, damping=damping, force_limit=force,
+                          time_constant=act.time_constant, servo_lag=damping / kp)
+
+
+# -- spec construction ----------------------------------------------------------------------
+
+
+def _name(*parts) -> str:
+    return "_".join(str(p) for p in parts)
+
+
+def _defaults(spec: mujoco.MjSpec) -> None:
+    main = spec.default
+    main.geom.contype = 0
+    main.geom.conaffinity = 0
+    visual = spec.add_default("visual", main)
+    visual.geom.contype = 0
+    visual.geom.conaffinity = 0
+    visual.geom.group = 2
+    visual.geom.density = 0.0
+    collision = spec.add_default("collision", main)
+    collision.geom.group = 3
+    # Bit 0: objects collide with panels, walls and each other; panels and walls never
+    # collide with each other (contype 0).
+    collision.geom.contype = 0
+    collision.geom.conaffinity = 1
+    collision.geom.density = 0.0
+    obj = spec.add_default("object", collision)
+    obj.geom.contype = 1
+    obj.geom.conaffinity = 1
+    obj.geom.group = 1  # shown by default
+    obj.geom.condim = 3  # sliding friction only: no torsional or rolling resistance
+    # priority 1 > panels' 0: the object's friction/solref/condim define the pair
+    # (MuJoCo docs, "Contact parameters": the higher priority geom wins, no mixing).
+    obj.geom.priority = 1
+    wall = spec.add_default("wall", collision)
+    wall.geom.priority = 2  # walls' own (frictionless, elastic) parameters win
+    wall.geom.condim = 1
+    wall.geom.friction = [0.0, 0.0, 0.0]
+    panel = spec.add_default("panel", collision)
+    panel.geom.friction = [0.0, 0.0, 0.0]  # irrelevant: objects have priority
+
+
+def build_spec(scenario: Scenario, *, open_chain: bool = False,
+               seam: str = "overlap") -> mujoco.MjSpec:
+    """The model of a scenario as an `mujoco.MjSpec` (see the module docstring for names).
+
+    Args:
+      scenario: the run description; its layout, actuators, objects, gravity and twin
+        settings are used.
+      open_chain: build each panel on its own slide and two hinges, driven directly.
+      seam: panel plate design, ``"overlap"`` (default) or ``"exact"`` (`panel_params`).
+    """
+    layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
+    w, l_ = layout.cell_size
+    stroke = layout.stroke
+    dt = twin.timestep
+    spec = mujoco.MjSpec()
+    spec.modelname = f"lsan_{scenario.name}"
+    spec.compiler.degree = False
+    spec.compiler.autolimits = True
+    opt = spec.option
+    opt.timestep = dt
+    opt.gravity = [0.0, 0.0, -scenario.gravity]
+    # implicitfast: the slide and object damping are integrated implicitly (stable at
+    # any damping); MuJoCo docs, "Numerical integration".
+    opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    opt.cone = (mujoco.mjtCone.mjCONE_ELLIPTIC if twin.cone == "elliptic"
+                else mujoco.mjtCone.mjCONE_PYRAMIDAL)
+    opt.impratio = twin.impratio
+    opt.noslip_iterations = twin.noslip_iterations
+    spec.stat.extent = float(max(layout.extent))
+    spec.stat.center = [layout.extent[0] / 2, layout.extent[1] / 2, stroke / 2]
+    _defaults(spec)
+    spec.add_material(name="panel", rgba=[0.85, 0.85, 0.8, 1.0])
+    spec.add_material(name="rod", rgba=[0.3, 0.3, 0.35, 1.0])
+    spec.add_material(name="wall", rgba=[0.6, 0.4, 0.3, 0.3])
+    spec.add_material(name="object", rgba=[0.9, 0.3, 0.1, 1.0])
+    world = spec.worldbody
+    world.add_light(name="sun", pos=[layout.extent[0] / 2, layout.extent[1] / 2,
+                                     3 * max(layout.extent)], dir=[0, 0, -1],
+                    type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
+
+    pp = panel_params(layout, seam=seam)
+    if open_chain:
+        _open_chain_panels(spec, scenario, pp)
+    else:
+        _actuated_panels(spec, scenario, pp)
+    _walls(spec, scenario)
+    _objects(spec, scenario)
+
+    key = spec.add_key(name="home")
+    model = spec.compile()
+    qpos = model.qpos0.copy()
+    rest, _ = object_geometry(objects.shape, objects.size)
+    for k, (x, y) in enumerate(objects.positions):
+        adr = model.jnt_qposadr[model.joint(_name("obj", k)).id]
+        qpos[adr : adr + 3] = [x, y, rest]
+    key.qpos = qpos.tolist()
+    key.ctrl = [0.0] * model.nu
+    key.act = [0.0] * model.na
+    return spec
+
+
+def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
+    layout, dt = scenario.layout, scenario.twin.timestep
+    w, l_ = layout.cell_size
+    stroke = layout.stroke
+    ap = actuator_params(scenario)
+    world = spec.worldbody
+    rod_r = 0.01 * min(w, l_)
+    tips = {}
+    for ia, ja in layout.actuators:
+        tip = world.add_body(name=_name("tip", ia, ja), pos=[ia * w, ja * l_, 0.0])
+        tip.mass = TIP_MASS
+        tip.explicitinertial = True
+        tip.inertia = [1e-6, 1e-6, 1e-6]
+        j = tip.add_joint(name=_name("slide", ia, ja), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                          axis=[0, 0, 1], range=[0.0, stroke])
+        j.damping = [ap.damping, 0.0, 0.0]
+        # Visual rod: the actuator's body below the tip.
+        tip.add_geom(default=spec.find_default("visual"), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                     fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
+                     size=[rod_r, 0, 0], material="rod")
+        tips[(ia, ja)] = tip
+        act = spec.add_actuator(name=_name("act", ia, ja), target=_name("slide", ia, ja),
+                                trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        act.set_to_position(kp=ap.kp, kv=0.0,
+                            timeconst=ap.time_constant if ap.time_constant > 0 else -1)
+        act.ctrlrange = [0.0, stroke]
+        act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        act.forcerange = [-ap.force_limit, ap.force_limit]
+        act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    vis, col = spec.find_default("visual"), spec.find_default("panel")
+    eq_solref = [EQ_SOLREF_STEPS * dt, 1.0]
+    for i, j in layout.cells:
+        parent = tips[(i, j)]
+        panel = parent.add_body(name=_name("cell", i, j))
+        panel.add_joint(name=_name("pitch", i, j), type=mujoco.mjtJoint.mjJNT_HINGE,
+                        axis=[0, 1, 0])
+        panel.add_joint(name=_name("roll", i, j), type=mujoco.mjtJoint.mjJNT_HINGE,
+                        axis=[1, 0, 0])
+        _plates(panel, pp, w, l_, i, j, vis, col)
+        for c in (1, 2, 3):
+            di, dj = CORNERS[c]
+            shoe = panel.add_body(name=_name("shoe", i, j, c), pos=[di * w, dj * l_, 0.0])
+            shoe.mass = SHOE_MASS
+            shoe.explicitinertial = True
+            shoe.inertia = [1e-6, 1e-6, 1e-6]
+            shoe.add_joint(name=_name("shoe", i, j, c, "x"), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                           axis=[1, 0, 0])
+            shoe.add_joint(name=_name("shoe", i, j, c, "y"), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                           axis=[0, 1, 0])
+            eq = spec.add_equality(name=_name("corner", i, j, c),
+                                   type=mujoco.mjtEq.mjEQ_CONNECT,
+                                   objtype=mujoco.mjtObj.mjOBJ_BODY,
+                                   name1=_name("shoe", i, j, c),
+                                   name2=_name("tip", i + di, j + dj))
+            eq.data[:3] = [0.0, 0.0, 0.0]  # anchor: the shoe's origin, in the shoe frame
+            eq.solref = eq_solref
+            eq.solimp = list(EQ_SOLIMP) + [0.5, 2.0]
+
+
+def _plates(panel, pp, w, l_, i, j, vis, col) -> None:
+    t = pp.thickness
+    cx, cy = (pp.lo[0] + pp.hi[0]) / 2, (pp.lo[1] + pp.hi[1]) / 2
+    hx, hy = (pp.hi[0] - pp.lo[0]) / 2, (pp.hi[1] - pp.lo[1]) / 2
+    # Collision plate: top face in the plane of the actuator tips (panel z = 0).
+    panel.add_geom(name=_name("cell", i, j), default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
+                   size=[hx, hy, t / 2], pos=[cx, cy, -t / 2])
+    panel.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
+                   size=[hx, hy, t / 2 * 0.99], pos=[cx, cy, -t / 2], material="panel")
+    panel.mass = pp.mass
+    panel.explicitinertial = True
+    panel.ipos = [w / 2, l_ / 2, -t / 2]
+    panel.inertia = [pp.mass * (l_ * l_ + t * t) / 12, pp.mass * (w * w + t * t) / 12,
+                     pp.mass * (w * w + l_ * l_) / 12]
+
+
+def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
+    layout = scenario.layout
+    w, l_ = layout.cell_size
+    stroke = layout.stroke
+    ap = actuator_params(scenario)
+    vis, col = spec.find_default("visual"), spec.find_default("panel")
+    for i, j in layout.cells:
+        base = spec.worldbody.add_body(name=_name("oc", i, j), pos=[i * w, j * l_, 0.0])
+        base.mass = TIP_MASS
+        base.explicitinertial = True
+        base.inertia = [1e-6, 1e-6, 1e-6]
+        jz = base.add_joint(name=_name("oc_z", i, j), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                            axis=[0, 0, 1], range=[0.0, stroke])
+        jz.damping = [ap.damping, 0.0, 0.0]
+        panel = base.add_body(name=_name("cell", i, j))
+        amax = math.atan(stroke / min(w, l_))
+        for jname, axis in (("pitch", [0, 1, 0]), ("roll", [1, 0, 0])):
+            jh = panel.add_joint(name=_name(jname, i, j), type=mujoco.mjtJoint.mjJNT_HINGE,
+                                 axis=axis)
+            # Angular servo damping: the panel's inertia about the hinge times 1/tau_s.
+            jh.damping = [pp.mass * max(w, l_) ** 2 / 3 / ap.servo_lag, 0.0, 0.0]
+            a = spec.add_actuator(name=_name("oc", jname, i, j), target=_name(jname, i, j),
+                                  trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            a.set_to_position(kp=jh.damping[0] / ap.servo_lag, kv=0.0)
+            a.ctrlrange = [-amax, amax]
+            a.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        _plates(panel, pp, w, l_, i, j, vis, col)
+        a = spec.add_actuator(name=_name("oc_z", i, j), target=_name("oc_z", i, j),
+                              trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        a.set_to_position(kp=ap.kp, kv=0.0)
+        a.ctrlrange = [0.0, stroke]
+        a.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+
+
+def _boundary_edges(layout: Layout) -> list[tuple[float, float, float, float, str]]:
+    """``(x0, y0, x1, y1, outward)`` of every cell edge without a neighbour across it."""
+    w, l_ = layout.cell_size
+    mask = layout.mask
+    edges = []
+
+    def cell(i, j):
+        return 0 <= i < layout.n and 0 <= j < layout.m and mask[i, j]
+
+    for i, j in layout.cells:
+        if not cell(i - 1, j):
+            edges.append((i * w, j * l_, i * w, (j + 1) * l_, "-x"))
+        if not cell(i + 1, j):
+            edges.append(((i + 1) * w, j * l_, (i + 1) * w, (j + 1) * l_, "+x"))
+        if not cell(i, j - 1):
+            edges.append((i * w, j * l_, (i + 1) * w, j * l_, "-y"))
+        if not cell(i, j + 1):
+            edges.append((i * w, (j + 1) * l_, (i + 1) * w, (j + 1) * l_, "+y"))
+    return edges
+
+
+def wall_height(scenario: Scenario) -> float:
+    """Height of the walls' top above z = 0, metres (the stroke plus the margin)."""
+    extra = scenario.twin.wall_height
+    if extra <= 0:
+        # Automatic: four object sizes, at least a fifth of the stroke.
+        extra = max(4.0 * scenario.objects.size, 0.2 * scenario.layout.stroke)
+    return scenario.layout.stroke + extra
+
+
+def wall_solref(scenario: Scenario) -> tuple[float, float]:
+    """``(-stiffness, -damping)`` of the wall contacts for ``twin.wall_restitution``.
+
+    A unit-mass spring-damper with period ``WALL_PERIOD_STEPS`` timesteps whose half
+    cycle returns the speed times ``e``: ``zeta = -ln e / sqrt(pi^2 + ln^2 e)``,
+    ``k = omega^2``, ``b = 2 zeta omega`` (MuJoCo's negative solref: direct stiffness and
+    damping of the reference acceleration).
+    """
+    e = scenario.twin.wall_restitution
+    omega = 2 * math.pi / (WALL_PERIOD_STEPS * scenario.twin.timestep)
+    if e <= 0:
+        zeta = 1.0
+    else:
+        ln = math.log(e)
+        zeta = -ln / math.sqrt(math.pi ** 2 + ln * ln)
+    return -omega * omega, -2 * zeta * omega
+
+
+def _walls(spec: mujoco.MjSpec, scenario: Scenario) -> None:
+    layout = scenario.layout
+    w, l_ = layout.cell_size
+    thick = 0.05 * min(w, l_)
+    top = wall_height(scenario)
+    bottom = -0.2 * layout.stroke - 0.05 * min(w, l_)
+    hz = (top - bottom) / 2
+    zc = (top + bottom) / 2
+    wall_def, vis = spec.find_default("wall"), spec.find_default("visual")
+    solref = list(wall_solref(scenario))
+    for k, (x0, y0, x1, y1, out) in enumerate(_boundary_edges(layout)):
+        sign = 1.0 if out[0] == "+" else -1.0
+        if out[1] == "x":
+            pos = [x0 + sign * thick / 2, (y0 + y1) / 2, zc]
+            size = [thick / 2, (y1 - y0) / 2 + thick, hz]
+        else:
+            pos = [(x0 + x1) / 2, y0 + sign * thick / 2, zc]
+            size = [(x1 - x0) / 2 + thick, thick / 2, hz]
+        g = spec.worldbody.add_geom(name=_name("wall", k), default=wall_def,
+                                    type=mujoco.mjtGeom.mjGEOM_BOX, pos=pos, size=size)
+        g.solref = solref
+        g.solimp = list(WALL_SOLIMP) + [0.5, 2.0]
+        spec.worldbody.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX, pos=pos,
+                                size=size, material="wall")
+
+
+def _half_sphere_vertices(radius: float, rings: int = 6, segments: int = 16) -> list[float]:
+    verts = [0.0, 0.0, radius]
+    for r in range(rings):
+        lat = (math.pi / 2) * r / rings  # 0 at the equator (flat face rim)
+        for s in range(segments):
+            lon = 2 * math.pi * s / segments
+            verts += [radius * math.cos(lat) * math.cos(lon),
+                      radius * math.cos(lat) * math.sin(lon), radius * math.sin(lat)]
+    return verts
+
+
+def _objects(spec: mujoco.MjSpec, scenario: Scenario) -> None:
+    objects = scenario.objects
+    r, shape, m = objects.size, objects.shape, objects.mass
+    rest, inertia_per_mass = object_geometry(shape, r)
+    obj_def = spec.find_default("object")
+    mu = objects.friction
+    if shape == "half-sphere":
+        mesh = spec.add_mesh(name="half_sphere", uservert=_half_sphere_vertices(r))
+        del mesh
+    for k, (x, y) in enumerate(objects.positions):
+        body = spec.worldbody.add_body(name=_name("obj", k), pos=[float(x), float(y), rest])
+        body.mass = m * (1 - SHELL_MASS_FRACTION)
+        body.explicitinertial = True
+        ic = CARRIER_INERTIA_FRACTION * m * inertia_per_mass
+        body.inertia = [ic, ic, ic]
+        free = body.add_freejoint(name=_name("obj", k))
+        # The paper's viscous friction b_f (force -b_f m v on the translation, eq. eom) as
+        # free-joint damping b_f m, N s/m. It also damps the carrier's rotation, which is
+        # decoupled from the shell (ball joint at the centre of mass), so rolling is free.
+        free.damping = [objects.viscous_friction * m, 0.0, 0.0]
+        shell = body.add_body(name=_name("obj", k, "shell"))
+        shell.mass = m * SHELL_MASS_FRACTION
+        shell.explicitinertial = True
+        shell.inertia = [m * inertia_per_mass] * 3
+        shell.add_joint(name=_name("obj", k, "spin"), type=mujoco.mjtJoint.mjJNT_BALL)
+        geom_kw = dict(name=_name("obj", k), default=obj_def, material="object",
+                       friction=[mu, 0.0, 0.0], solref=list(scenario.twin.solref))
+        if shape == "sphere":
+            shell.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[r, 0, 0], **geom_kw)
+        elif shape == "box":
+            shell.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[r, r, r], **geom_kw)
+        elif shape == "cylinder":
+            shell.add_geom(type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                           size=[r, PUCK_HALF_HEIGHT * r, 0], **geom_kw)
+        else:
+            shell.add_geom(type=mujoco.mjtGeom.mjGEOM_MESH, meshname="half_sphere",
+                           pos=[0, 0, -rest], **geom_kw)
+
+
+def build_model(scenario: Scenario, **kw) -> mujoco.MjModel:
+    """Compile `build_spec` (same keyword arguments)."""
+    return build_spec(scenario, **kw).compile()
+
+
+def to_xml(scenario: Scenario, **kw) -> str:
+    """The MJCF text of `build_spec` (what ``lsan model`` writes)."""
+    return build_spec(scenario, **kw).to_xml()

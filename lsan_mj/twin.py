@@ -1,0 +1,449 @@
+"""The MuJoCo twin: the generated model (`lsan_mj.model`) as a `dm_env` environment.
+
+Built on dm_control (`dm_control.mujoco.Physics`, `dm_control.rl.control.Environment`):
+
+* **action**: ``(A,)`` actuator height commands, metres, one per entry of
+  ``layout.actuators`` in that order (the ``(n+1, m+1)`` grid of a `controllers` Command
+  restricted to ``layout.actuator_mask``: ``heights[layout.actuator_mask]``). They go to
+  the position servos ``act_{ia}_{ja}`` through ``data.ctrl``, held for one control step.
+* **observation**: ``positions`` ``(N, 2)``, the objects' horizontal positions (metres) as
+  the tracker sees them (`Tracker`: sample rate, delay and Gaussian noise of
+  ``scenario.tracker``), and ``heights`` ``(A,)``, the measured slide positions (metres).
+* **control timestep**: ``scenario.controller.period``; the physics runs
+  ``period / scenario.twin.timestep`` steps per action (an integer, or `ScenarioError`).
+* **reward**: the fraction of objects inside the reference cell.
+* **termination**: discount 0 when every object is lost over a wall (nothing left to
+  convey); the episode is otherwise truncated (discount 1) at ``scenario.duration``.
+
+`run` drives the same ``controllers.make(scenario)`` code closed loop (a batch of one) and
+returns the foundation's result schema plus the twin's own figures. Arrival times are
+tracked at every physics step, so their resolution is the physics timestep; the
+`Trajectory` is sampled at control instants. A divergence (a non-finite state or any
+MuJoCo warning) raises `TwinDivergence`, which carries the partial trajectory and summary.
+"""
+
+from __future__ import annotations
+
+import collections
+import time as _time
+from collections.abc import Callable
+from typing import Any
+
+import dm_env
+import mujoco
+import numpy as np
+from dm_control import mujoco as dm_mujoco
+from dm_control.mujoco import wrapper
+from dm_control.rl import control
+from dm_env import specs
+
+from lsan_mj.scenario import Scenario, ScenarioError, TrackerConfig
+
+__all__ = [
+    "TwinDivergence",
+    "Tracker",
+    "TwinPhysics",
+    "ConveyorTask",
+    "make_environment",
+    "n_sub_steps",
+    "run",
+]
+
+# Tolerance on "is an integer multiple", relative; dm_control's compute_n_steps uses 1e-8.
+_MULTIPLE_RTOL = 1e-8
+# Time comparisons between sums of timesteps and sample instants, seconds (far below any
+# timestep we use, far above the rounding of a sum of 1e6 steps of 1 ms: ~1e-10 s).
+_TIME_EPS = 1e-9
+
+
+class TwinDivergence(RuntimeError):
+    """The simulation diverged (non-finite state or a MuJoCo warning).
+
+    Attributes:
+      time: simulated time of the divergence, seconds.
+      trajectory: the `Trajectory` recorded up to the last control instant before it.
+      summary: the result summary computed up to then (``diverged`` holds the message).
+    """
+
+    def __init__(self, message: str, *, time: float, trajectory=None, summary=None):
+        super().__init__(message)
+        self.time = time
+        self.trajectory = trajectory
+        self.summary = summary
+
+
+def n_sub_steps(scenario: Scenario) -> int:
+    """Physics steps per control step, ``period / timestep``; `ScenarioError` if not whole."""
+    period, dt = scenario.controller.period, scenario.twin.timestep
+    ratio = period / dt
+    k = round(ratio)
+    if k < 1 or abs(ratio - k) > _MULTIPLE_RTOL * ratio:
+        raise ScenarioError(
+            f"[twin] timestep = {dt:g}: the control period ([controller] period = {period:g} s) "
+            f"must be a whole multiple of it (period / timestep = {ratio:.6g})")
+    return int(k)
+
+
+class Tracker:
+    """What an overhead camera reports: samples at ``rate``, late by ``delay``, with noise.
+
+    A frame is captured at every physics step that reaches the next sample instant
+    ``k / rate`` (``rate = 0``: at every control instant ``k * period``), with independent
+    Gaussian noise of standard deviation ``noise`` per axis drawn from its own generator
+    (``seed``). At time ``t`` the controller sees the newest frame captured at or before
+    ``t - delay``; until the first frame is that old it sees the frame captured at the
+    start (the initial positions, which a real system knows when it places the objects).
+    Pure numpy.
+    """
+
+    def __init__(self, config: TrackerConfig, *, period: float):
+        self.config = config
+        self.interval = 1.0 / config.rate if config.rate > 0 else period
+        self._rng = np.random.default_rng(config.seed)
+        self._frames: collections.deque[tuple[float, np.ndarray]] = collections.deque()
+        self._k = 0
+
+    def reset(self, t: float, positions: np.ndarray) -> None:
+        """Start over at time ``t`` with a frame of ``positions`` ``(N, 2)``."""
+        self._rng = np.random.default_rng(self.config.seed)
+        self._frames.clear()
+        self._k = 0
+        self._t0 = t
+        self.capture(t, positions)
+
+    @property
+    def next_capture(self) -> float:
+        """The next sample instant, seconds."""
+        return self._t0 + self._k * self.interval
+
+    def capture(self, t: float, positions: np.ndarray) -> None:
+        """Take a frame now if a sample instant has been reached (call at every step)."""
+        if t < self.next_capture - _TIME_EPS:
+            return
+        frame = np.array(positions, float)
+        if self.config.noise > 0:
+            frame += self._rng.normal(0.0, self.config.noise, frame.shape)
+        self._frames.append((t, frame))
+        # The next instant after t (a step longer than the interval skips instants).
+        self._k = int(np.floor((t - self._t0 + _TIME_EPS) / self.interval)) + 1
+
+    def observe(self, t: float) -> np.ndarray:
+        """The frame the controller has at time ``t``, ``(N, 2)`` metres."""
+        frames, delay = self._frames, self.config.delay
+        while len(frames) > 1 and frames[1][0] + delay <= t + _TIME_EPS:
+            frames.popleft()
+        return frames[0][1].copy()
+
+
+class TwinPhysics(dm_mujoco.Physics):
+    """`dm_control.mujoco.Physics` that calls ``substep_hook()`` after every ``mj_step``.
+
+    ``step(nstep)`` runs ``nstep`` single ``mj_step`` calls (not one batched call) so the
+    twin can track arrivals and check for divergence at physics-step resolution.
+    """
+
+    substep_hook: Callable[[], None] | None = None
+
+    def step(self, nstep: int = 1) -> None:
+        m, d = self.model.ptr, self.data.ptr
+        hook = self.substep_hook
+        with self.check_invalid_state():
+            for _ in range(nstep):
+                mujoco.mj_step(m, d)
+                if hook is not None:
+                    hook()
+
+
+class ConveyorTask(control.Task):
+    """Convey every object into the reference cell (see the module docstring)."""
+
+    def __init__(self, scenario: Scenario, physics: TwinPhysics):
+        self.scenario = scenario
+        self.layout = layout = scenario.layout
+        m = physics.model
+        names = [f"{ia}_{ja}" for ia, ja in layout.actuators]
+        # Named access, resolved once to index arrays.
+        act, jnt = mujoco.mjtObj.mjOBJ_ACTUATOR, mujoco.mjtObj.mjOBJ_JOINT
+        self._act_ids = np.array([_id(m, act, f"act_{s}") for s in names])
+        slide_ids = [_id(m, jnt, f"slide_{s}") for s in names]
+        self._slide_qadr = m.jnt_qposadr[slide_ids].copy()
+        obj_joints = [_id(m, jnt, f"obj_{k}") for k in range(scenario.n_objects)]
+        qadr, vadr = m.jnt_qposadr[obj_joints], m.jnt_dofadr[obj_joints]
+        # A free joint's qpos is (x, y, z, quaternion); its qvel starts with the linear
+        # velocity in the world frame (MuJoCo docs, "Floating objects").
+        self._obj_q = qadr[:, None] + np.arange(3)
+        self._obj_v = vadr[:, None] + np.arange(2)
+        if m.nu and m.actuator_ctrllimited[self._act_ids].all():
+            lo, hi = m.actuator_ctrlrange[self._act_ids].T
+        else:
+            lo = np.zeros(len(names))
+            hi = np.full(len(names), layout.stroke)
+        self._action_spec = specs.BoundedArray(
+            (len(names),), np.float64, lo.copy(), hi.copy(), name="heights")
+        self.tracker = Tracker(scenario.tracker, period=scenario.controller.period)
+        self.reference = np.array(scenario.reference)
+        self.on_substep: Callable[[float, np.ndarray], None] | None = None
+        self._physics = physics
+        physics.substep_hook = self._substep
+
+    # -- state views -------------------------------------------------------------------
+
+    def object_xyz(self, physics) -> np.ndarray:
+        """``(N, 3)`` object positions, metres."""
+        return physics.data.qpos[self._obj_q]
+
+    def object_velocity(self, physics) -> np.ndarray:
+        """``(N, 2)`` horizontal object velocities, m/s."""
+        return physics.data.qvel[self._obj_v]
+
+    def actuator_heights(self, physics) -> np.ndarray:
+        """``(A,)`` measured slide positions, metres."""
+        return physics.data.qpos[self._slide_qadr]
+
+    def actuator_force(self, physics) -> np.ndarray:
+        """``(A,)`` actuator forces, N."""
+        return physics.data.actuator_force[self._act_ids]
+
+    def lost(self, physics) -> np.ndarray:
+        """``(N,)`` bool, objects over a wall: off the footprint or below the surface.
+
+        An object is lost when it lies farther than its size off the cells, or lower by
+        more than its size than it rested at the start (the laws only raise actuators
+        above the level reference cell, so the surface never sinks below its start).
+        """
+        xyz = self.object_xyz(physics)
+        size = self.scenario.objects.size
+        lx, ly = self.layout.extent
+        x, y = xyz[:, 0], xyz[:, 1]
+        outside = (x < -size) | (x > lx + size) | (y < -size) | (y > ly + size)
+        outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
+        return outside | (xyz[:, 2] < self._z0 - size)
+
+    def inside_reference(self, xy: np.ndarray) -> np.ndarray:
+        """``(N,)`` bool, points inside the reference cell."""
+        return (self.layout.cell_of(xy) == self.reference).all(-1)
+
+    # -- dm_control Task ------------------------------------------------------------------
+
+    def initialize_episode(self, physics) -> None:
+        key = mujoco.mj_name2id(physics.model.ptr, mujoco.mjtObj.mjOBJ_KEY, "home")
+        if key >= 0:
+            physics.reset(key)
+        self._z0 = self.object_xyz(physics)[:, 2].copy()
+        self.tracker.reset(physics.data.time, self.object_xyz(physics)[:, :2])
+        self.lost_ever = np.zeros(self.scenario.n_objects, bool)
+
+    def before_step(self, action, physics) -> None:
+        action = np.asarray(action, float)
+        if action.shape != self._action_spec.shape:
+            raise ValueError(f"action has shape {action.shape}, expected "
+                             f"{self._action_spec.shape} (one height per layout.actuators)")
+        physics.data.ctrl[self._act_ids] = action
+
+    def after_step(self, physics) -> None:
+        self.lost_ever |= self.lost(physics)
+
+    def _substep(self) -> None:
+        physics = self._physics
+        d = physics.data
+        xy = d.qpos[self._obj_q[:, :2]]
+        self.tracker.capture(d.time, xy)
+        if self.on_substep is not None:
+            self.on_substep(d.time, xy)
+
+    def action_spec(self, physics) -> specs.BoundedArray:
+        return self._action_spec
+
+    def observation_spec(self, physics) -> collections.OrderedDict:
+        n, a = self.scenario.n_objects, len(self.layout.actuators)
+        return collections.OrderedDict(
+            positions=specs.Array((n, 2), np.float64, name="positions"),
+            heights=specs.Array((a,), np.float64, name="heights"))
+
+    def get_observation(self, physics) -> collections.OrderedDict:
+        return collections.OrderedDict(
+            positions=self.tracker.observe(physics.data.time),
+            heights=self.actuator_heights(physics).copy())
+
+    def get_reward(self, physics) -> float:
+        return float(self.inside_reference(self.object_xyz(physics)[:, :2]).mean())
+
+    def get_termination(self, physics) -> float | None:
+        return 0.0 if self.lost_ever.all() else None
+
+
+def _id(model, kind: mujoco.mjtObj, name: str) -> int:
+    i = mujoco.mj_name2id(model.ptr, kind, name)
+    if i < 0:
+        raise ValueError(f"the twin's model has no {kind.name[6:].lower()} named {name!r} "
+                         "(lsan_mj.model names them slide_/act_{ia}_{ja}, obj_{k})")
+    return i
+
+
+def make_physics(scenario: Scenario) -> TwinPhysics:
+    """The compiled model of `lsan_mj.model.build_model` with the scenario's timestep."""
+    from lsan_mj import model as model_builder
+
+    m = model_builder.build_model(scenario)
+    # The twin owns the timestep (scenario [twin] timestep, seconds).
+    m.opt.timestep = scenario.twin.timestep
+    return TwinPhysics.from_model(wrapper.MjModel(m))
+
+
+def make_environment(scenario: Scenario, *, physics: TwinPhysics | None = None
+                     ) -> control.Environment:
+    """The twin as a `dm_env.Environment` (`dm_control.rl.control.Environment`).
+
+    ``physics`` defaults to `make_physics` (pass one to run a hand-made model).
+    """
+    k = n_sub_steps(scenario)
+    physics = make_physics(scenario) if physics is None else physics
+    physics.model.opt.timestep = scenario.twin.timestep
+    task = ConveyorTask(scenario, physics)
+    return control.Environment(physics, task, time_limit=scenario.duration, n_sub_steps=k,
+                               legacy_step=False)
+
+
+class _Monitor:
+    """Per-physics-step bookkeeping of `run`: arrivals, peaks, divergence."""
+
+    def __init__(self, scenario: Scenario, task: ConveyorTask, physics: TwinPhysics):
+        from lsan_mj.metrics import ArrivalTracker
+
+        self.arrivals = ArrivalTracker(scenario.layout, scenario.reference,
+                                       (1, scenario.n_objects))
+        self.task, self.physics = task, physics
+        self._warnings = physics.data.warning.number  # a live view
+        self.peak_force = 0.0
+        self.peak_residual = 0.0
+
+    def __call__(self, t: float, xy: np.ndarray) -> None:
+        d = self.physics.data
+        if self._warnings.any():
+            names = [w for w, c in zip(mujoco.mjtWarning.__members__, self._warnings,
+                                       strict=False) if c]
+            raise _Diverged(f"MuJoCo warning {', '.join(names)} at t = {t:.4f} s")
+        if not np.isfinite(xy).all():
+            raise _Diverged(f"non-finite object position at t = {t:.4f} s")
+        self.arrivals.observe(t, xy[None])
+        f = np.abs(d.actuator_force[self.task._act_ids]).max(initial=0.0)
+        if f > self.peak_force:
+            self.peak_force = float(f)
+        # Equality constraints come first among the efc rows, d.ne of them (MuJoCo docs,
+        # "Constraint model"); efc_pos of a connect constraint is its violation in metres.
+        ne = d.ne
+        if ne:
+            r = np.abs(d.efc_pos[:ne]).max()
+            if r > self.peak_residual:
+                self.peak_residual = float(r)
+
+
+class _Diverged(Exception):
+    pass
+
+
+def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None):
+    """Run the scenario's controller closed loop on the twin.
+
+    Args:
+      scenario: the run description; ``scenario.twin`` and ``scenario.tracker`` set the
+        physics and what the controller sees.
+      progress: called with the simulated time done, seconds, about once per simulated
+        second.
+    Returns:
+      `RunResult` whose summary holds the foundation's keys (engine = "mujoco",
+      controller, converged_at, first_all_inside, arrival_times, final_positions,
+      sim_time, wall_time) and the twin's: ``peak_actuator_force`` (N),
+      ``max_constraint_residual`` (m), ``objects_lost`` (count) and ``lost_objects``
+      (indices), ``warnings`` (MuJoCo warning counts by name), ``timestep`` (s),
+      ``n_sub_steps``.
+    Raises:
+      TwinDivergence: on a non-finite state or any MuJoCo warning, with the partial
+        trajectory and summary attached.
+    """
+    import controllers
+    from lsan_mj.analytic import RunResult
+    from lsan_mj.trajectory import Trajectory
+
+    wall0 = _time.perf_counter()
+    env = make_environment(scenario)
+    physics, task = env.physics, env.task
+    layout = scenario.layout
+    controller = controllers.make(scenario)
+    monitor: _Monitor | None = None
+
+    rec: dict[str, list[np.ndarray]] = {k: [] for k in (
+        "time", "positions", "velocities", "observed", "commands", "heights")}
+    grid = np.zeros((layout.n + 1, layout.m + 1))
+
+    def record(ts: dm_env.TimeStep) -> np.ndarray:
+        obs = ts.observation["positions"]
+        command = controller(obs[None])
+        cmd = np.asarray(command.heights, float)[0]
+        h = grid.copy()
+        h[layout.actuator_mask] = ts.observation["heights"]
+        rec["time"].append(physics.data.time)
+        rec["positions"].append(task.object_xyz(physics)[:, :2].copy())
+        rec["velocities"].append(task.object_velocity(physics).copy())
+        rec["observed"].append(obs)
+        rec["commands"].append(cmd)
+        rec["heights"].append(h)
+        return cmd[layout.actuator_mask]
+
+    def results(error: str | None):
+        traj = Trajectory(
+            time=np.array(rec["time"]), positions=np.array(rec["positions"]),
+            velocities=np.array(rec["velocities"]), observed=np.array(rec["observed"]),
+            commands=np.array(rec["commands"]), heights=np.array(rec["heights"]),
+            meta={"engine": "mujoco", "scenario": scenario.text, "name": scenario.name},
+        )
+        final = traj.positions[-1] if len(traj.time) else scenario.objects.positions
+        summary: dict[str, Any] = {"engine": "mujoco", "controller": scenario.controller.name}
+        summary.update(monitor.arrivals.summary(0) if monitor else {})
+        warn = physics.data.warning.number
+        lost = np.flatnonzero(task.lost_ever) if hasattr(task, "lost_ever") else []
+        summary.update(
+            final_positions=np.asarray(final).tolist(),
+            sim_time=float(traj.time[-1]) if len(traj.time) else 0.0,
+            wall_time=_time.perf_counter() - wall0,
+            peak_actuator_force=monitor.peak_force if monitor else 0.0,
+            max_constraint_residual=monitor.peak_residual if monitor else 0.0,
+            objects_lost=len(lost),
+            lost_objects=[int(k) for k in lost],
+            warnings={name: int(c) for name, c in zip(mujoco.mjtWarning.__members__, warn,
+                                                     strict=False) if c},
+            timestep=scenario.twin.timestep,
+            n_sub_steps=n_sub_steps(scenario),
+        )
+        if error is not None:
+            summary["diverged"] = error
+        return traj, summary
+
+    ts = env.reset()
+    monitor = _Monitor(scenario, task, physics)
+    monitor.arrivals.observe(physics.data.time, task.object_xyz(physics)[None, :, :2])
+    task.on_substep = monitor
+    steps_per_report = max(1, round(1.0 / scenario.controller.period))
+    step = 0
+    try:
+        action = record(ts)
+        while True:
+            ts = env.step(action)
+            step += 1
+            if ts.last():
+                record(ts)
+                break
+            action = record(ts)
+            if progress is not None and step % steps_per_report == 0:
+                progress(float(physics.data.time))
+    except (_Diverged, control.PhysicsError) as e:
+        message = f"twin diverged: {e}".replace("\n", " ")
+        traj, summary = results(message)
+        raise TwinDivergence(message, time=float(physics.data.time), trajectory=traj,
+                             summary=summary) from None
+    finally:
+        task.on_substep = None
+    if progress is not None:
+        progress(float(physics.data.time))
+    traj, summary = results(None)
+    return RunResult(trajectory=traj, summary=summary)

@@ -1,0 +1,273 @@
+"""The MuJoCo twin as a dm_env environment, and its closed-loop run (issue 3, item 3)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import dm_env
+import numpy as np
+import pytest
+
+import controllers
+from lsan_mj import analytic, twin
+from lsan_mj.scenario import ScenarioError, parse
+
+# A small surface for the contract tests: S(2,2) of 1 m cells, 0.1 m stroke.
+SMALL = """
+[surface]
+columns = 2
+rows = 2
+cell = [1.0, 1.0]
+stroke = 0.1
+[reference]
+cell = [1, 1]
+[controller]
+name = "wave"
+period = 0.05
+[objects]
+positions = [[1.5, 1.5], [1.4, 0.6]]
+shape = "box"
+size = 0.05
+viscous_friction = 1.0
+[run]
+duration = 0.5
+"""
+
+# A track S(3,1) with the reference in the middle, for the closed-loop cases. 1 m cells
+# and a 0.1 m stroke (a = 1: the whole stroke along x) give slopes of at most 0.1, and a
+# viscous friction b = 1 /s keeps the sliding speed near (g / b) sin(theta) ~ 1 m/s, so an
+# object entering the flat reference cell stops within v / b ~ 1 m, inside it.
+TRACK = """
+[surface]
+columns = 3
+rows = 1
+cell = [1.0, 1.0]
+stroke = 0.1
+[reference]
+cell = [2, 1]
+[controller]
+name = "{law}"
+a = 1.0
+period = 0.05
+[objects]
+positions = [[0.3, 0.5], [2.7, 0.5], [0.6, 0.3]]
+shape = "box"
+size = 0.05
+viscous_friction = 1.0
+friction = 0.0
+[run]
+duration = 6.0
+"""
+
+
+def _small(**tracker):
+    sc = parse(SMALL)
+    if tracker:
+        sc = sc.replace(tracker=dataclasses.replace(sc.tracker, **tracker))
+    return sc
+
+
+def _tilt(sc) -> np.ndarray:
+    """``(A,)`` a held plane falling from west to east: objects slide east (+x)."""
+    lay = sc.layout
+    ia = lay.actuators[:, 0]
+    return lay.stroke * (1.0 - ia / lay.n)
+
+
+def _open_loop(sc, steps):
+    """Hold `_tilt`; returns control times, observations, and (t, xy) of every physics step."""
+    env = twin.make_environment(sc.replace(duration=(steps + 1) * sc.controller.period))
+    ts = env.reset()
+    subs = [(env.physics.data.time, env.task.object_xyz(env.physics)[:, :2].copy())]
+    env.task.on_substep = lambda t, xy: subs.append((t, xy.copy()))
+    times, obs = [env.physics.data.time], [ts.observation["positions"]]
+    action = _tilt(sc)
+    for _ in range(steps):
+        ts = env.step(action)
+        times.append(env.physics.data.time)
+        obs.append(ts.observation["positions"])
+    return np.array(times), np.array(obs), subs
+
+
+# -- dm_env contract --------------------------------------------------------------------
+
+
+def test_specs_reset_step_and_time_limit():
+    sc = _small()
+    env = twin.make_environment(sc)
+    lay = sc.layout
+    a_spec = env.action_spec()
+    assert a_spec.shape == (len(lay.actuators),)
+    np.testing.assert_array_equal(a_spec.minimum, 0.0)
+    np.testing.assert_array_equal(a_spec.maximum, lay.stroke)
+    o_spec = env.observation_spec()
+    assert set(o_spec) == {"positions", "heights"}
+    assert o_spec["positions"].shape == (sc.n_objects, 2)
+    assert o_spec["heights"].shape == (len(lay.actuators),)
+    assert env.control_timestep() == pytest.approx(sc.controller.period, rel=1e-12)
+
+    ts = env.reset()
+    assert ts.step_type == dm_env.StepType.FIRST and ts.reward is None and ts.discount is None
+    np.testing.assert_allclose(ts.observation["positions"], sc.objects.positions, atol=1e-9)
+    steps = round(sc.duration / sc.controller.period)
+    for k in range(steps):
+        ts = env.step(a_spec.generate_value())
+        for key, spec in o_spec.items():
+            spec.validate(ts.observation[key])
+        assert 0.0 <= ts.reward <= 1.0
+        assert ts.discount == 1.0
+        assert ts.last() == (k == steps - 1)  # truncated at the duration, discount 1
+    assert env.physics.data.time == pytest.approx(sc.duration, abs=1e-9)
+    assert env.step(a_spec.generate_value()).first()  # dm_env: the step after LAST resets
+
+
+def test_wrong_action_shape_is_refused():
+    env = twin.make_environment(_small())
+    env.reset()
+    with pytest.raises(ValueError, match="one height per layout.actuators"):
+        env.step(np.zeros(3))
+
+
+def test_timestep_must_divide_the_period():
+    sc = _small()
+    sc = sc.replace(twin=dataclasses.replace(sc.twin, timestep=0.003))
+    with pytest.raises(ScenarioError, match="whole multiple"):
+        twin.make_environment(sc)
+
+
+def test_reward_counts_objects_in_reference_and_all_lost_terminates():
+    sc = _small()
+    env = twin.make_environment(sc)
+    env.reset()
+    phys, task = env.physics, env.task
+    ts = env.step(np.zeros(len(sc.layout.actuators)))
+    assert ts.reward == 0.0  # both start outside C[1,1]
+    # Put object 0 in the reference cell and object 1 far below and outside the surface.
+    q = phys.data.qpos
+    q[task._obj_q[0]] = [0.5, 0.5, task._z0[0] + 0.01]
+    q[task._obj_q[1]] = [-3.0, 0.5, -5.0]
+    phys.forward()
+    ts = env.step(np.zeros(len(sc.layout.actuators)))
+    assert ts.reward == 0.5 and ts.mid()
+    q[task._obj_q[0]] = [-3.0, -3.0, -5.0]
+    phys.forward()
+    ts = env.step(np.zeros(len(sc.layout.actuators)))
+    assert ts.last() and ts.discount == 0.0
+
+
+# -- tracker ----------------------------------------------------------------------------
+
+
+def _change_instants(times, obs):
+    changed = np.any(obs[1:] != obs[:-1], axis=(1, 2))
+    return times[1:][changed]
+
+
+def test_tracker_rate_and_delay():
+    rate, delay, steps = 7.0, 0.1, 30  # the prototype's 7 Hz camera; 1.5 s
+    period, dt = 0.05, 0.002
+    eps = 1e-9
+    times, obs, subs = _open_loop(_small(rate=rate), steps)
+    sub_t = np.array([t for t, _ in subs])
+    # Frames are captured at the first physics step at or after k / rate ...
+    captures = np.array([sub_t[np.argmax(sub_t >= k / rate - eps)]
+                         for k in range(1, int(times[-1] * rate) + 1)])
+    # ... and reach the controller at the first control instant after capture (+ delay).
+    expected = np.ceil((captures - eps) / period) * period
+    np.testing.assert_allclose(_change_instants(times, obs), expected, atol=eps)
+    # What it sees is the true position at the capture instant, exactly.
+    frames = {round(t / dt): xy for t, xy in subs}
+    for t_c in captures:
+        k = np.argmax(times >= t_c - eps)
+        np.testing.assert_array_equal(obs[k], frames[round(t_c / dt)])
+
+    times_d, obs_d, _ = _open_loop(_small(rate=rate, delay=delay), steps)
+    expected_d = np.ceil((captures + delay - eps) / period) * period
+    expected_d = expected_d[expected_d <= times_d[-1] + eps]
+    np.testing.assert_allclose(_change_instants(times_d, obs_d), expected_d, atol=eps)
+    # The same frames, later: the delayed view at t + delay is the prompt view's frame.
+    lag = round(delay / period)
+    pick = np.flatnonzero(np.isin(np.round(times / period), np.round(expected / period)))
+    pick = pick[pick + lag < len(times_d)]
+    shifted = np.searchsorted(np.round(times_d / period), np.round(expected_d / period))
+    np.testing.assert_array_equal(obs_d[shifted[: len(pick)]], obs[pick])
+
+
+def test_tracker_noise_has_configured_deviation():
+    sigma, steps = 0.01, 40  # metres
+    times, obs, subs = _open_loop(_small(noise=sigma, seed=3), steps)
+    frames = {round(t / 0.002): xy for t, xy in subs}
+    truth = np.array([frames[round(t / 0.002)] for t in times])
+    err = (obs - truth).ravel()  # 41 samples x 2 objects x 2 axes = 164 draws
+    # Sample std of 164 normal draws: relative standard error 1/sqrt(2*163) ~ 5.5%;
+    # 20% is 3.6 standard errors.
+    assert np.std(err) == pytest.approx(sigma, rel=0.2)
+    assert abs(np.mean(err)) < 4 * sigma / np.sqrt(err.size)
+    _, obs2, _ = _open_loop(_small(noise=sigma, seed=4), steps)
+    assert not np.array_equal(obs, obs2)  # the noise has its own seed
+
+
+# -- closed loop ------------------------------------------------------------------------
+
+
+def test_same_seed_same_trajectory():
+    sc = _small(rate=7.0, delay=0.05, noise=0.005, seed=1).replace(duration=1.0)
+    a, b = twin.run(sc), twin.run(sc)
+    for key in ("time", "positions", "velocities", "observed", "commands", "heights"):
+        np.testing.assert_array_equal(getattr(a.trajectory, key), getattr(b.trajectory, key))
+    assert a.summary["arrival_times"] == b.summary["arrival_times"]
+
+
+@pytest.mark.parametrize("law", ["funnel", "distributed", "wave"])
+def test_closed_loop_delivers_and_agrees_with_analytic(law):
+    sc = parse(TRACK.format(law=law))
+    res = twin.run(sc)
+    s = res.summary
+    assert s["engine"] == "mujoco" and s["controller"] == law
+    assert s["converged_at"] is not None, s["arrival_times"]
+    assert s["objects_lost"] == 0 and s["warnings"] == {}
+    ref = analytic.run(sc).summary["converged_at"]
+    # Tolerance: the analytic model's surface jumps to each command, the twin's actuators
+    # move it through servos (and a box slides on a contact with finite stiffness), so the
+    # twin lags by about the servo settling time; we allow 0.25 s (5 control periods) plus
+    # 5% of the transit time for contact and seam losses.
+    assert s["converged_at"] == pytest.approx(ref, abs=0.25 + 0.05 * ref)
+    # Every sample recorded, at the control instants.
+    assert len(res.trajectory) == round(sc.duration / sc.controller.period) + 1
+    np.testing.assert_allclose(np.diff(res.trajectory.time), sc.controller.period, atol=1e-9)
+
+
+def test_halving_the_timestep_moves_arrivals_by_under_2_percent():
+    sc = parse(TRACK.format(law="wave"))
+    dt = sc.twin.timestep
+    fine = sc.replace(twin=dataclasses.replace(sc.twin, timestep=dt / 2))
+    a = np.array(twin.run(sc).summary["arrival_times"], float)
+    b = np.array(twin.run(fine).summary["arrival_times"], float)
+    np.testing.assert_allclose(a, b, rtol=0.02)
+
+
+def test_divergence_raises_with_partial_data(monkeypatch):
+    sc = _small().replace(duration=1.0)
+    make, calls = controllers.make, []
+
+    def poisoned(scenario):
+        law = make(scenario)
+
+        def command(positions):
+            calls.append(1)
+            out = law(positions)
+            if len(calls) > 10:  # from the 11th control instant on: NaN heights
+                return dataclasses.replace(out, heights=np.full_like(out.heights, np.nan))
+            return out
+
+        return command
+
+    monkeypatch.setattr(controllers, "make", poisoned)
+    with pytest.raises(twin.TwinDivergence) as info:
+        twin.run(sc)
+    e = info.value
+    assert "\n" not in str(e) and "mjWARN_BADCTRL" in str(e)
+    assert len(e.trajectory) == 11  # the samples before the bad command
+    assert e.time == pytest.approx(0.5 + sc.twin.timestep, abs=1e-9)
+    assert e.summary["diverged"] == str(e)
+    assert len(e.summary["arrival_times"]) == sc.n_objects
