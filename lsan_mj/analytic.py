@@ -45,8 +45,6 @@ MAX_EVENTS = 200
 """Events per object and period before the engine gives up locating them (then counted
 in ``event_overflows`` and the object is clamped to its cell for the rest of the period)."""
 _NEWTON_ITERATIONS = 60
-_ROOT_TOL = 1e-12  # s: event times are located to a picosecond ...
-_ROOT_XTOL = 1e-12  # m: ... or to a picometre of the boundary
 
 
 @dataclasses.dataclass
@@ -121,12 +119,12 @@ def simulate(
       record: keep the sampled time series.
       progress: called with the simulated time now and then.
     """
-    x = np.array(positions, float)
-    if x.ndim != 3 or x.shape[-1] != 2:
-        raise ValueError(f"positions must be (B, N, 2), got {x.shape}")
-    if not layout.contains(x).all():
+    x0 = np.array(positions, float)
+    if x0.ndim != 3 or x0.shape[-1] != 2:
+        raise ValueError(f"positions must be (B, N, 2), got {x0.shape}")
+    if not layout.contains(x0).all():
         raise ValueError("every initial position must lie on a cell of the surface")
-    bsz, nobj, _ = x.shape
+    bsz, nobj, _ = x0.shape
     steps = max(1, round(duration / period))
     pieces = max(1, math.ceil(period / max_step - 1e-9)) if max_step else 1
     lagging = time_constant > 0 or speed_limit > 0
@@ -134,14 +132,10 @@ def simulate(
         pieces = max(pieces, math.ceil(period / min(0.005, period)))
     dt = period / pieces
     b = np.broadcast_to(np.asarray(viscous_friction, float), (bsz,))
-    stepper = _Stepper(layout, gravity, np.repeat(b, nobj))
-
-    v = np.zeros_like(x)
-    ij = layout.cell_of(x).reshape(-1, 2)
-    flat_x, flat_v = x.reshape(-1, 2), v.reshape(-1, 2)
+    stepper = _Stepper(layout, gravity, np.repeat(b, nobj), x0.reshape(-1, 2), reference)
+    x, v = stepper.x.reshape(bsz, nobj, 2), stepper.v.reshape(bsz, nobj, 2)  # views
     arrivals = ArrivalTracker(layout, reference, (bsz, nobj))
     arrivals.observe(0.0, x)
-    ref = np.array(reference)
 
     grid = (layout.n + 1, layout.m + 1)
     shape_t = (bsz, steps + 1)
@@ -152,7 +146,6 @@ def simulate(
 
     # Lagging actuators start settled at the first command.
     heights = np.array(np.broadcast_to(law(x).heights, (bsz,) + grid)) if lagging else None
-    events = overflows = 0
     held = None  # the surface the stepper holds, to skip recomputing an unchanged one
     for k in range(steps + 1):
         t0 = k * period
@@ -171,24 +164,21 @@ def simulate(
             elif p == 0 and not (held is not None and np.array_equal(held, heights)):
                 stepper.set_surface(heights)
                 held = heights
-            t_start = t0 + p * dt
-            ev, of, entries, exits, t_local = stepper.advance(flat_x, flat_v, ij, dt, ref)
-            events += ev
-            overflows += of
-            if entries is not None:
-                inside = arrivals.inside.copy().reshape(-1)
-                inside[entries] = True
-                inside[exits & ~entries] = False
-                arrivals.update((t_start + t_local).reshape(bsz, nobj),
-                                inside.reshape(bsz, nobj), entered=entries.reshape(bsz, nobj))
+            # Control instants are k * period exactly, however the period is cut.
+            t1 = (k + 1) * period if p == pieces - 1 else t0 + (p + 1) * dt
+            entered, inside = stepper.advance(t0 + p * dt, t1)
+            if entered is not None:
+                arrivals.update(stepper.t_entry.reshape(bsz, nobj), inside.reshape(bsz, nobj),
+                                entered=entered.reshape(bsz, nobj))
         if progress is not None and k % 200 == 0:
             progress(t0 + period)
     if progress is not None:
         progress(steps * period)
     return BatchRollout(
         time=np.arange(steps + 1) * period, positions=rec_p, velocities=rec_v,
-        commands=rec_c, heights=rec_h, final_positions=x, final_velocities=v,
-        arrivals=arrivals, events=events, event_overflows=overflows, steps=steps,
+        commands=rec_c, heights=rec_h, final_positions=x.copy(), final_velocities=v.copy(),
+        arrivals=arrivals, events=stepper.events, event_overflows=stepper.overflows,
+        steps=steps,
     )
 
 
@@ -227,23 +217,39 @@ def _actuate(h, command, dt, tau, vmax):
 
 
 class _Stepper:
-    """Exact propagation of every object over one held surface, with events."""
+    """Exact propagation of every object over held surfaces, with events.
 
-    def __init__(self, layout: Layout, gravity: float, b: np.ndarray):
+    Each object carries an *anchor*: its state ``(xa, va)`` at time ``ta`` and the
+    acceleration ``aa`` it has felt since. Its state at any later time is the closed form
+    from the anchor, never an accumulation of steps, so cutting a period into pieces
+    changes nothing. The anchor moves only at events and when the surface under the
+    object changes.
+    """
+
+    def __init__(self, layout: Layout, gravity: float, b: np.ndarray, x: np.ndarray,
+                 reference: tuple[int, int]):
         self.layout = layout
         self.g = gravity
-        self.b = b  # (K,) per object
+        self.b = b  # (K,) per object, 1/s
         self.size = np.array(layout.cell_size)
+        self.x = x.copy()  # (K, 2) state at the current time
+        self.v = np.zeros_like(self.x)
+        self.ij = layout.cell_of(self.x)
+        self.xa, self.va = self.x.copy(), self.v.copy()
+        self.ta = np.zeros(len(b))
+        self.aa = np.full_like(self.x, np.nan)  # NaN: anchor at the first advance
+        self.ref = np.array(reference)
+        self.t_entry = np.zeros(len(b))  # time of the last entry into the reference cell
+        self.events = self.overflows = 0
         n, m = layout.n, layout.m
         mask = np.pad(layout.mask, 1)
-        # open[i, j, axis, side]: can an object leave cell (i, j) along axis to side (0 = -, 1 = +)?
+        # open[i, j, axis, side]: can an object leave cell (i, j) along axis to side (0: -, 1: +)?
         self.open = np.zeros((n, m, 2, 2), bool)
         self.open[..., 0, 0] = mask[:-2, 1:-1]
         self.open[..., 0, 1] = mask[2:, 1:-1]
         self.open[..., 1, 0] = mask[1:-1, :-2]
         self.open[..., 1, 1] = mask[1:-1, 2:]
         self.batch = None
-        self._kernel_dt = None
 
     def set_surface(self, heights: np.ndarray) -> None:
         """Hold the surface ``(B, n+1, m+1)`` for the next `advance`."""
@@ -253,100 +259,119 @@ class _Stepper:
         phi = kinematics.roll(dz2, lay.length, theta)
         self.accel = kinematics.eom(theta, phi, gravity=self.g).reshape(-1, 2)  # (B*n*m, 2)
         self.slope = np.stack([dz1 / lay.width, dz2 / lay.length], -1).reshape(-1, 2)
-        self.per_batch = lay.n * lay.m
         if self.batch is None:
-            self.batch = np.arange(len(self.b)) // (len(self.b) // heights.shape[0])
+            per_batch = len(self.b) // heights.shape[0]
+            self.batch_offset = (np.arange(len(self.b)) // per_batch) * (lay.n * lay.m)
+            self.batch = True
 
-    def advance(self, x, v, ij, dt, ref):
-        """Advance objects ``x, v (K, 2)`` on cells ``ij (K, 2)`` by ``dt``, in place.
+    def _cell(self, idx):
+        ij = self.ij[idx]
+        return self.batch_offset[idx] + ij[:, 0] * self.layout.m + ij[:, 1]
 
-        Returns (events, overflows, entered-reference mask or None, left mask, local time of
-        the last entry).
+    def _state(self, idx, t):
+        """Closed-form state of objects ``idx`` at absolute time(s) ``t``."""
+        e1, e2, decay = _kernels(self.b[idx], t - self.ta[idx])
+        e1, e2, decay = e1[:, None], e2[:, None], decay[:, None]
+        xa, va, aa = self.xa[idx], self.va[idx], self.aa[idx]
+        return xa + va * e1 + aa * e2, va * decay + aa * e1
+
+    def _reanchor(self, idx, t):
+        """Anchor objects ``idx`` (all at time ``t``) on the surface now under them.
+
+        Objects at rest against a wall that gravity presses them into keep no normal
+        velocity or acceleration there (resting contact).
         """
-        # Fast path: one closed-form jump; objects whose jump may leave the cell (end point
-        # outside, or a turning point inside the period) go through `_events`.
-        if self._kernel_dt != dt:
-            self._kernel_dt = dt
-            self._kernel = [k[:, None] for k in _kernels(self.b, np.full(len(self.b), dt))]
-        e1, e2, decay = self._kernel
-        lay = self.layout
-        cell = self.batch * self.per_batch + ij[:, 0] * lay.m + ij[:, 1]
-        a = self.accel[cell]
-        xn = x + v * e1 + a * e2
-        vn = v * decay + a * e1
-        suspect = ((xn < ij * self.size) | (xn > (ij + 1) * self.size) | (v * vn < 0)).any(-1)
-        if not suspect.any():
-            x[:], v[:] = xn, vn
-            return 0, 0, None, None, None
-        calm = ~suspect
-        x[calm], v[calm] = xn[calm], vn[calm]
-        return self._events(x, v, ij, dt, ref, np.flatnonzero(suspect))
+        a = self.accel[self._cell(idx)]
+        x, v, ij = self.x[idx], self.v[idx], self.ij[idx]
+        lo, hi = ij * self.size, (ij + 1) * self.size
+        open_ = self.open[ij[:, 0], ij[:, 1]]
+        rest = (((x <= lo) & ~open_[..., 0] & (v <= REST_SPEED) & (a < 0))
+                | ((x >= hi) & ~open_[..., 1] & (v >= -REST_SPEED) & (a > 0)))
+        a = np.where(rest, 0.0, a)
+        v = np.where(rest, 0.0, v)
+        moved = (a != self.aa[idx]).any(-1) | (v != self.v[idx]).any(-1)
+        if moved.any():
+            mi = idx[moved]
+            self.v[mi] = v[moved]
+            self.xa[mi], self.va[mi], self.aa[mi] = self.x[mi], self.v[mi], a[moved]
+            self.ta[mi] = t if np.ndim(t) == 0 else t[moved]
 
-    def _events(self, x, v, ij, dt, ref, idx):
-        """The exact path for objects ``idx``: jump to each event, cross or bounce, repeat."""
-        lay = self.layout
-        k_all = len(x)
-        batch = self.batch
-        tau = np.full(k_all, dt)
-        events = 0
-        entries = exits = t_entry = None
+    def advance(self, t0: float, t1: float):
+        """Advance every object from time ``t0`` to ``t1``.
+
+        Returns ``(entered, inside)``: masks of objects whose last entry into the reference
+        cell happened in this interval (time in ``t_entry``) and of objects inside it now;
+        ``(None, None)`` when no object crossed the reference cell's edge.
+        """
+        k_all = len(self.x)
+        every = np.arange(k_all)
+        # Fast path: re-anchor where the surface changed, jump to t1; objects whose jump
+        # may leave the cell (end outside, or a turning point in between) take `_events`.
+        a = self.accel[self._cell(every)]
+        if (a != self.aa).any():
+            self._reanchor(every, t0)
+        xn, vn = self._state(every, t1)
+        suspect = ((xn < self.ij * self.size) | (xn > (self.ij + 1) * self.size)
+                   | (self.v * vn < 0)).any(-1)
+        if not suspect.any():
+            self.x[:], self.v[:] = xn, vn
+            return None, None
+        calm = ~suspect
+        self.x[calm], self.v[calm] = xn[calm], vn[calm]
+        return self._events(np.flatnonzero(suspect), t0, t1)
+
+    def _events(self, idx, t0, t1):
+        """Objects ``idx`` from ``t0`` to ``t1`` event by event: cross or bounce, repeat."""
+        tc = np.full(len(idx), t0)  # each object's current time
+        entered = inside = None
         for _ in range(MAX_EVENTS):
-            xi, vi, ci = x[idx], v[idx], ij[idx]
-            cell = batch[idx] * self.per_batch + ci[:, 0] * lay.m + ci[:, 1]
-            a = self.accel[cell]
-            lo, hi = ci * self.size, (ci + 1) * self.size  # one formula per boundary
-            bi, ti = self.b[idx], tau[idx]
-            # Resting contact: at a wall, not leaving it, pressed into it: no normal motion.
-            open_ = self.open[ci[:, 0], ci[:, 1]]
-            rest = (((xi <= lo) & ~open_[..., 0] & (vi <= REST_SPEED) & (a < 0))
-                    | ((xi >= hi) & ~open_[..., 1] & (vi >= -REST_SPEED) & (a > 0)))
-            if rest.any():
-                a = np.where(rest, 0.0, a)
-                vi = np.where(rest, 0.0, vi)
-            t_hit, axis, side = _first_exit(xi, vi, a, bi, lo, hi, ti)
-            hit = t_hit < ti
-            step = np.where(hit, t_hit, ti)
-            xn, vn = _propagate(xi, vi, a, bi, step)
+            self._reanchor(idx, tc)
+            ij = self.ij[idx]
+            lo, hi = ij * self.size, (ij + 1) * self.size  # one formula per boundary
+            s_hit, axis, side = _first_exit(
+                self.x[idx], self.va[idx], self.aa[idx], self.xa[idx], self.b[idx], lo, hi,
+                tc - self.ta[idx], t1 - self.ta[idx])
+            hit = np.isfinite(s_hit)
+            if not hit.all():
+                q = idx[~hit]
+                self.x[q], self.v[q] = self._state(q, t1)
             if not hit.any():
-                x[idx], v[idx] = xn, vn
-                return events, 0, entries, exits, t_entry
-            # Events: put the object exactly on the boundary, then cross or bounce.
+                return entered, inside
             h = np.flatnonzero(hit)
-            ax, sd = axis[h], side[h]
+            q, ax, sd = idx[h], axis[h], side[h]
+            t_ev = self.ta[q] + s_hit[h]
+            xq, vq = self._state(q, t_ev)
             bound = np.where(sd == 1, hi[h, ax], lo[h, ax])
-            xn[h, ax] = bound
-            crossing = open_[h, ax, sd]
-            cross, bounce = h[crossing], h[~crossing]
-            new_cell = ci.copy()
-            new_cell[cross, ax[crossing]] += 2 * sd[crossing] - 1
-            if bounce.size:
-                vn[bounce] = _reflect(vn[bounce], ax[~crossing],
-                                      self.slope[cell[bounce]])
-            events += h.size
-            if cross.size:
-                was_in = (ci[cross] == ref).all(-1)
-                now_in = (new_cell[cross] == ref).all(-1)
-                if (was_in != now_in).any():
-                    if entries is None:
-                        entries = np.zeros(k_all, bool)
-                        exits = np.zeros(k_all, bool)
-                        t_entry = np.zeros(k_all)
-                    objs = idx[cross]
-                    entries[objs[now_in]] = True
-                    exits[objs[was_in]] = True
-                    t_entry[objs[now_in]] = (dt - ti[cross] + step[cross])[now_in]
-                    # An entry later undone by an exit in the same period does not count.
-                    entries[objs[was_in]] = False
-            x[idx], v[idx], ij[idx] = xn, vn, new_cell
-            tau[idx] = ti - step
-            idx = idx[hit]
-        # Out of events: keep the rest of the period inside the cell.
-        xi, vi, ci = x[idx], v[idx], ij[idx]
-        cell = batch[idx] * self.per_batch + ci[:, 0] * lay.m + ci[:, 1]
-        xn, vn = _propagate(xi, vi, self.accel[cell], self.b[idx], tau[idx])
-        x[idx] = np.clip(xn, ci * self.size, (ci + 1) * self.size)
-        v[idx] = vn
-        return events, idx.size, entries, exits, t_entry
+            xq[np.arange(len(q)), ax] = bound  # exactly on the boundary
+            crossing = self.open[ij[h, 0], ij[h, 1], ax, sd]
+            new_ij = ij[h].copy()
+            new_ij[crossing, ax[crossing]] += 2 * sd[crossing] - 1
+            if (~crossing).any():
+                vq[~crossing] = _reflect(vq[~crossing], ax[~crossing],
+                                         self.slope[self._cell(q[~crossing])])
+            was_in = (ij[h] == self.ref).all(-1)
+            now_in = (new_ij == self.ref).all(-1)
+            if (was_in != now_in).any():
+                if entered is None:
+                    entered = np.zeros(len(self.x), bool)
+                    inside = np.zeros(len(self.x), bool)
+                    inside[:] = (self.ij == self.ref).all(-1)
+                entered[q[now_in & ~was_in]] = True
+                entered[q[was_in & ~now_in]] = False
+                inside[q] = now_in
+                self.t_entry[q[now_in & ~was_in]] = t_ev[now_in & ~was_in]
+            self.x[q], self.v[q], self.ij[q] = xq, vq, new_ij
+            self.aa[q] = np.nan  # re-anchor at the event
+            self.events += len(q)
+            idx, tc = q, t_ev
+        # Out of events: keep the rest of the interval inside the cell.
+        self.overflows += len(idx)
+        self._reanchor(idx, tc)
+        xq, vq = self._state(idx, t1)
+        ij = self.ij[idx]
+        self.x[idx] = np.clip(xq, ij * self.size, (ij + 1) * self.size)
+        self.v[idx] = vq
+        return entered, inside
 
 
 def _kernels(b, t):
@@ -363,74 +388,94 @@ def _kernels(b, t):
     return e1, e2, decay
 
 
-def _propagate(x, v, a, b, t):
-    """Closed-form solution of ``xdd = a - b xd`` after time ``t``; ``(K, 2)`` arrays."""
-    e1, e2, decay = _kernels(b[:, None], t[:, None])
-    return x + v * e1 + a * e2, v * decay + a * e1
+def _position(xa, va, aa, b, s):
+    """``x(s) = xa + va E1(s) + aa E2(s)``: the closed form ``s`` after the anchor."""
+    e1, e2, _ = _kernels(b, s)
+    return xa + va * e1 + aa * e2
 
 
-def _first_exit(x, v, a, b, lo, hi, tau):
-    """Earliest time in ``[0, tau]`` at which an object leaves its cell.
+def _first_exit(x, va, aa, xa, b, lo, hi, s0, s1):
+    """First time after the anchor in ``(s0, s1]`` at which an object leaves its cell.
 
-    Returns ``t (K,)`` (``inf`` if it stays), the axis ``(K,)`` and the side ``(K,)``
-    (0: through ``lo``, 1: through ``hi``).
+    ``x`` is the state at ``s0``. Returns ``s (K,)`` (``inf`` if it stays), the axis and
+    the side (0: through ``lo``, 1: through ``hi``).
     """
-    b2 = b[:, None]
-    # The one extremum of x(t): v(t_e) = 0, t_e = log(1 + b r) / b with r = -v0 / a.
+    b2, s0c, s1c = b[:, None], s0[:, None], s1[:, None]
+    # The one turning point of x(s): v(s_t) = 0, s_t = log(1 + b r) / b, r = -va / aa.
     with np.errstate(divide="ignore", invalid="ignore"):
-        r = -v / a
-        t_ext = np.where(b2 > 0, np.log1p(b2 * r) / np.where(b2 > 0, b2, 1.0), r)
-    t_ext = np.where((r > 0) & np.isfinite(t_ext), t_ext, np.inf)
-    t1 = np.minimum(t_ext, tau[:, None])
-    x1, _ = _propagate_axis(x, v, a, b2, t1)
-    x2, _ = _propagate_axis(x, v, a, b2, np.broadcast_to(tau[:, None], x.shape))
+        r = -va / aa
+        s_turn = np.where(b2 > 0, np.log1p(b2 * r) / np.where(b2 > 0, b2, 1.0), r)
+    s_turn = np.where((r > 0) & np.isfinite(s_turn), s_turn, np.inf)
+    ahead = s_turn > s0c  # the turning point is still to come
+    sm = np.where(ahead, np.minimum(s_turn, s1c), s1c)
+    bb = np.broadcast_to(b2, x.shape)
+    x1 = _position(xa, va, aa, bb, sm)
+    x2 = _position(xa, va, aa, bb, np.broadcast_to(s1c, x.shape))
     out1 = (x1 > hi) | (x1 < lo)
     out2 = (x2 > hi) | (x2 < lo)
-    t_hit = np.full(x.shape, np.inf)
+    s_hit = np.full(x.shape, np.inf)
     side = np.zeros(x.shape, int)
     cand = out1 | out2
     if cand.any():
         k, ax = np.nonzero(cand)
         seg1 = out1[k, ax]
         xe = np.where(seg1, x1[k, ax], x2[k, ax])
-        s = (xe > hi[k, ax]).astype(int)
-        bound = np.where(s == 1, hi[k, ax], lo[k, ax])
-        ta = np.where(seg1, 0.0, t1[k, ax])
-        tb = np.where(seg1, t1[k, ax], tau[k])
-        t_hit[k, ax] = _root(x[k, ax], v[k, ax], a[k, ax], b[k], bound, ta, tb)
-        side[k, ax] = s
-    axis = np.argmin(t_hit, -1)
+        sd = (xe > hi[k, ax]).astype(int)
+        bound = np.where(sd == 1, hi[k, ax], lo[k, ax])
+        # The monotone piece of x(s) that holds the crossing, from the anchor alone (not
+        # from this period's bounds), so the root does not depend on how time is cut.
+        st, before = s_turn[k, ax], ahead[k, ax] & seg1
+        piece_lo = np.where(before | ~np.isfinite(st), 0.0, st)
+        piece_hi = np.where(before, st, np.inf)
+        s_hit[k, ax] = _root(xa[k, ax], va[k, ax], aa[k, ax], b[k], bound, sd == 1,
+                             piece_lo, piece_hi)
+        side[k, ax] = sd
+    axis = np.argmin(s_hit, -1)
     rows = np.arange(len(x))
-    return t_hit[rows, axis], axis, side[rows, axis]
+    return s_hit[rows, axis], axis, side[rows, axis]
 
 
-def _propagate_axis(x, v, a, b, t):
-    e1, e2, decay = _kernels(b, t)
-    return x + v * e1 + a * e2, v * decay + a * e1
-
-
-def _root(x0, v0, a, b, bound, ta, tb):
-    """First root of ``x(t) = bound`` on ``[ta, tb]``, where ``x`` is monotone and crosses.
-
-    Safeguarded Newton: a Newton step that leaves the bracket becomes a bisection.
+def _root(xa, va, aa, b, bound, up, lo_s, hi_s):
+    """The time ``s`` at which ``x(s)`` reaches ``bound`` on the monotone piece
+    ``[lo_s, hi_s]`` (``hi_s`` may be ``inf``; ``x`` is past the bound at its end: above
+    it when ``up``, else below). Safeguarded Newton: a step that leaves the bracket bisects.
+    The result depends on the anchor and the piece only, so it is the same float however
+    the period is cut.
     """
-    lo_t, hi_t = ta.copy(), tb.copy()
-    f_lo = _propagate_axis(x0, v0, a, b, lo_t)[0] - bound
-    t = 0.5 * (lo_t + hi_t)
-    for _ in range(_NEWTON_ITERATIONS):
-        xt, vt = _propagate_axis(x0, v0, a, b, t)
-        f = xt - bound
-        if np.all((np.abs(f) < _ROOT_XTOL) | (hi_t - lo_t < _ROOT_TOL)):
+    sign = np.where(up, 1.0, -1.0)
+
+    def excess(s):  # > 0 once past the bound
+        return sign * (_position(xa, va, aa, b, s) - bound)
+
+    lo_s, hi_s = lo_s.copy(), hi_s.copy()
+    # An infinite end: step out from the start, doubling, until past the bound.
+    step = np.full(len(lo_s), 1e-3)
+    for _ in range(80):
+        open_ = ~np.isfinite(hi_s)
+        if not open_.any():
             break
-        same = np.sign(f) == np.sign(f_lo)
-        lo_t = np.where(same, t, lo_t)
-        f_lo = np.where(same, f, f_lo)
-        hi_t = np.where(same, hi_t, t)
+        trial = lo_s + step
+        past = open_ & (excess(trial) > 0)
+        hi_s = np.where(past, trial, hi_s)
+        lo_s = np.where(open_ & ~past, trial, lo_s)
+        step *= 2
+    s = 0.5 * (lo_s + hi_s)
+    live = np.ones(len(s), bool)  # each root stops on its own: no batch dependence
+    for _ in range(_NEWTON_ITERATIONS):
+        e1, e2, decay = _kernels(b, s)
+        f = sign * (xa + va * e1 + aa * e2 - bound)
+        df = sign * (va * decay + aa * e1)
+        lo_s = np.where(f <= 0, s, lo_s)
+        hi_s = np.where(f > 0, s, hi_s)
         with np.errstate(divide="ignore", invalid="ignore"):
-            newton = t - f / vt
-        inside = (newton >= lo_t) & (newton <= hi_t)
-        t = np.where(inside, newton, 0.5 * (lo_t + hi_t))
-    return np.clip(t, ta, tb)
+            newton = s - f / df
+        ok = (newton > lo_s) & (newton < hi_s)
+        new = np.where(ok, newton, 0.5 * (lo_s + hi_s))
+        live &= (f != 0) & (np.abs(new - s) > 2 * np.spacing(np.abs(s)))
+        s = np.where(live, new, s)
+        if not live.any():
+            break
+    return s
 
 
 def _reflect(v, axis, slope):

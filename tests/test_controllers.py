@@ -1,0 +1,90 @@
+"""The paper's control laws: their definitions, bounds and batch behaviour."""
+
+import numpy as np
+import pytest
+
+import controllers
+from lsan_mj import kinematics
+from lsan_mj.layout import Layout
+from lsan_mj.scenario import random_positions
+
+MULTI = [controllers.Funnel, controllers.Distributed, controllers.Wave]
+
+
+@pytest.mark.parametrize("law", MULTI)
+@pytest.mark.parametrize("text", ["#####\n#####\n#####\n#####", "###\n.#.", "#..\n###\n..#"])
+def test_heights_stay_in_the_stroke_and_cells_stay_flat(law, text):
+    lay = Layout.from_text(text, stroke=0.8)
+    rng = np.random.default_rng(0)
+    for ref in map(tuple, lay.cells):
+        for a in (0.0, 0.3, 1.0):
+            ctl = law(layout=lay, reference=ref, a=a, b=1 - a)
+            pos = np.stack([random_positions(lay, rng.integers(1, 12), rng) for _ in range(1)])
+            h = ctl(pos).heights
+            lay.check_heights(h)  # raises outside [0, l]
+            np.testing.assert_allclose(kinematics.planarity_residual(h)[:, lay.mask], 0.0,
+                                       atol=1e-12)
+            i, j = ref
+            np.testing.assert_allclose(h[:, i:i + 2, j:j + 2], 0.0, atol=1e-12)
+
+
+def _cells(*ij, size=2.0):
+    """Objects at the centres of the given cells, (1, N, 2)."""
+    return (np.array(ij, float)[None] + 0.5) * size
+
+
+def test_wave_tilts_only_the_outermost_occupied_column_and_row():
+    lay = Layout.grid(5, 4)
+    ctl = controllers.Wave(layout=lay, reference=(2, 0), a=0.4, b=0.6)
+    cmd = ctl(_cells((0, 1), (1, 3), (3, 2), (2, 0)))
+    np.testing.assert_allclose(cmd.dz1, [[0.4, 0, 0, -0.4, 0]])
+    np.testing.assert_allclose(cmd.dz2, [[0, 0, 0, -0.6]])
+
+
+def test_distributed_spreads_over_occupied_columns_and_rows():
+    lay = Layout.grid(5, 4)
+    ctl = controllers.Distributed(layout=lay, reference=(2, 0), a=0.4, b=0.6)
+    cmd = ctl(_cells((0, 1), (1, 3), (4, 3), (4, 1)))
+    np.testing.assert_allclose(cmd.dz1, [[0.2, 0.2, 0, 0, -0.4]])
+    np.testing.assert_allclose(cmd.dz2, [[0, -0.3, 0, -0.3]])
+
+
+def test_funnel_ignores_the_objects():
+    lay = Layout.grid(5, 4)
+    ctl = controllers.Funnel(layout=lay, reference=(2, 0), a=0.5, b=0.5)
+    cmd = ctl(_cells((0, 1)))
+    np.testing.assert_allclose(cmd.dz1, [[0.25, 0.25, 0, -0.25, -0.25]])
+    np.testing.assert_allclose(cmd.dz2, [[0, -0.5 / 3, -0.5 / 3, -0.5 / 3]])
+
+
+def test_with_every_object_home_the_surface_is_level():
+    lay = Layout.grid(5, 4)
+    for law in (controllers.Distributed, controllers.Wave):
+        cmd = law(layout=lay, reference=(2, 0))(_cells((2, 0), (2, 0)))
+        np.testing.assert_allclose(cmd.heights, 0.0)
+
+
+@pytest.mark.parametrize("law", MULTI)
+def test_a_batch_is_the_stack_of_its_members(law):
+    lay = Layout.grid(4, 5)
+    rng = np.random.default_rng(5)
+    pos = np.stack([random_positions(lay, 7, rng) for _ in range(6)])
+    ctl = law(layout=lay, reference=(1, 3), a=0.7, b=0.3)
+    batch = ctl(pos).heights
+    for b in range(6):
+        np.testing.assert_array_equal(batch[b], ctl(pos[b:b + 1]).heights[0])
+
+
+def test_single_cell_pushes_towards_the_target_and_saturates():
+    lay = Layout.grid(1, 1)
+    ctl = controllers.SingleCell.from_layout(lay)
+    cmd = ctl(np.array([[[1.5, 0.2]], [[0.0, 2.0]]]))  # east-south of centre; far corner
+    # East of target: DZ1 < 0 (east side higher) pushes west; south: DZ2 < 0 pushes north.
+    assert cmd.dz1[0, 0] < 0 and cmd.dz2[0, 0] > 0
+    assert np.abs(cmd.dz1).max() <= 0.5 + 1e-12 and np.abs(cmd.dz2).max() <= 0.5 + 1e-12
+    lay.check_heights(cmd.heights)
+
+
+def test_bad_split_is_refused():
+    with pytest.raises(ValueError, match="a \\+ b = 1"):
+        controllers.Wave(layout=Layout.grid(2, 2), reference=(0, 0), a=0.5, b=0.6)

@@ -1,0 +1,82 @@
+"""Layouts: DOF from the rank of the planarity constraints, masks, cells at points."""
+
+import numpy as np
+import pytest
+
+from lsan_mj.layout import Layout, LayoutError
+
+
+@pytest.mark.parametrize("n,m", [(1, 1), (1, 10), (2, 2), (5, 6), (7, 3)])
+def test_full_grid_dof_is_n_plus_m_plus_1(n, m):
+    lay = Layout.grid(n, m)
+    assert len(lay.actuators) == (n + 1) * (m + 1)
+    assert lay.dof == n + m + 1  # paper: n + m orientation DOF, plus the common height
+    assert len(lay.column_runs) == n and len(lay.row_runs) == m
+
+
+def test_prototype_t_has_4_cells_on_10_actuators_and_6_dof():
+    lay = Layout.prototype()
+    assert len(lay.cells) == 4 and len(lay.actuators) == 10
+    assert lay.dof == 6
+    # 3 column runs + 2 row runs = 5 independent tilts, plus the height offset.
+    assert len(lay.column_runs) + len(lay.row_runs) + 1 == lay.dof
+
+
+def _random_connected_mask(rng, n, m):
+    mask = np.zeros((n, m), bool)
+    cell = (rng.integers(n), rng.integers(m))
+    mask[cell] = True
+    for _ in range(rng.integers(1, n * m)):  # grow a random connected blob
+        i, j = np.argwhere(mask)[rng.integers(mask.sum())]
+        di, dj = [(1, 0), (-1, 0), (0, 1), (0, -1)][rng.integers(4)]
+        if 0 <= i + di < n and 0 <= j + dj < m:
+            mask[i + di, j + dj] = True
+    return mask
+
+
+def test_planarity_constraints_are_independent_on_random_masks():
+    rng = np.random.default_rng(1)
+    for _ in range(40):
+        lay = Layout(_random_connected_mask(rng, rng.integers(1, 7), rng.integers(1, 7)))
+        assert np.linalg.matrix_rank(lay.constraint_matrix) == len(lay.cells)
+        assert lay.dof == len(lay.actuators) - len(lay.cells)
+
+
+def test_ring_has_fewer_inputs_than_runs():
+    # A hole couples the runs around it: 4 column runs + 4 row runs, but 16 - 8 - 1 = 7 tilts.
+    ring = Layout.from_text("###\n#.#\n###")
+    assert ring.dof == 8
+    assert len(ring.column_runs) + len(ring.row_runs) == 8
+
+
+def test_text_mask_top_line_is_north():
+    lay = Layout.from_text("#..\n###")
+    assert lay.mask.shape == (3, 2)
+    assert lay.mask[0, 1] and not lay.mask[1, 1] and lay.mask[:, 0].all()
+    assert lay.to_text() == "#..\n###"
+
+
+@pytest.mark.parametrize("text,msg", [
+    ("#.\n.#", "not connected"),
+    ("..", "no cells"),
+    ("#x", "only '#' and '.'"),
+])
+def test_bad_masks(text, msg):
+    with pytest.raises(LayoutError, match=msg):
+        Layout.from_text(text)
+
+
+@pytest.mark.parametrize("kwargs,msg", [
+    ({"cell_size": (0.0, 1.0)}, "cell size"), ({"stroke": -1.0}, "stroke"),
+])
+def test_bad_sizes(kwargs, msg):
+    with pytest.raises(LayoutError, match=msg):
+        Layout.grid(2, 2, **kwargs)
+
+
+def test_cell_of_points():
+    lay = Layout.from_text("##\n#.", cell_size=(2.0, 1.0))
+    xy = np.array([[0.5, 0.5], [3.9, 1.5], [3.0, 0.5], [4.0, 2.0], [-0.1, 0.2], [2.0, 1.0]])
+    np.testing.assert_array_equal(
+        lay.cell_of(xy), [[0, 0], [1, 1], [-1, -1], [1, 1], [-1, -1], [1, 1]])
+    np.testing.assert_array_equal(lay.contains(xy), [True, True, False, True, False, True])
