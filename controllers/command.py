@@ -40,6 +40,9 @@ class MultiCellLaw:
     a: float = 0.5
     b: float = 0.5
 
+    cell_based = True
+    """The command depends on the positions only through the occupied cells."""
+
     def __post_init__(self):
         if self.a < 0 or self.b < 0 or abs(self.a + self.b - 1.0) > 1e-9:
             raise ValueError(f"a and b must be >= 0 with a + b = 1, got a={self.a}, b={self.b}")

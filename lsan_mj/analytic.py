@@ -132,7 +132,7 @@ def simulate(
         pieces = max(pieces, math.ceil(period / min(0.005, period)))
     dt = period / pieces
     b = np.broadcast_to(np.asarray(viscous_friction, float), (bsz,))
-    stepper = _Stepper(layout, gravity, np.repeat(b, nobj), x0.reshape(-1, 2), reference)
+    stepper = _Stepper(layout, gravity, b, x0, reference, period)
     x, v = stepper.x.reshape(bsz, nobj, 2), stepper.v.reshape(bsz, nobj, 2)  # views
     arrivals = ArrivalTracker(layout, reference, (bsz, nobj))
     arrivals.observe(0.0, x)
@@ -146,10 +146,25 @@ def simulate(
 
     # Lagging actuators start settled at the first command.
     heights = np.array(np.broadcast_to(law(x).heights, (bsz,) + grid)) if lagging else None
-    held = None  # the surface the stepper holds, to skip recomputing an unchanged one
+    # Laws that see only which cells are occupied (`cell_based`) are re-evaluated only
+    # after some object changed cell: same command, a fraction of the cost.
+    cell_based = getattr(law, "cell_based", False)
+    command = np.zeros((bsz,) + grid)
     for k in range(steps + 1):
         t0 = k * period
-        command = np.broadcast_to(law(x).heights, (bsz,) + grid)
+        rows = np.flatnonzero(stepper.crossed) if cell_based else np.arange(bsz)
+        if rows.size == bsz:
+            new = law(x).heights
+            changed = (new != command).any((1, 2)) if k else np.ones(bsz, bool)
+            command[:] = new
+        elif rows.size:
+            new = law(x[rows]).heights
+            changed = np.zeros(bsz, bool)
+            changed[rows] = (new != command[rows]).any((1, 2))
+            command[rows] = new
+        else:
+            changed = np.zeros(bsz, bool)
+        stepper.crossed[:] = False
         if not lagging:
             heights = command
         if record:
@@ -159,14 +174,13 @@ def simulate(
         for p in range(pieces):
             if lagging:
                 mid = _actuate(heights, command, dt / 2, time_constant, speed_limit)
-                stepper.set_surface(mid)
+                stepper.set_surface(mid)  # every run, every piece: the surface moves
                 heights = _actuate(heights, command, dt, time_constant, speed_limit)
-            elif p == 0 and not (held is not None and np.array_equal(held, heights)):
-                stepper.set_surface(heights)
-                held = heights
+            elif p == 0 and changed.any():
+                stepper.set_surface(heights, np.flatnonzero(changed))
             # Control instants are k * period exactly, however the period is cut.
             t1 = (k + 1) * period if p == pieces - 1 else t0 + (p + 1) * dt
-            entered, inside = stepper.advance(t0 + p * dt, t1)
+            entered, inside = stepper.advance(t0 + p * dt, t1, ((k + 1) * period))
             if entered is not None:
                 arrivals.update(stepper.t_entry.reshape(bsz, nobj), inside.reshape(bsz, nobj),
                                 entered=entered.reshape(bsz, nobj))
@@ -227,19 +241,24 @@ class _Stepper:
     """
 
     def __init__(self, layout: Layout, gravity: float, b: np.ndarray, x: np.ndarray,
-                 reference: tuple[int, int]):
+                 reference: tuple[int, int], period: float):
+        """``b (B,)`` viscous friction of each run, ``x (B, N, 2)`` initial positions."""
         self.layout = layout
         self.g = gravity
-        self.b = b  # (K,) per object, 1/s
+        bsz, nobj, _ = x.shape
+        self.nobj = nobj
+        self.b = np.repeat(b, nobj)  # (K,) per object, 1/s
         self.size = np.array(layout.cell_size)
-        self.x = x.copy()  # (K, 2) state at the current time
+        self.x = x.reshape(-1, 2).copy()  # (K, 2) state at the current time
         self.v = np.zeros_like(self.x)
         self.ij = layout.cell_of(self.x)
+        self.lo, self.hi = self.ij * self.size, (self.ij + 1) * self.size  # cell bounds
+        self.crossed = np.ones(bsz, bool)  # a run's object changed cell since last cleared
         self.xa, self.va = self.x.copy(), self.v.copy()
-        self.ta = np.zeros(len(b))
+        self.ta = np.zeros(len(self.b))
         self.aa = np.full_like(self.x, np.nan)  # NaN: anchor at the first advance
         self.ref = np.array(reference)
-        self.t_entry = np.zeros(len(b))  # time of the last entry into the reference cell
+        self.t_entry = np.zeros(len(self.b))  # time of the last entry into the reference cell
         self.events = self.overflows = 0
         n, m = layout.n, layout.m
         mask = np.pad(layout.mask, 1)
@@ -249,24 +268,31 @@ class _Stepper:
         self.open[..., 0, 1] = mask[2:, 1:-1]
         self.open[..., 1, 0] = mask[1:-1, :-2]
         self.open[..., 1, 1] = mask[1:-1, 2:]
-        self.batch = None
+        self.run_of = np.arange(len(self.b)) // nobj
+        self.cell_offset = self.run_of * (n * m)
+        self.accel = np.zeros((bsz * n * m, 2))  # per cell of every run, m/s^2
+        self.slope = np.zeros((bsz * n * m, 2))  # (DZ1/W, DZ2/L) per cell of every run
+        self.stale = np.zeros(len(self.b), bool)  # anchor may not match the surface
+        self.period = period
 
-    def set_surface(self, heights: np.ndarray) -> None:
-        """Hold the surface ``(B, n+1, m+1)`` for the next `advance`."""
-        dz1, dz2 = kinematics.drops(heights)
+    def set_surface(self, heights: np.ndarray, rows: np.ndarray | None = None) -> None:
+        """Hold the surface ``heights (B, n+1, m+1)`` (only runs ``rows`` if given)."""
         lay = self.layout
+        if rows is None:
+            rows = np.arange(heights.shape[0])
+        dz1, dz2 = kinematics.drops(heights[rows])
         theta = kinematics.pitch(dz1, lay.width)
         phi = kinematics.roll(dz2, lay.length, theta)
-        self.accel = kinematics.eom(theta, phi, gravity=self.g).reshape(-1, 2)  # (B*n*m, 2)
-        self.slope = np.stack([dz1 / lay.width, dz2 / lay.length], -1).reshape(-1, 2)
-        if self.batch is None:
-            per_batch = len(self.b) // heights.shape[0]
-            self.batch_offset = (np.arange(len(self.b)) // per_batch) * (lay.n * lay.m)
-            self.batch = True
+        cells = lay.n * lay.m
+        accel = self.accel.reshape(-1, cells, 2)
+        slope = self.slope.reshape(-1, cells, 2)
+        accel[rows] = kinematics.eom(theta, phi, gravity=self.g).reshape(-1, cells, 2)
+        slope[rows] = np.stack([dz1 / lay.width, dz2 / lay.length], -1).reshape(-1, cells, 2)
+        self.stale.reshape(-1, self.nobj)[rows] = True
 
     def _cell(self, idx):
         ij = self.ij[idx]
-        return self.batch_offset[idx] + ij[:, 0] * self.layout.m + ij[:, 1]
+        return self.cell_offset[idx] + ij[:, 0] * self.layout.m + ij[:, 1]
 
     def _state(self, idx, t):
         """Closed-form state of objects ``idx`` at absolute time(s) ``t``."""
@@ -296,31 +322,36 @@ class _Stepper:
             self.xa[mi], self.va[mi], self.aa[mi] = self.x[mi], self.v[mi], a[moved]
             self.ta[mi] = t if np.ndim(t) == 0 else t[moved]
 
-    def advance(self, t0: float, t1: float):
-        """Advance every object from time ``t0`` to ``t1``.
+    def advance(self, t0: float, t1: float, t_end: float):
+        """Advance every object from time ``t0`` to ``t1``, within the control period that
+        ends at ``t_end`` (event roots are bracketed by the whole period, so they do not
+        depend on how it is cut).
 
         Returns ``(entered, inside)``: masks of objects whose last entry into the reference
         cell happened in this interval (time in ``t_entry``) and of objects inside it now;
         ``(None, None)`` when no object crossed the reference cell's edge.
         """
-        k_all = len(self.x)
-        every = np.arange(k_all)
         # Fast path: re-anchor where the surface changed, jump to t1; objects whose jump
         # may leave the cell (end outside, or a turning point in between) take `_events`.
-        a = self.accel[self._cell(every)]
-        if (a != self.aa).any():
-            self._reanchor(every, t0)
-        xn, vn = self._state(every, t1)
-        suspect = ((xn < self.ij * self.size) | (xn > (self.ij + 1) * self.size)
-                   | (self.v * vn < 0)).any(-1)
+        if self.stale.any():
+            idx = np.flatnonzero(self.stale)
+            changed = (self.accel[self._cell(idx)] != self.aa[idx]).any(-1)
+            if changed.any():
+                self._reanchor(idx[changed], t0)
+            self.stale[:] = False
+        e1, e2, decay = _kernels(self.b, t1 - self.ta)
+        e1, e2, decay = e1[:, None], e2[:, None], decay[:, None]
+        xn = self.xa + self.va * e1 + self.aa * e2
+        vn = self.va * decay + self.aa * e1
+        suspect = ((xn < self.lo) | (xn > self.hi) | (self.v * vn < 0)).any(-1)
         if not suspect.any():
             self.x[:], self.v[:] = xn, vn
             return None, None
         calm = ~suspect
         self.x[calm], self.v[calm] = xn[calm], vn[calm]
-        return self._events(np.flatnonzero(suspect), t0, t1)
+        return self._events(np.flatnonzero(suspect), t0, t1, t_end)
 
-    def _events(self, idx, t0, t1):
+    def _events(self, idx, t0, t1, t_end):
         """Objects ``idx`` from ``t0`` to ``t1`` event by event: cross or bounce, repeat."""
         tc = np.full(len(idx), t0)  # each object's current time
         entered = inside = None
@@ -328,9 +359,10 @@ class _Stepper:
             self._reanchor(idx, tc)
             ij = self.ij[idx]
             lo, hi = ij * self.size, (ij + 1) * self.size  # one formula per boundary
+            ta = self.ta[idx]
             s_hit, axis, side = _first_exit(
                 self.x[idx], self.va[idx], self.aa[idx], self.xa[idx], self.b[idx], lo, hi,
-                tc - self.ta[idx], t1 - self.ta[idx])
+                tc - ta, t1 - ta, (t_end - self.period) - ta, t_end - ta)
             hit = np.isfinite(s_hit)
             if not hit.all():
                 q = idx[~hit]
@@ -361,6 +393,8 @@ class _Stepper:
                 inside[q] = now_in
                 self.t_entry[q[now_in & ~was_in]] = t_ev[now_in & ~was_in]
             self.x[q], self.v[q], self.ij[q] = xq, vq, new_ij
+            self.lo[q], self.hi[q] = new_ij * self.size, (new_ij + 1) * self.size
+            self.crossed[self.run_of[q[crossing]]] = True
             self.aa[q] = np.nan  # re-anchor at the event
             self.events += len(q)
             idx, tc = q, t_ev
@@ -394,11 +428,12 @@ def _position(xa, va, aa, b, s):
     return xa + va * e1 + aa * e2
 
 
-def _first_exit(x, va, aa, xa, b, lo, hi, s0, s1):
+def _first_exit(x, va, aa, xa, b, lo, hi, s0, s1, w0, w1):
     """First time after the anchor in ``(s0, s1]`` at which an object leaves its cell.
 
-    ``x`` is the state at ``s0``. Returns ``s (K,)`` (``inf`` if it stays), the axis and
-    the side (0: through ``lo``, 1: through ``hi``).
+    ``x`` is the state at ``s0``; ``[w0, w1]`` (containing ``[s0, s1]``) is the window the
+    root is bracketed in. Returns ``s (K,)`` (``inf`` if it stays), the axis and the side
+    (0: through ``lo``, 1: through ``hi``).
     """
     b2, s0c, s1c = b[:, None], s0[:, None], s1[:, None]
     # The one turning point of x(s): v(s_t) = 0, s_t = log(1 + b r) / b, r = -va / aa.
@@ -425,8 +460,8 @@ def _first_exit(x, va, aa, xa, b, lo, hi, s0, s1):
         # The monotone piece of x(s) that holds the crossing, from the anchor alone (not
         # from this period's bounds), so the root does not depend on how time is cut.
         st, before = s_turn[k, ax], ahead[k, ax] & seg1
-        piece_lo = np.where(before | ~np.isfinite(st), 0.0, st)
-        piece_hi = np.where(before, st, np.inf)
+        piece_lo = np.maximum(np.where(before | ~np.isfinite(st), 0.0, st), w0[k])
+        piece_hi = np.minimum(np.where(before, st, np.inf), w1[k])
         s_hit[k, ax] = _root(xa[k, ax], va[k, ax], aa[k, ax], b[k], bound, sd == 1,
                              piece_lo, piece_hi)
         side[k, ax] = sd
@@ -436,29 +471,16 @@ def _first_exit(x, va, aa, xa, b, lo, hi, s0, s1):
 
 
 def _root(xa, va, aa, b, bound, up, lo_s, hi_s):
-    """The time ``s`` at which ``x(s)`` reaches ``bound`` on the monotone piece
-    ``[lo_s, hi_s]`` (``hi_s`` may be ``inf``; ``x`` is past the bound at its end: above
-    it when ``up``, else below). Safeguarded Newton: a step that leaves the bracket bisects.
-    The result depends on the anchor and the piece only, so it is the same float however
-    the period is cut.
+    """The time ``s`` at which ``x(s)`` reaches ``bound`` in ``[lo_s, hi_s]``, where ``x``
+    is monotone and ends past the bound (above it when ``up``, else below).
+
+    Safeguarded Newton (a step that leaves the bracket bisects), each root converged on its
+    own to two ulps. The bracket comes from the anchor, the turning point and the control
+    period only, so the result is the same float however the period is cut.
     """
     sign = np.where(up, 1.0, -1.0)
 
-    def excess(s):  # > 0 once past the bound
-        return sign * (_position(xa, va, aa, b, s) - bound)
-
     lo_s, hi_s = lo_s.copy(), hi_s.copy()
-    # An infinite end: step out from the start, doubling, until past the bound.
-    step = np.full(len(lo_s), 1e-3)
-    for _ in range(80):
-        open_ = ~np.isfinite(hi_s)
-        if not open_.any():
-            break
-        trial = lo_s + step
-        past = open_ & (excess(trial) > 0)
-        hi_s = np.where(past, trial, hi_s)
-        lo_s = np.where(open_ & ~past, trial, lo_s)
-        step *= 2
     s = 0.5 * (lo_s + hi_s)
     live = np.ones(len(s), bool)  # each root stops on its own: no batch dependence
     for _ in range(_NEWTON_ITERATIONS):
