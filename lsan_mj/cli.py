@@ -71,9 +71,20 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=Path, default=None, help="write the result as JSON here")
     p.add_argument("--trajectory", type=Path, default=None,
                    help="write the time series here (.npz, format in lsan_mj/trajectory.py)")
+    p.add_argument("--plot", type=Path, default=None,
+                   help="write a PNG: object x and y against time, surface snapshots")
     p.add_argument("--json", action="store_true", help="print the result JSON, not a table")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("plot", help="plot a saved trajectory (.npz)",
+                       description="Draw object x and y against time (reference cell shaded) "
+                       "and snapshots of the surface from a trajectory written by "
+                       "`lsan run --trajectory` (or a hardware log in the same format).")
+    p.add_argument("trajectory", type=Path, help="trajectory .npz")
+    p.add_argument("-o", "--out", type=Path, default=None,
+                   help="PNG to write (default: the trajectory's name with .png)")
+    p.set_defaults(func=_cmd_plot)
 
     p = sub.add_parser("analyze", help="kinematic facts of a surface: actuators, DOF, inputs",
                        description="Print the actuators, cells, degrees of freedom (rank of the "
@@ -82,6 +93,25 @@ def _build_parser() -> argparse.ArgumentParser:
     _scenario_arg(p)
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_analyze)
+
+    p = sub.add_parser("model", help="write the MuJoCo model (MJCF) of a scenario",
+                       description="Generate the twin's MJCF with mujoco.MjSpec and write it "
+                       "(models/README.md: lsan model scenarios/X.toml -o models/X.xml).")
+    _scenario_arg(p)
+    p.add_argument("-o", "--out", type=Path, default=None,
+                   help="write the XML here (default: print it)")
+    p.set_defaults(func=_cmd_model)
+
+    p = sub.add_parser("check-kinematics",
+                       help="compare the twin's panels with eqs. kinematic_1/kinematic_2",
+                       description="Drive random legal configurations (length update law), "
+                       "let the twin settle, and print the largest pitch/roll differences "
+                       "from the paper's kinematics and the constraint residuals.")
+    _scenario_arg(p)
+    p.add_argument("--configs", type=int, default=20, help="configurations (default: 20)")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
+    p.add_argument("--json", action="store_true", help="print JSON")
+    p.set_defaults(func=_cmd_check_kinematics)
     return parser
 
 
@@ -128,6 +158,8 @@ def _cmd_run(args) -> int:
         result.trajectory.save(args.trajectory)
     if args.out is not None:
         _write_json(args.out, result.summary)
+    if args.plot is not None:
+        _plot(result.trajectory, scenario, args.plot)
     if args.json:
         print(json.dumps(result.summary, indent=2))
     else:
@@ -173,7 +205,69 @@ def _cmd_analyze(args) -> int:
     return 0
 
 
+def _cmd_model(args) -> int:
+    from lsan_mj import model, scenario as sc
+
+    xml = model.to_xml(sc.load(args.scenario))
+    if args.out is None:
+        sys.stdout.write(xml)
+        return 0
+    tmp = args.out.with_name(args.out.name + ".tmp")
+    tmp.write_text(xml)
+    tmp.replace(args.out)
+    print(f"wrote {args.out}")
+    return 0
+
+
+def _cmd_check_kinematics(args) -> int:
+    from lsan_mj import checks, scenario as sc
+    from lsan_mj.errors import UserError
+
+    if args.configs < 1:
+        raise UserError(f"--configs {args.configs}: must be at least 1")
+    r = checks.check_kinematics(sc.load(args.scenario), configs=args.configs, seed=args.seed)
+    if args.json:
+        print(json.dumps(r, indent=2))
+        return 0
+    print(f"configurations   {r['configs']} (seed {r['seed']}, settle {r['settle_time']:.2f} s)")
+    print(f"pitch error      max {r['max_pitch_error_deg']:.4f} deg (eq. kinematic_1)")
+    print(f"roll error       max {r['max_roll_error_deg']:.4f} deg (eq. kinematic_2)")
+    print(f"corner residual  rms {r['residual_rms_mm']:.3f} mm, max {r['residual_max_mm']:.3f} mm")
+    print(f"height error     max {r['height_error_max_mm']:.3f} mm")
+    print(f"MuJoCo warnings  {r['warnings']}")
+    return 0
+
+
+def _cmd_plot(args) -> int:
+    from lsan_mj import scenario as sc
+    from lsan_mj.errors import UserError
+    from lsan_mj.trajectory import Trajectory
+
+    try:
+        traj = Trajectory.load(args.trajectory)
+    except (OSError, ValueError) as e:
+        raise UserError(f"{args.trajectory}: cannot read a trajectory ({e})") from None
+    if "scenario" not in traj.meta:
+        raise UserError(f"{args.trajectory}: its meta has no 'scenario' (the TOML text the "
+                        "run came from), so the surface is unknown")
+    scenario = sc.parse(traj.meta["scenario"], source=str(args.trajectory))
+    out = args.out or args.trajectory.with_suffix(".png")
+    _plot(traj, scenario, out)
+    return 0
+
+
 # -- helpers -----------------------------------------------------------------------------
+
+
+def _plot(traj, scenario, path: Path) -> None:
+    from lsan_mj import plots
+
+    engine = traj.meta.get("engine", "?")
+    fig = plots.run_figure(traj, scenario.layout, scenario.reference,
+                           title=f"{_describe(scenario)} ({engine} engine)")
+    plots.save(fig, path)
+    print(f"wrote {path}")
+
 
 
 def _run_engine(scenario, engine: str, *, progress: bool):
