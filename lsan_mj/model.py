@@ -49,6 +49,7 @@ __all__ = [
     "build_model",
     "to_xml",
     "CORNER_NAMES",
+    "SEAMS",
 ]
 
 CORNER_NAMES = ("SW", "SE", "NE", "NW")
@@ -70,16 +71,19 @@ SHOE_MASS = 0.03
 # Servo lag of the actuator's inner position loop, in physics timesteps: the slide is an
 # overdamped servo (joint damping d, stiffness kp = d / tau_s) with tau_s = 5 timesteps,
 # fast against every commanded lag and stable with the explicit kp (kp dt / d = 0.2).
-SERVO_LAG_STEPS = 5
+SERVO_LAG_STEPS = 2
 # Static sag the servo may show under its mean load when no speed limit sets kp, metres.
 SERVO_SAG = 1e-4
+# Slide armature in units of kp dt^2 (see `actuator_params`).
+ARMATURE_RATIO = 4.0
 # Equality (corner connect) solref, in timesteps: 2 dt is the stiffest MuJoCo accepts
 # without its solref safety clamp (MuJoCo docs, "Solver parameters": timeconst >= 2 dt).
 EQ_SOLREF_STEPS = 2.0
 EQ_SOLIMP = (0.95, 0.99, 0.001)  # near-rigid connects (MuJoCo docs, "solimp")
 # Wall contact: the contact's spring period in timesteps (solref given as -stiffness,
-# -damping; MuJoCo docs "Solver parameters", negative solref), resolved by 20 steps.
-WALL_PERIOD_STEPS = 20.0
+# -damping; MuJoCo docs "Solver parameters", negative solref), resolved by 40 steps
+# (measured: restitution within 0.02 of the setting for e >= 0.5; 20 steps: 0.04).
+WALL_PERIOD_STEPS = 40.0
 WALL_SOLIMP = (0.99, 0.99, 0.001)
 # Puck (cylinder) half-height as a fraction of its radius: a puck 2 r wide, r/2 tall.
 PUCK_HALF_HEIGHT = 0.25
@@ -107,6 +111,21 @@ class ActuatorParams:
     """Reflected inertia on the slide, kg."""
 
 
+SEAMS = ("overlap", "corner", "exact")
+"""Seam designs of `panel_params` (docs/seams.md); the first is the default. ``corner``
+passes every seam but kicks objects at its plates' inner edges (docs/seams.md)."""
+# Corner plates reach this far (as a fraction of the plate thickness) past the middle of
+# the largest in-plane cell size the stroke allows, so that the two plates of an edge
+# still overlap by one thickness at full tilt (docs/seams.md).
+CORNER_PLATE_MARGIN = 0.5
+# How far each corner plate reaches past the cell's true edges, as a fraction of its
+# thickness. 0: exactly to them. Measured (docs/seams.md): any overhang, even 1 mm, stands
+# above the neighbour at a ridge and stops a slow object there (0.3 m/s); without one a
+# box object catches the neighbour's exposed plate edge on its front face at a valley
+# (-13.6 % speed; spheres -1.3 %). A snag is worse than a speed loss: 0.
+CORNER_PLATE_OVERHANG_RATIO = 0.0
+
+
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class PanelParams:
     """Geometry and mass of every panel (derived by `panel_params`)."""
@@ -116,26 +135,48 @@ class PanelParams:
     thickness: float
     """m."""
     lo: tuple[float, float]
-    """Lower corner of the collision plate in the panel frame (x, y), m."""
+    """Lower corner of the collision plate in the panel frame (x, y), m. For the
+    ``corner`` design: of the SW corner plate (on the panel body, at P1)."""
     hi: tuple[float, float]
-    """Upper corner of the collision plate in the panel frame (x, y), m."""
+    """Upper corner of the collision plate in the panel frame (x, y), m. For the
+    ``corner`` design: of the SW corner plate; the plates at P2, P3, P4 (on the shoes) are
+    its mirror images about their corners."""
+    seam: str = "overlap"
+    """The seam design (one of `SEAMS`)."""
 
 
 def panel_params(layout: Layout, *, seam: str = "overlap") -> PanelParams:
-    """Panel plate size for a seam design.
+    """Panel plate size for a seam design (docs/seams.md).
 
-    ``seam = "overlap"`` (the default, docs/seams.md): each plate covers its cell's
-    horizontal footprint at every tilt the stroke allows, so adjacent plates overlap when
-    level and never open a gap. ``"exact"``: the plate is the cell's nominal ``W x L``
-    (gaps open at seams when cells tilt); kept for the seam study.
+    ``seam = "corner"``: four coplanar plates per cell, one at each true
+    corner (the panel's P1 and its three shoes, which the corner equalities hold on the
+    actuator tips), each reaching from its corner a bit more than half-way across the
+    largest in-plane size the stroke allows, ``sqrt(W^2 + l^2) / 2`` along x (likewise
+    y). Their union ends on the cell's true edges at every pure pitch or pure roll, so
+    neighbours meet at the shared tips: no gap, no overhang (with pitch and roll both
+    non-zero the cell is a parallelogram in its own frame and the plate edges step by up
+    to ``DZ2 sin(theta)`` along a seam). Not the default yet: a soft-contact object sunk into
+    one plate catches the next plate's edge on its front face where it slides onto it
+    (inner overlap bands and valleys; docs/seams.md). ``"overlap"`` (the default): one
+    plate covering the footprint at every tilt (snags at ridges). ``"exact"``: one nominal
+    ``W x L`` plate (gaps at valleys).
     """
+    if seam not in SEAMS:
+        raise ValueError(f"seam must be one of {SEAMS}, got {seam!r}")
     w, l_ = layout.cell_size
     thickness = PANEL_THICKNESS_RATIO * min(w, l_)
     mass = PANEL_AREAL_DENSITY * w * l_
     if seam == "exact":
-        return PanelParams(mass=mass, thickness=thickness, lo=(0.0, 0.0), hi=(w, l_))
-    if seam != "overlap":
-        raise ValueError(f"seam must be 'overlap' or 'exact', got {seam!r}")
+        return PanelParams(mass=mass, thickness=thickness, lo=(0.0, 0.0), hi=(w, l_),
+                           seam=seam)
+    if seam == "corner":
+        # In the panel frame P2 = (W / cos(theta), 0) and P4 = (DZ2 sin(theta),
+        # sqrt(L^2 + DZ2^2 cos(theta)^2)): the in-plane sizes peak at |DZ| = l.
+        margin = CORNER_PLATE_MARGIN * thickness
+        ex = math.hypot(w, layout.stroke) / 2 + margin
+        ey = math.hypot(l_, layout.stroke) / 2 + margin
+        return PanelParams(mass=mass, thickness=thickness, lo=(0.0, 0.0), hi=(ex, ey),
+                           seam=seam)
     # The footprint's corners in the panel frame over every drop pair the stroke allows.
     d = np.linspace(-layout.stroke, layout.stroke, 41)
     dz1, dz2 = np.meshgrid(d, d, indexing="ij")
@@ -152,7 +193,7 @@ def panel_params(layout: Layout, *, seam: str = "overlap") -> PanelParams:
     c = np.stack(corners)
     lo = (float(c[..., 0].min()), float(c[..., 1].min()))
     hi = (float(c[..., 0].max()), float(c[..., 1].max()))
-    return PanelParams(mass=mass, thickness=thickness, lo=lo, hi=hi)
+    return PanelParams(mass=mass, thickness=thickness, lo=lo, hi=hi, seam=seam)
 
 
 def object_geometry(shape: str, size: float) -> tuple[float, float]:
@@ -187,7 +228,8 @@ def actuator_params(scenario: Scenario) -> ActuatorParams:
       servo never saturates inside the stroke and the actuator is a linear lag.
     """
     layout, act, obj = scenario.layout, scenario.actuators, scenario.objects
-    g = max(scenario.gravity, 1e-9)
+    # Loads sized at standard gravity (9.81 m/s^2) even when a test turns gravity off.
+    g = max(scenario.gravity, 9.81)
     dt = scenario.twin.timestep
     tau_s = SERVO_LAG_STEPS * dt
     pp = panel_params(layout)
@@ -202,8 +244,15 @@ def actuator_params(scenario: Scenario) -> ActuatorParams:
         kp = mean_load / SERVO_SAG
         damping = kp * tau_s
         force = act.force_limit if act.force_limit > 0 else max(4.0 * carry, kp * layout.stroke)
+    # Reflected inertia of the drive (gear and lead screw; a geared lead-screw actuator's
+    # reflected rotor inertia is large, thousands of kg for the L12's 100:1 gear): we give
+    # the slide ARMATURE_RATIO kp dt^2, enough to keep the explicit servo stiffness stable
+    # against the panels hung on the tips (omega dt = 1/sqrt(ratio)) while the mechanical
+    # pole d / armature stays above 1 / dt, far faster than the servo lag.
+    armature = ARMATURE_RATIO * kp * dt * dt
     return ActuatorParams(kp=kp, damping=damping, force_limit=force,
-                          time_constant=act.time_constant, servo_lag=damping / kp)
+                          time_constant=act.time_constant, servo_lag=damping / kp,
+                          armature=armature)
 
 
 # -- spec construction ----------------------------------------------------------------------
@@ -245,15 +294,17 @@ def _defaults(spec: mujoco.MjSpec) -> None:
     panel.geom.friction = [0.0, 0.0, 0.0]  # irrelevant: objects have priority
 
 
-def build_spec(scenario: Scenario, *, open_chain: bool = False,
-               seam: str = "overlap") -> mujoco.MjSpec:
+def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = "overlap",
+               with_objects: bool = True) -> mujoco.MjSpec:
     """The model of a scenario as an `mujoco.MjSpec` (see the module docstring for names).
 
     Args:
       scenario: the run description; its layout, actuators, objects, gravity and twin
         settings are used.
       open_chain: build each panel on its own slide and two hinges, driven directly.
-      seam: panel plate design, ``"overlap"`` (default) or ``"exact"`` (`panel_params`).
+      seam: panel plate design, ``"overlap"`` (default), ``"corner"`` or ``"exact"``
+        (`panel_params`, docs/seams.md).
+      with_objects: add the scenario's objects (False: the bare surface, for checks).
     """
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
     w, l_ = layout.cell_size
@@ -291,13 +342,14 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False,
     else:
         _actuated_panels(spec, scenario, pp)
     _walls(spec, scenario)
-    _objects(spec, scenario)
+    if with_objects:
+        _objects(spec, scenario)
 
     key = spec.add_key(name="home")
     model = spec.compile()
     qpos = model.qpos0.copy()
     rest, _ = object_geometry(objects.shape, objects.size)
-    for k, (x, y) in enumerate(objects.positions):
+    for k, (x, y) in enumerate(objects.positions if with_objects else ()):
         adr = model.jnt_qposadr[model.joint(_name("obj", k)).id]
         qpos[adr : adr + 3] = [x, y, rest]
     key.qpos = qpos.tolist()
@@ -318,10 +370,12 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
         tip = world.add_body(name=_name("tip", ia, ja), pos=[ia * w, ja * l_, 0.0])
         tip.mass = TIP_MASS
         tip.explicitinertial = True
+        tip.ipos = [0.0, 0.0, 0.0]
         tip.inertia = [1e-6, 1e-6, 1e-6]
         j = tip.add_joint(name=_name("slide", ia, ja), type=mujoco.mjtJoint.mjJNT_SLIDE,
                           axis=[0, 0, 1], range=[0.0, stroke])
         j.damping = [ap.damping, 0.0, 0.0]
+        j.armature = ap.armature
         # Visual rod: the actuator's body below the tip.
         tip.add_geom(default=spec.find_default("visual"), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
                      fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
@@ -329,8 +383,12 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
         tips[(ia, ja)] = tip
         act = spec.add_actuator(name=_name("act", ia, ja), target=_name("slide", ia, ja),
                                 trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        act.set_to_position(kp=ap.kp, kv=0.0,
-                            timeconst=ap.time_constant if ap.time_constant > 0 else -1)
+        # The command filter gets tau - tau_s: the servo's own lag tau_s in series makes
+        # the cascade's mean lag exactly tau (first moments add), so the step response is
+        # the configured first-order lag to second order in tau_s / tau.
+        filt = ap.time_constant - ap.servo_lag
+        act.set_to_position(kp=ap.kp, kv=0.0, timeconst=filt if filt > 0 else -1)
+        act.actearly = True  # force from the updated filter state: no extra step of delay
         act.ctrlrange = [0.0, stroke]
         act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
         act.forcerange = [-ap.force_limit, ap.force_limit]
@@ -350,6 +408,7 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
             shoe = panel.add_body(name=_name("shoe", i, j, c), pos=[di * w, dj * l_, 0.0])
             shoe.mass = SHOE_MASS
             shoe.explicitinertial = True
+            shoe.ipos = [0.0, 0.0, 0.0]
             shoe.inertia = [1e-6, 1e-6, 1e-6]
             shoe.add_joint(name=_name("shoe", i, j, c, "x"), type=mujoco.mjtJoint.mjJNT_SLIDE,
                            axis=[1, 0, 0])
@@ -363,22 +422,50 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
             eq.data[:3] = [0.0, 0.0, 0.0]  # anchor: the shoe's origin, in the shoe frame
             eq.solref = eq_solref
             eq.solimp = list(EQ_SOLIMP) + [0.5, 2.0]
+            if pp.seam == "corner":
+                # The shoe sits on the cell's true corner (on the panel plane) at every
+                # tilt: its plate's outer edges lie on the cell's edges.
+                _corner_plate(shoe, pp, c, _name("shoe", i, j, c), vis, col)
 
 
 def _plates(panel, pp, w, l_, i, j, vis, col) -> None:
     t = pp.thickness
-    cx, cy = (pp.lo[0] + pp.hi[0]) / 2, (pp.lo[1] + pp.hi[1]) / 2
-    hx, hy = (pp.hi[0] - pp.lo[0]) / 2, (pp.hi[1] - pp.lo[1]) / 2
-    # Collision plate: top face in the plane of the actuator tips (panel z = 0).
-    panel.add_geom(name=_name("cell", i, j), default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
-                   size=[hx, hy, t / 2], pos=[cx, cy, -t / 2])
-    panel.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
-                   size=[hx, hy, t / 2 * 0.99], pos=[cx, cy, -t / 2], material="panel")
+    if pp.seam == "corner":
+        # The SW corner plate, from P1 (the panel origin) towards the cell's interior.
+        _corner_plate(panel, pp, 0, _name("cell", i, j), vis, col)
+    else:
+        cx, cy = (pp.lo[0] + pp.hi[0]) / 2, (pp.lo[1] + pp.hi[1]) / 2
+        hx, hy = (pp.hi[0] - pp.lo[0]) / 2, (pp.hi[1] - pp.lo[1]) / 2
+        # Collision plate: top face in the plane of the actuator tips (panel z = 0).
+        panel.add_geom(name=_name("cell", i, j), default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
+                       size=[hx, hy, t / 2], pos=[cx, cy, -t / 2])
+        panel.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
+                       size=[hx, hy, t / 2 * 0.99], pos=[cx, cy, -t / 2], material="panel")
     panel.mass = pp.mass
     panel.explicitinertial = True
     panel.ipos = [w / 2, l_ / 2, -t / 2]
     panel.inertia = [pp.mass * (l_ * l_ + t * t) / 12, pp.mass * (w * w + t * t) / 12,
                      pp.mass * (w * w + l_ * l_) / 12]
+
+
+def _corner_plate(body, pp, c, name, vis, col, origin=(0.0, 0.0)) -> None:
+    """Corner plate ``c`` (0..3 = SW, SE, NE, NW) of the ``corner`` seam design: a thin box,
+    top face on the cell's plane (z = 0 in ``body``'s frame), reaching ``pp.hi`` from the
+    corner ``origin`` towards the cell's interior and `CORNER_PLATE_OVERHANG_RATIO` times
+    its thickness past the corner outwards."""
+    t = pp.thickness
+    di, dj = CORNERS[c]
+    e = CORNER_PLATE_OVERHANG_RATIO * t
+    hx, hy = pp.hi[0] / 2 + e / 2, pp.hi[1] / 2 + e / 2
+    pos = [origin[0] + (1 - 2 * di) * (hx - e), origin[1] + (1 - 2 * dj) * (hy - e), -t / 2]
+    body.add_geom(name=name, default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
+                  size=[hx, hy, t / 2], pos=pos)
+    # Visual copy just below the collision top; a different depth per corner keeps the
+    # overlapping plates from z-fighting in the viewer.
+    vpos = list(pos)
+    vpos[2] -= (c + 1) * 1e-3 * t
+    body.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
+                  size=[hx, hy, t / 2 * 0.99], pos=vpos, material="panel")
 
 
 def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
@@ -391,10 +478,12 @@ def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams)
         base = spec.worldbody.add_body(name=_name("oc", i, j), pos=[i * w, j * l_, 0.0])
         base.mass = TIP_MASS
         base.explicitinertial = True
+        base.ipos = [0.0, 0.0, 0.0]
         base.inertia = [1e-6, 1e-6, 1e-6]
         jz = base.add_joint(name=_name("oc_z", i, j), type=mujoco.mjtJoint.mjJNT_SLIDE,
                             axis=[0, 0, 1], range=[0.0, stroke])
         jz.damping = [ap.damping, 0.0, 0.0]
+        jz.armature = ap.armature
         panel = base.add_body(name=_name("cell", i, j))
         amax = math.atan(stroke / min(w, l_))
         for jname, axis in (("pitch", [0, 1, 0]), ("roll", [1, 0, 0])):
@@ -408,6 +497,13 @@ def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams)
             a.ctrlrange = [-amax, amax]
             a.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
         _plates(panel, pp, w, l_, i, j, vis, col)
+        if pp.seam == "corner":
+            # No shoes on an open chain: the other three plates ride on the panel at the
+            # level cell's corners (same geoms and contacts as the actuated surface).
+            for c in (1, 2, 3):
+                di, dj = CORNERS[c]
+                _corner_plate(panel, pp, c, _name("shoe", i, j, c), vis, col,
+                              origin=(di * w, dj * l_))
         a = spec.add_actuator(name=_name("oc_z", i, j), target=_name("oc_z", i, j),
                               trntype=mujoco.mjtTrn.mjTRN_JOINT)
         a.set_to_position(kp=ap.kp, kv=0.0)
@@ -445,21 +541,40 @@ def wall_height(scenario: Scenario) -> float:
     return scenario.layout.stroke + extra
 
 
+def _kelvin_voigt_restitution(zeta: float) -> float:
+    """Restitution of a unilateral linear spring-dashpot (unit frequency, damping ratio
+    zeta) that lets go when its force reaches zero (Schwager & Poeschel, Phys. Rev. E 75,
+    2007: the dashpot pulls before the spring returns to its rest length)."""
+    if zeta >= 1.0:
+        return 0.0
+    wd = math.sqrt(1.0 - zeta * zeta)
+    t = np.linspace(1e-6, math.pi / wd, 4001)
+    decay = np.exp(-zeta * t)
+    x = decay * np.sin(wd * t) / wd  # penetration, impact speed 1
+    v = decay * (np.cos(wd * t) - zeta / wd * np.sin(wd * t))
+    force = x + 2.0 * zeta * v  # k x + b v, k = 1, b = 2 zeta
+    end = int(np.argmax(force <= 0.0)) if (force <= 0.0).any() else len(t) - 1
+    return float(-v[end])
+
+
 def wall_solref(scenario: Scenario) -> tuple[float, float]:
     """``(-stiffness, -damping)`` of the wall contacts for ``twin.wall_restitution``.
 
-    A unit-mass spring-damper with period ``WALL_PERIOD_STEPS`` timesteps whose half
-    cycle returns the speed times ``e``: ``zeta = -ln e / sqrt(pi^2 + ln^2 e)``,
-    ``k = omega^2``, ``b = 2 zeta omega`` (MuJoCo's negative solref: direct stiffness and
-    damping of the reference acceleration).
+    A unit-mass spring-dashpot with period `WALL_PERIOD_STEPS` timesteps (MuJoCo's
+    negative solref: direct stiffness and damping of the reference acceleration), its
+    damping ratio solved so that the contact, letting go when its force reaches zero,
+    returns the impact speed times ``e`` (`_kelvin_voigt_restitution`, bisection).
     """
     e = scenario.twin.wall_restitution
     omega = 2 * math.pi / (WALL_PERIOD_STEPS * scenario.twin.timestep)
-    if e <= 0:
-        zeta = 1.0
-    else:
-        ln = math.log(e)
-        zeta = -ln / math.sqrt(math.pi ** 2 + ln * ln)
+    lo, hi = 0.0, 1.0
+    for _ in range(40):
+        mid = (lo + hi) / 2
+        if _kelvin_voigt_restitution(mid) > e:
+            lo = mid
+        else:
+            hi = mid
+    zeta = (lo + hi) / 2
     return -omega * omega, -2 * zeta * omega
 
 
@@ -513,6 +628,7 @@ def _objects(spec: mujoco.MjSpec, scenario: Scenario) -> None:
         body = spec.worldbody.add_body(name=_name("obj", k), pos=[float(x), float(y), rest])
         body.mass = m * (1 - SHELL_MASS_FRACTION)
         body.explicitinertial = True
+        body.ipos = [0.0, 0.0, 0.0]
         ic = CARRIER_INERTIA_FRACTION * m * inertia_per_mass
         body.inertia = [ic, ic, ic]
         free = body.add_freejoint(name=_name("obj", k))
@@ -523,6 +639,7 @@ def _objects(spec: mujoco.MjSpec, scenario: Scenario) -> None:
         shell = body.add_body(name=_name("obj", k, "shell"))
         shell.mass = m * SHELL_MASS_FRACTION
         shell.explicitinertial = True
+        shell.ipos = [0.0, 0.0, 0.0]
         shell.inertia = [m * inertia_per_mass] * 3
         shell.add_joint(name=_name("obj", k, "spin"), type=mujoco.mjtJoint.mjJNT_BALL)
         geom_kw = dict(name=_name("obj", k), default=obj_def, material="object",

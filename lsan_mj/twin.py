@@ -4,7 +4,8 @@ Built on dm_control (`dm_control.mujoco.Physics`, `dm_control.rl.control.Environ
 
 * **action**: ``(A,)`` actuator height commands, metres, one per entry of
   ``layout.actuators`` in that order (the ``(n+1, m+1)`` grid of a `controllers` Command
-  restricted to ``layout.actuator_mask``: ``heights[layout.actuator_mask]``). They go to
+  restricted to ``layout.actuator_mask``: ``heights[layout.actuator_mask]``; the grid
+  itself is accepted too, its non-actuator points ignored). They go to
   the position servos ``act_{ia}_{ja}`` through ``data.ctrl``, held for one control step.
 * **observation**: ``positions`` ``(N, 2)``, the objects' horizontal positions (metres) as
   the tracker sees them (`Tracker`: sample rate, delay and Gaussian noise of
@@ -232,16 +233,24 @@ class ConveyorTask(control.Task):
         self._z0 = self.object_xyz(physics)[:, 2].copy()
         self.tracker.reset(physics.data.time, self.object_xyz(physics)[:, :2])
         self.lost_ever = np.zeros(self.scenario.n_objects, bool)
+        self.lost_at: dict[int, tuple[float, list[float]]] = {}
 
     def before_step(self, action, physics) -> None:
         action = np.asarray(action, float)
+        if action.shape == self.layout.actuator_mask.shape:  # the (n+1, m+1) grid
+            action = action[self.layout.actuator_mask]
         if action.shape != self._action_spec.shape:
             raise ValueError(f"action has shape {action.shape}, expected "
-                             f"{self._action_spec.shape} (one height per layout.actuators)")
+                             f"{self._action_spec.shape} (one height per layout.actuators) or "
+                             f"the grid {self.layout.actuator_mask.shape}")
         physics.data.ctrl[self._act_ids] = action
 
     def after_step(self, physics) -> None:
-        self.lost_ever |= self.lost(physics)
+        lost = self.lost(physics)
+        xyz = self.object_xyz(physics)
+        for k in np.flatnonzero(lost & ~self.lost_ever):
+            self.lost_at[int(k)] = (float(physics.data.time), xyz[k].tolist())
+        self.lost_ever |= lost
 
     def _substep(self) -> None:
         physics = self._physics
@@ -316,15 +325,22 @@ class _Monitor:
         self._warnings = physics.data.warning.number  # a live view
         self.peak_force = 0.0
         self.peak_residual = 0.0
+        self.dt = scenario.twin.timestep
+        self.t_ok = float(physics.data.time)
+        """Time of the last physics step that passed the checks, s."""
 
     def __call__(self, t: float, xy: np.ndarray) -> None:
         d = self.physics.data
+        # MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so the step's
+        # time is taken from the last good step.
         if self._warnings.any():
             names = [w for w, c in zip(mujoco.mjtWarning.__members__, self._warnings,
                                        strict=False) if c]
-            raise _Diverged(f"MuJoCo warning {', '.join(names)} at t = {t:.4f} s")
+            raise _Diverged(f"MuJoCo warning {', '.join(names)} in the step ending at "
+                            f"t = {self.t_ok + self.dt:.4f} s")
         if not np.isfinite(xy).all():
-            raise _Diverged(f"non-finite object position at t = {t:.4f} s")
+            raise _Diverged(f"non-finite object position at t = {self.t_ok + self.dt:.4f} s")
+        self.t_ok = float(t)
         self.arrivals.observe(t, xy[None])
         f = np.abs(d.actuator_force[self.task._act_ids]).max(initial=0.0)
         if f > self.peak_force:
@@ -342,7 +358,8 @@ class _Diverged(Exception):
     pass
 
 
-def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None):
+def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
+        observer: Callable[[Any, float], None] | None = None):
     """Run the scenario's controller closed loop on the twin.
 
     Args:
@@ -350,13 +367,16 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None):
         physics and what the controller sees.
       progress: called with the simulated time done, seconds, about once per simulated
         second.
+      observer: called ``(physics, sim time)`` once after the reset and after every
+        physics step (read-only use, e.g. `lsan_mj.render.TwinVideo.observe`).
     Returns:
       `RunResult` whose summary holds the foundation's keys (engine = "mujoco",
       controller, converged_at, first_all_inside, arrival_times, final_positions,
       sim_time, wall_time) and the twin's: ``peak_actuator_force`` (N),
       ``max_constraint_residual`` (m), ``objects_lost`` (count) and ``lost_objects``
-      (indices), ``warnings`` (MuJoCo warning counts by name), ``timestep`` (s),
-      ``n_sub_steps``.
+      (``{"object": k, "time": s, "position": [x, y, z] m}`` where each was first seen
+      lost, at a control instant), ``warnings`` (MuJoCo warning counts by name),
+      ``timestep`` (s), ``n_sub_steps``.
     Raises:
       TwinDivergence: on a non-finite state or any MuJoCo warning, with the partial
         trajectory and summary attached.
@@ -401,7 +421,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None):
         summary: dict[str, Any] = {"engine": "mujoco", "controller": scenario.controller.name}
         summary.update(monitor.arrivals.summary(0) if monitor else {})
         warn = physics.data.warning.number
-        lost = np.flatnonzero(task.lost_ever) if hasattr(task, "lost_ever") else []
+        lost = getattr(task, "lost_at", {})
         summary.update(
             final_positions=np.asarray(final).tolist(),
             sim_time=float(traj.time[-1]) if len(traj.time) else 0.0,
@@ -409,7 +429,8 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None):
             peak_actuator_force=monitor.peak_force if monitor else 0.0,
             max_constraint_residual=monitor.peak_residual if monitor else 0.0,
             objects_lost=len(lost),
-            lost_objects=[int(k) for k in lost],
+            lost_objects=[{"object": k, "time": t, "position": xyz}
+                          for k, (t, xyz) in sorted(lost.items())],
             warnings={name: int(c) for name, c in zip(mujoco.mjtWarning.__members__, warn,
                                                      strict=False) if c},
             timestep=scenario.twin.timestep,
@@ -423,6 +444,14 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None):
     monitor = _Monitor(scenario, task, physics)
     monitor.arrivals.observe(physics.data.time, task.object_xyz(physics)[None, :, :2])
     task.on_substep = monitor
+    if observer is not None:
+        observer(physics, float(physics.data.time))
+
+        def on_substep(t: float, xy: np.ndarray) -> None:
+            monitor(t, xy)
+            observer(physics, float(t))
+
+        task.on_substep = on_substep
     steps_per_report = max(1, round(1.0 / scenario.controller.period))
     step = 0
     try:
@@ -439,8 +468,8 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None):
     except (_Diverged, control.PhysicsError) as e:
         message = f"twin diverged: {e}".replace("\n", " ")
         traj, summary = results(message)
-        raise TwinDivergence(message, time=float(physics.data.time), trajectory=traj,
-                             summary=summary) from None
+        raise TwinDivergence(message, time=monitor.t_ok + scenario.twin.timestep,
+                             trajectory=traj, summary=summary) from None
     finally:
         task.on_substep = None
     if progress is not None:

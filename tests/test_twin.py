@@ -33,31 +33,40 @@ viscous_friction = 1.0
 duration = 0.5
 """
 
-# A track S(3,1) with the reference in the middle, for the closed-loop cases. 1 m cells
-# and a 0.1 m stroke (a = 1: the whole stroke along x) give slopes of at most 0.1, and a
-# viscous friction b = 1 /s keeps the sliding speed near (g / b) sin(theta) ~ 1 m/s, so an
-# object entering the flat reference cell stops within v / b ~ 1 m, inside it.
+# A track S(4,1) of 1 m cells with the reference at its west end, C[1,1], and one object
+# in each other cell, for the closed-loop cases (the three laws then differ: the funnel
+# spreads the stroke over three columns, the distributed law over the occupied ones, the
+# wave puts all of it under the farthest object). A 0.1 m stroke (a = 1: all of it along
+# x) gives slopes of at most 0.1, and a viscous friction b = 1 /s keeps the sliding speed
+# near (g / b) sin(theta) <= 1 m/s, so an object entering the flat reference cell stops
+# within v / b <= 1 m, inside it. The actuators lag their commands by tau = 0.2 s (both
+# engines model it): a tip stepping the full stroke then decelerates at most
+# 0.1 m / tau^2 = 2.5 m/s^2 < g, so no object is thrown off its panel (an instant step
+# would launch them, which the point-mass model cannot show).
 TRACK = """
 [surface]
-columns = 3
+columns = 4
 rows = 1
 cell = [1.0, 1.0]
 stroke = 0.1
 [reference]
-cell = [2, 1]
+cell = [1, 1]
 [controller]
 name = "{law}"
 a = 1.0
 period = 0.05
 [objects]
-positions = [[0.3, 0.5], [2.7, 0.5], [0.6, 0.3]]
+positions = [[1.5, 0.5], [2.4, 0.3], [3.7, 0.6]]
 shape = "box"
 size = 0.05
 viscous_friction = 1.0
 friction = 0.0
+[actuators]
+time_constant = 0.2
 [run]
-duration = 6.0
+duration = 12.0
 """
+TRACK_TAU = 0.2  # s, [actuators] time_constant above
 
 
 def _small(**tracker):
@@ -126,6 +135,10 @@ def test_wrong_action_shape_is_refused():
     env.reset()
     with pytest.raises(ValueError, match="one height per layout.actuators"):
         env.step(np.zeros(3))
+    # The (n+1, m+1) grid of a controllers.Command is accepted and masked.
+    grid = np.full((3, 3), 0.05)
+    env.step(grid)
+    np.testing.assert_array_equal(env.physics.data.ctrl[env.task._act_ids], 0.05)
 
 
 def test_timestep_must_divide_the_period():
@@ -165,7 +178,7 @@ def _change_instants(times, obs):
 
 def test_tracker_rate_and_delay():
     rate, delay, steps = 7.0, 0.1, 30  # the prototype's 7 Hz camera; 1.5 s
-    period, dt = 0.05, 0.002
+    period, dt = _small().controller.period, _small().twin.timestep
     eps = 1e-9
     times, obs, subs = _open_loop(_small(rate=rate), steps)
     sub_t = np.array([t for t, _ in subs])
@@ -196,8 +209,9 @@ def test_tracker_rate_and_delay():
 def test_tracker_noise_has_configured_deviation():
     sigma, steps = 0.01, 40  # metres
     times, obs, subs = _open_loop(_small(noise=sigma, seed=3), steps)
-    frames = {round(t / 0.002): xy for t, xy in subs}
-    truth = np.array([frames[round(t / 0.002)] for t in times])
+    dt = _small().twin.timestep
+    frames = {round(t / dt): xy for t, xy in subs}
+    truth = np.array([frames[round(t / dt)] for t in times])
     err = (obs - truth).ravel()  # 41 samples x 2 objects x 2 axes = 164 draws
     # Sample std of 164 normal draws: relative standard error 1/sqrt(2*163) ~ 5.5%;
     # 20% is 3.6 standard errors.
@@ -227,18 +241,22 @@ def test_closed_loop_delivers_and_agrees_with_analytic(law):
     assert s["converged_at"] is not None, s["arrival_times"]
     assert s["objects_lost"] == 0 and s["warnings"] == {}
     ref = analytic.run(sc).summary["converged_at"]
-    # Tolerance: the analytic model's surface jumps to each command, the twin's actuators
-    # move it through servos (and a box slides on a contact with finite stiffness), so the
-    # twin lags by about the servo settling time; we allow 0.25 s (5 control periods) plus
-    # 5% of the transit time for contact and seam losses.
-    assert s["converged_at"] == pytest.approx(ref, abs=0.25 + 0.05 * ref)
+    # The twin starts from its flat home pose and its actuators reach the first command
+    # through the lag tau, while the analytic engine starts its lagging actuators at the
+    # first command; a first-order lag delays the time integral of the tilt by exactly tau,
+    # so the twin arrives tau later. The rest, 0.1 s (two control periods) plus 1% of the
+    # run, covers the servo's inner loop (5 timesteps), contact settling and the
+    # seams (measured: 0.05-0.06 s on all three laws).
+    assert s["converged_at"] == pytest.approx(ref + TRACK_TAU, abs=0.1 + 0.01 * ref)
     # Every sample recorded, at the control instants.
     assert len(res.trajectory) == round(sc.duration / sc.controller.period) + 1
     np.testing.assert_allclose(np.diff(res.trajectory.time), sc.controller.period, atol=1e-9)
 
 
-def test_halving_the_timestep_moves_arrivals_by_under_2_percent():
-    sc = parse(TRACK.format(law="wave"))
+@pytest.mark.parametrize("law", ["funnel", "wave"])
+def test_halving_the_timestep_moves_arrivals_by_under_2_percent(law):
+    # The accuracy criterion of issue 3, item 6, at the scenario's default timestep.
+    sc = parse(TRACK.format(law=law))
     dt = sc.twin.timestep
     fine = sc.replace(twin=dataclasses.replace(sc.twin, timestep=dt / 2))
     a = np.array(twin.run(sc).summary["arrival_times"], float)

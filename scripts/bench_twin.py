@@ -1,0 +1,308 @@
+"""Benchmark of the MuJoCo twin (issue 3, item 6). Not a test: it prints figures.
+
+Sections (all on one thread; MuJoCo steps single-threaded unless a thread pool is set):
+
+1. ``rtf``: real-time factor of the paper's S(5,6) with 20 objects: the bare ``mj_step``
+   loop under the wave law's command at the start, and the whole closed loop
+   (`lsan_mj.twin.run`, with its per-step bookkeeping), for the model as built and with
+   MuJoCo's CG solver instead (a candidate model.py setting, priced in the same run).
+2. ``scaling``: mean ``mj_step`` time from S(4,4) to S(32,32) with objects in proportion
+   (20 per 30 cells, as in the paper), for the panel mechanism as built, with the CG
+   solver, and for ``build_spec(..., open_chain=True)`` (each panel on its own slide and
+   hinges, no shared actuators); the exponent of a log-log fit of step time against cells.
+3. ``accuracy`` (``--accuracy``): the paper's S(5,6) closed loop at ``dt`` and ``dt / 2``,
+   and, as a control, with one object's start moved by 1 um at each timestep.
+4. ``profile`` (``--profile``): MuJoCo's timers and the step time under option variants.
+
+The paper's actuators are ideal (Z = Z_com); the twin's would then step the surface and
+throw the objects, so the benchmark gives them a lag ``--time-constant`` (0.5 s).
+
+Usage: ``python scripts/bench_twin.py [--timestep 0.005] [--sizes 4 8 16 32] [--steps 40]
+[--duration 60] [--accuracy [--accuracy-duration 30] [--laws wave]] [--profile]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import dataclasses
+import os
+import time
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # scripts may set it; the library never does
+
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+import controllers  # noqa: E402
+from lsan_mj import model as model_builder  # noqa: E402
+from lsan_mj import scenario as scenario_mod  # noqa: E402
+from lsan_mj import twin  # noqa: E402
+from lsan_mj.layout import Layout  # noqa: E402
+
+# Objects per cell in the paper's study: 20 objects on S(5,6) (paper, "Numerical Simulations").
+OBJECTS_PER_CELL = 20 / 30
+
+
+def grid_scenario(k: int, base: scenario_mod.Scenario) -> scenario_mod.Scenario:
+    """S(k, k) with the paper's cells, stroke and law, objects in proportion to cells
+    (uniform at random, seed 0), and the base scenario's actuator and twin settings."""
+    count = max(1, round(OBJECTS_PER_CELL * k * k))
+    layout = Layout.grid(k, k, cell_size=base.layout.cell_size, stroke=base.layout.stroke)
+    positions = scenario_mod.random_positions(layout, count, np.random.default_rng(0))
+    return base.replace(layout=layout, name=f"S({k},{k})").with_objects(positions=positions)
+
+
+def compiled(sc, *, open_chain: bool = False, solver=None) -> mujoco.MjModel:
+    """The scenario's model; ``solver`` (a ``mujoco.mjtSolver``) overrides the model's."""
+    if open_chain:
+        m = model_builder.build_spec(sc, open_chain=True).compile()
+    else:
+        m = model_builder.build_model(sc)
+    m.opt.timestep = sc.twin.timestep
+    if solver is not None:
+        m.opt.solver = solver
+    return m
+
+
+@contextlib.contextmanager
+def solver_override(solver):
+    """Make `lsan_mj.model.build_model` (as `twin.run` calls it) use ``solver``.
+
+    Benchmark only: it prices a model.py setting before its owner adopts it.
+    """
+    original = model_builder.build_model
+
+    def build(scenario, **kw):
+        m = original(scenario, **kw)
+        m.opt.solver = solver
+        return m
+
+    model_builder.build_model = build
+    try:
+        yield
+    finally:
+        model_builder.build_model = original
+
+
+def held_command(sc, m: mujoco.MjModel) -> np.ndarray:
+    """``(nu,)`` ctrl: the law's heights at the initial positions, or 0 for open chains."""
+    ctrl = np.zeros(m.nu)
+    lay = sc.layout
+    heights = controllers.make(sc)(sc.objects.positions[None]).heights[0]
+    for (ia, ja), h in zip(lay.actuators, heights[lay.actuator_mask], strict=True):
+        i = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"act_{ia}_{ja}")
+        if i >= 0:
+            ctrl[i] = h
+    return ctrl
+
+
+def step_time(m: mujoco.MjModel, ctrl: np.ndarray, steps: int, warmup: int) -> dict:
+    """Mean wall time of one ``mj_step``, s, after ``warmup`` steps under held ``ctrl``."""
+    d = mujoco.MjData(m)
+    key = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home")
+    if key >= 0:
+        mujoco.mj_resetDataKeyframe(m, d, key)
+    d.ctrl[:] = ctrl
+    mujoco.mj_step(m, d, warmup)
+    iters = nefc = ncon = 0
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        mujoco.mj_step(m, d)
+    wall = (time.perf_counter() - t0) / steps
+    # Solver statistics over a few more steps (outside the timed loop).
+    for _ in range(10):
+        mujoco.mj_step(m, d)
+        iters += d.solver_niter[0]
+        nefc += d.nefc
+        ncon += d.ncon
+    warn = {w: int(c) for w, c in zip(mujoco.mjtWarning.__members__, d.warning.number,
+                                      strict=False) if c}
+    return {"step": wall, "iters": iters / 10, "nefc": nefc / 10, "ncon": ncon / 10,
+            "nv": m.nv, "warnings": warn}
+
+
+def fit_exponent(cells, times) -> float:
+    return float(np.polyfit(np.log(cells), np.log(times), 1)[0])
+
+
+def section_rtf(base, duration: float, steps: int) -> None:
+    dt = base.twin.timestep
+    sc = base.replace(duration=duration)
+    for label, solver in (("as built", None), ("CG solver", mujoco.mjtSolver.mjSOL_CG)):
+        m = compiled(base, solver=solver)
+        r = step_time(m, held_command(base, m), steps=max(steps, 1000), warmup=200)
+        print(f"[rtf] S(5,6), {base.n_objects} objects, timestep {dt:g} s, {label} "
+              f"(solver {mujoco.mjtSolver(m.opt.solver).name}): nv {r['nv']}, nefc "
+              f"{r['nefc']:.0f}, iterations {r['iters']:.1f}")
+        print(f"[rtf]   bare mj_step at the start: {r['step'] * 1e6:.1f} us/step -> real-time "
+              f"factor {dt / r['step']:.1f}")
+        t0 = time.perf_counter()
+        with solver_override(solver) if solver is not None else contextlib.nullcontext():
+            res = twin.run(sc)
+        wall = time.perf_counter() - t0
+        s = res.summary
+        print(f"[rtf]   twin.run closed loop ({base.controller.name}, {duration:g} s): "
+              f"{wall:.2f} s wall -> real-time factor {duration / wall:.1f} (model build and "
+              f"per-step bookkeeping included); converged_at {s['converged_at']}, peak force "
+              f"{s['peak_actuator_force']:.0f} N, residual {s['max_constraint_residual']:.2e} m, "
+              f"lost {s['objects_lost']}, warnings {s['warnings']}")
+
+
+def section_scaling(base, sizes, steps: int) -> None:
+    print(f"[scaling] {'surface':>9} {'cells':>5} {'objs':>5} {'nv':>6} {'panel us':>10} "
+          f"{'nefc':>6} {'iters':>5} {'panel CG us':>11} {'iters':>5} {'open us':>9} "
+          f"{'panel/open':>10} {'CG/open':>8}")
+    cells = []
+    times: dict[str, list[float]] = {"panel": [], "panel CG": [], "open": []}
+    for k in sizes:
+        sc = grid_scenario(k, base)
+        warm = max(20, steps // 2)
+        runs = {}
+        for name, kw in (("panel", {}), ("panel CG", {"solver": mujoco.mjtSolver.mjSOL_CG}),
+                         ("open", {"open_chain": True})):
+            m = compiled(sc, **kw)
+            runs[name] = step_time(m, held_command(sc, m), steps, warm)
+            times[name].append(runs[name]["step"])
+        cells.append(k * k)
+        a, c, b = runs["panel"], runs["panel CG"], runs["open"]
+        warn = {n: r["warnings"] for n, r in runs.items() if r["warnings"]}
+        print(f"[scaling] {f'S({k},{k})':>9} {k * k:>5} {sc.n_objects:>5} {a['nv']:>6} "
+              f"{a['step'] * 1e6:>10.1f} {a['nefc']:>6.0f} {a['iters']:>5.1f} "
+              f"{c['step'] * 1e6:>11.1f} {c['iters']:>5.1f} {b['step'] * 1e6:>9.1f} "
+              f"{a['step'] / b['step']:>10.2f} {c['step'] / b['step']:>8.2f}"
+              + (f"  warnings {warn}" if warn else ""))
+    print("[scaling] fitted exponent (step time ~ cells^p): " + ", ".join(
+        f"{name} p = {fit_exponent(cells, t):.3f}" for name, t in times.items()))
+
+
+def section_accuracy(base, duration: float, laws) -> None:
+    """Halve the timestep; and, at each timestep, move one object's start by 1 um.
+
+    On a pile of 20 colliding objects, arrival times (last entries into the reference
+    cell) are chaotic: the 1 um control run shows how much of the timestep's effect is
+    sensitivity to any perturbation rather than integration error.
+    """
+    dt = base.twin.timestep
+    # Random starts may overlap a wall (the paper's seed-0 positions put objects 5 and 8
+    # within one radius of it); the wall then expels them with a speed set by its
+    # timestep-scaled stiffness, which would dominate the comparison. Start them clear.
+    size, extent = base.objects.size, np.array(base.layout.extent)
+    start = np.clip(base.objects.positions, size, extent - size)
+    moved_in = np.flatnonzero((start != base.objects.positions).any(-1))
+    if moved_in.size:
+        print(f"[accuracy] objects {moved_in.tolist()} start within one radius ({size:g} m) "
+              "of a wall; moved clear of it")
+    base = base.with_objects(positions=start)
+
+    def arrivals(sc):
+        s = twin.run(sc).summary
+        return np.array([np.nan if v is None else v for v in s["arrival_times"]]), s
+
+    def change(a, b):
+        rel = np.abs(a - b) / np.maximum(b, 1e-9) * 100
+        return f"max {np.nanmax(rel):.2f}%, median {np.nanmedian(rel):.2f}%"
+
+    print(f"[accuracy] S(5,6) closed loop, {duration:g} s, timestep {dt:g} s vs {dt / 2:g} s")
+    for law in laws:
+        sc = base.with_controller(name=law).replace(duration=duration)
+        moved = sc.objects.positions.copy()
+        moved[0, 0] += 1e-6  # metres
+        out = {}
+        for h in (dt, dt / 2):
+            s_h = sc.replace(twin=dataclasses.replace(sc.twin, timestep=h))
+            out[h] = arrivals(s_h)
+            out[h, "moved"] = arrivals(s_h.with_objects(positions=moved))
+        a, b = out[dt], out[dt / 2]
+        print(f"[accuracy] {law:>11}: converged_at {a[1]['converged_at']} vs "
+              f"{b[1]['converged_at']} s; arrival times {change(a[0], b[0])}")
+        for h in (dt, dt / 2):
+            print(f"[accuracy] {'':>11}  object 0 moved 1 um at {h:g} s: arrival times "
+                  f"{change(out[h, 'moved'][0], out[h][0])}")
+
+
+def section_profile(base, sizes, steps: int) -> None:
+    variants = {
+        "as built": {},
+        "integrator Euler": {"integrator": mujoco.mjtIntegrator.mjINT_EULER},
+        "jacobian dense": {"jacobian": mujoco.mjtJacobian.mjJAC_DENSE},
+        "jacobian sparse": {"jacobian": mujoco.mjtJacobian.mjJAC_SPARSE},
+        "cone pyramidal": {"cone": mujoco.mjtCone.mjCONE_PYRAMIDAL},
+        "cone elliptic": {"cone": mujoco.mjtCone.mjCONE_ELLIPTIC},
+        "solver CG": {"solver": mujoco.mjtSolver.mjSOL_CG},
+        "iterations 10": {"iterations": 10},
+        "tolerance 1e-6": {"tolerance": 1e-6},
+    }
+    for k in sizes:
+        sc = grid_scenario(k, base)
+        m0 = compiled(sc)
+        opt = m0.opt
+        print(f"[profile] S({k},{k}): integrator {opt.integrator}, solver {opt.solver}, "
+              f"cone {opt.cone}, jacobian {opt.jacobian}, iterations {opt.iterations}, "
+              f"tolerance {opt.tolerance:g}")
+        d = mujoco.MjData(m0)
+        d.ctrl[:] = held_command(sc, m0)
+        mujoco.mj_step(m0, d, 50)
+        # MuJoCo's timers run only with a clock callback (MuJoCo docs, "mjcb_time").
+        mujoco.set_mjcb_time(time.perf_counter)
+        try:
+            for timer in d.timer:
+                timer.duration, timer.number = 0.0, 0
+            mujoco.mj_step(m0, d, steps)
+        finally:
+            mujoco.set_mjcb_time(None)
+        timers = {t.name[len("mjTIMER_"):].lower(): d.timer[t.value].duration
+                  for t in mujoco.mjtTimer.__members__.values() if t.name != "mjNTIMER"}
+        total = timers.pop("step")
+        timers.pop("forward")
+        print("[profile]   share of mj_step: " + ", ".join(
+            f"{name} {dur / total * 100:.0f}%"
+            for name, dur in sorted(timers.items(), key=lambda kv: -kv[1])[:7]))
+        ctrl = held_command(sc, m0)
+        for name, change in variants.items():
+            m = compiled(sc)
+            for field, value in change.items():
+                setattr(m.opt, field, value)
+            r = step_time(m, ctrl, steps, max(20, steps // 2))
+            print(f"[profile]   {name:>16}: {r['step'] * 1e6:9.1f} us/step, iterations "
+                  f"{r['iters']:5.1f}, nefc {r['nefc']:6.0f}"
+                  + (f", warnings {r['warnings']}" if r["warnings"] else ""))
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--sizes", type=int, nargs="+", default=[4, 8, 16, 32])
+    p.add_argument("--steps", type=int, default=200, help="timed steps per size")
+    p.add_argument("--duration", type=float, default=60.0,
+                   help="simulated seconds of the closed-loop real-time-factor run")
+    p.add_argument("--accuracy", action="store_true", help="run the timestep check")
+    p.add_argument("--accuracy-duration", type=float, default=600.0)
+    p.add_argument("--laws", nargs="+", default=["funnel", "distributed", "wave"])
+    p.add_argument("--profile", action="store_true")
+    p.add_argument("--skip", nargs="*", default=[], choices=["rtf", "scaling"])
+    p.add_argument("--timestep", type=float, default=None,
+                   help="physics timestep, s (default: the scenario's [twin] timestep)")
+    p.add_argument("--time-constant", type=float, default=0.5,
+                   help="actuator lag tau, s. The paper's ideal actuators (0) step the surface "
+                   "and throw objects; 0.5 s keeps a 1 m step's deceleration (1 m / tau^2 = "
+                   "4 m/s^2) below g (default: %(default)s)")
+    args = p.parse_args()
+    base = scenario_mod.load("paper_s56")
+    base = base.replace(actuators=dataclasses.replace(base.actuators,
+                                                      time_constant=args.time_constant))
+    if args.timestep is not None:
+        base = base.replace(twin=dataclasses.replace(base.twin, timestep=args.timestep))
+    print(f"[bench] mujoco {mujoco.__version__}, paper S(5,6) timestep "
+          f"{base.twin.timestep:g} s, control period {base.controller.period:g} s")
+    if "rtf" not in args.skip:
+        section_rtf(base, args.duration, args.steps)
+    if "scaling" not in args.skip:
+        section_scaling(base, args.sizes, args.steps)
+    if args.accuracy:
+        section_accuracy(base, args.accuracy_duration, args.laws)
+    if args.profile:
+        section_profile(base, [args.sizes[0], args.sizes[-1]], args.steps)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,41 @@
+"""The twin's panels against eqs. kinematic_1/kinematic_2 at steady state."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from lsan_mj import checks
+from lsan_mj import scenario as sc
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("name,configs", [("paper_s56", 8), ("track10", 8), ("prototype_t", 4)])
+def test_panels_match_paper_kinematics(name, configs):
+    r = checks.check_kinematics(sc.load(ROOT / "scenarios" / f"{name}.toml"), configs=configs,
+                                seed=3)
+    assert r["warnings"] == 0
+    assert r["max_pitch_error_deg"] < 0.1
+    assert r["max_roll_error_deg"] < 0.1
+    assert r["residual_rms_mm"] < 0.5
+    assert len(r["per_cell"]) == len(sc.load(ROOT / "scenarios" / f"{name}.toml").layout.cells)
+
+
+def test_random_legal_heights_are_legal_and_flat():
+    import numpy as np
+
+    from lsan_mj import kinematics
+    s = sc.load(ROOT / "scenarios" / "paper_s56.toml")
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        h = checks.random_legal_heights(s, rng)
+        s.layout.check_heights(h)
+        assert np.abs(kinematics.planarity_residual(h)).max() < 1e-12
+
+
+def test_check_is_deterministic():
+    s = sc.load(ROOT / "scenarios" / "track10.toml")
+    assert checks.check_kinematics(s, configs=2, seed=5) == checks.check_kinematics(
+        s, configs=2, seed=5)

@@ -1,0 +1,154 @@
+"""The twin against textbook mechanics (closed forms, not our own code).
+
+* block on a static incline: stays iff tan(theta) <= mu, else s(t) = g (sin - mu cos) t^2 / 2;
+* solid sphere rolling without slipping: a = (5/7) g sin(theta);
+* actuator: first-order lag z(t) = dz (1 - exp(-t / tau)); a long move at the speed limit.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from lsan_mj import model as mdl
+from lsan_mj import scenario as sc
+
+G = 9.81
+
+
+def _incline(shape: str, mu: float, tan_theta: float, size: float = 0.1):
+    """A 1-cell surface tilted about y (west high) and held there by its actuators; the
+    object set at rest on the plane, 1 m from the west edge, aligned with the panel."""
+    s = sc.parse(f"""
+[surface]
+columns = 1
+rows = 1
+cell = [4.0, 4.0]
+stroke = {max(4.0 * tan_theta, 0.1)}
+[reference]
+cell = [1, 1]
+[objects]
+positions = [[3.5, 2.0]]
+shape = "{shape}"
+size = {size}
+friction = {mu}
+viscous_friction = 0.0
+""")
+    m = mdl.build_model(s)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    h = 4.0 * tan_theta
+    for name, z in (("act_0_0", h), ("act_0_1", h), ("act_1_0", 0.0), ("act_1_1", 0.0)):
+        d.ctrl[m.actuator(name).id] = z
+    for _ in range(300):  # the object waits at the low east end while the panel tilts
+        mujoco.mj_step(m, d)
+    theta = np.arctan(tan_theta)
+    rest, _ = mdl.object_geometry(shape, size)
+    normal = np.array([np.sin(theta), 0.0, np.cos(theta)])
+    downhill = np.array([np.cos(theta), 0.0, -np.sin(theta)])
+    start = np.array([0.0, 2.0, h]) + 1.0 * downhill / 1.0 + rest * normal
+    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    d.qpos[adr : adr + 3] = start
+    quat = np.zeros(4)
+    mujoco.mju_axisAngle2Quat(quat, [0.0, 1.0, 0.0], theta)
+    d.qpos[adr + 3 : adr + 7] = quat
+    sp = m.jnt_qposadr[m.joint("obj_0_spin").id]
+    d.qpos[sp : sp + 4] = [1, 0, 0, 0]
+    d.qvel[m.jnt_dofadr[m.joint("obj_0").id] :] = 0.0
+    mujoco.mj_forward(m, d)
+    return m, d, downhill, start, theta
+
+
+def _run(m, d, seconds, start, downhill, adr):
+    times, dist = [], []
+    for _ in range(round(seconds / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+        times.append(d.time)
+        dist.append(float(np.dot(d.qpos[adr : adr + 3] - start, downhill)))
+    return np.array(times), np.array(dist)
+
+
+@pytest.mark.parametrize("mu,tan_theta", [(0.3, 0.5), (0.1, 0.4), (0.0, 0.25)])
+def test_block_slides_with_textbook_acceleration(mu, tan_theta):
+    m, d, downhill, start, theta = _incline("box", mu, tan_theta)
+    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    t0 = d.time
+    t, s = _run(m, d, 0.8, start, downhill, adr)
+    expected = G * (np.sin(theta) - mu * np.cos(theta)) * (t - t0) ** 2 / 2
+    np.testing.assert_allclose(s[-1], expected[-1], rtol=0.02)
+    assert d.warning.number.sum() == 0
+
+
+@pytest.mark.parametrize("mu,tan_theta", [(0.3, 0.29), (0.5, 0.25), (0.02, 0.01)])
+def test_block_stays_put_below_the_friction_angle(mu, tan_theta):
+    m, d, downhill, start, theta = _incline("box", mu, tan_theta)
+    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    _run(m, d, 0.2, start, downhill, adr)  # let the contact load up
+    p0 = d.qpos[adr : adr + 3].copy()
+    _run(m, d, 1.0, start, downhill, adr)
+    creep = float(np.dot(d.qpos[adr : adr + 3] - p0, downhill)) / 1.0
+    # Soft contacts creep (MuJoCo docs, "Contact"); measured creep speeds are reported
+    # in docs/seams.md. A sliding block would have moved g (sin - mu cos) / 2 >= 0.1 m.
+    assert abs(creep) < 1e-3, f"creep {creep * 1e3:.3f} mm/s"
+
+
+@pytest.mark.parametrize("tan_theta", [0.1, 0.3, 0.5])
+def test_sphere_rolls_without_slipping_at_five_sevenths_g_sin(tan_theta):
+    m, d, downhill, start, theta = _incline("sphere", 0.5, tan_theta)
+    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    t0 = d.time
+    t, s = _run(m, d, 0.8, start, downhill, adr)
+    expected = (5.0 / 7.0) * G * np.sin(theta) * (t - t0) ** 2 / 2
+    np.testing.assert_allclose(s[-1], expected[-1], rtol=0.02)
+
+
+def _lift(time_constant: float, speed: float, force: float, gravity: float, step: float):
+    s = sc.parse(f"""
+[surface]
+columns = 1
+rows = 1
+cell = [0.3, 0.3]
+stroke = 0.1
+[reference]
+cell = [1, 1]
+[objects]
+positions = [[0.15, 0.15]]
+[actuators]
+time_constant = {time_constant}
+speed_limit = {speed}
+force_limit = {force}
+[physics]
+gravity = {gravity}
+""")
+    m = mdl.build_model(s, with_objects=False)
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    d.ctrl[:] = step  # all four corners: a level lift, planarity kept
+    adr = m.jnt_qposadr[m.joint("slide_0_0").id]
+    t, z = [], []
+    for _ in range(round(3.0 / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+        t.append(d.time)
+        z.append(d.qpos[adr])
+    return np.array(t), np.array(z)
+
+
+@pytest.mark.parametrize("tau", [0.2, 0.5])
+def test_actuator_step_follows_first_order_lag(tau):
+    step = 0.05
+    t, z = _lift(tau, 0.0, 0.0, 9.81, step)
+    expected = step * (1 - np.exp(-t / tau))
+    assert np.abs(z - expected).max() < 0.02 * step
+
+
+def test_long_move_runs_at_the_speed_limit():
+    v = 0.023  # m/s, Firgelli L12-I (paper)
+    t, z = _lift(0.0, v, 43.0, 0.0, 0.09)  # no gravity: no load on the motor
+    mid = (z > 0.02) & (z < 0.07)
+    speed = np.polyfit(t[mid], z[mid], 1)[0]
+    assert speed == pytest.approx(v, rel=0.02)
+    # With the panel's weight the climb is slower than the no-load speed, as on a DC motor.
+    t, z = _lift(0.0, v, 43.0, 9.81, 0.09)
+    mid = (z > 0.02) & (z < 0.07)
+    assert np.polyfit(t[mid], z[mid], 1)[0] < v
