@@ -174,7 +174,7 @@ class Layout:
 
     @cached_property
     def constraint_matrix(self) -> np.ndarray:
-        """``(C, A)`` planarity constraints ``Z1 - Z2 + Z3 - Z4 = 0`` (eq. ``4-1``), one row a cell."""
+        """``(C, A)`` planarity constraints ``Z1 - Z2 + Z3 - Z4 = 0`` (eq. ``4-1``), by cell."""
         a = np.zeros((len(self.cells), len(self.actuators)))
         rows = np.arange(len(self.cells))
         for corner, sign in enumerate((1.0, -1.0, 1.0, -1.0)):

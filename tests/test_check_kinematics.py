@@ -14,20 +14,20 @@ ROOT = Path(__file__).resolve().parents[1]
 
 @pytest.mark.parametrize("name,configs", [("paper_s56", 8), ("track10", 8), ("prototype_t", 4)])
 def test_panels_match_paper_kinematics(name, configs):
-    r = checks.check_kinematics(sc.load(ROOT / "scenarios" / f"{name}.toml"), configs=configs,
+    r = checks.check_kinematics(sc.load(name), configs=configs,
                                 seed=3)
     assert r["warnings"] == 0
     assert r["max_pitch_error_deg"] < 0.1
     assert r["max_roll_error_deg"] < 0.1
     assert r["residual_rms_mm"] < 0.5
-    assert len(r["per_cell"]) == len(sc.load(ROOT / "scenarios" / f"{name}.toml").layout.cells)
+    assert len(r["per_cell"]) == len(sc.load(name).layout.cells)
 
 
 def test_random_legal_heights_are_legal_and_flat():
     import numpy as np
 
     from lsan_mj import kinematics
-    s = sc.load(ROOT / "scenarios" / "paper_s56.toml")
+    s = sc.load("paper_s56")
     rng = np.random.default_rng(0)
     for _ in range(50):
         h = checks.random_legal_heights(s, rng)
@@ -36,6 +36,6 @@ def test_random_legal_heights_are_legal_and_flat():
 
 
 def test_check_is_deterministic():
-    s = sc.load(ROOT / "scenarios" / "track10.toml")
+    s = sc.load("track10")
     assert checks.check_kinematics(s, configs=2, seed=5) == checks.check_kinematics(
         s, configs=2, seed=5)

@@ -25,15 +25,15 @@ def _scenario(surface: str, objects: str = "positions = [[0.5, 0.5]]", extra: st
 
 @pytest.mark.parametrize("name", MODELS)
 def test_checked_in_model_equals_generator(name):
-    # Regenerate with: lsan model scenarios/NAME.toml -o models/NAME.xml
-    s = sc.load(ROOT / "scenarios" / f"{name}.toml")
+    # Regenerate with: lsan model NAME -o models/NAME.xml
+    s = sc.load(name)
     assert (ROOT / "models" / f"{name}.xml").read_text() == mdl.to_xml(s)
 
 
 @pytest.mark.parametrize("name", MODELS)
 def test_model_steps_one_second_without_warnings(name):
     """Menagerie-style: compile the checked-in file, 1 s of quasi-random legal commands."""
-    s = sc.load(ROOT / "scenarios" / f"{name}.toml")
+    s = sc.load(name)
     m = mujoco.MjModel.from_xml_path(str(ROOT / "models" / f"{name}.xml"))
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, m.key("home").id)
