@@ -45,6 +45,7 @@ __all__ = [
     "actuator_params",
     "panel_params",
     "object_geometry",
+    "start_positions",
     "build_spec",
     "build_model",
     "to_xml",
@@ -68,22 +69,37 @@ PANEL_THICKNESS_RATIO = 0.01
 TIP_MASS = 0.03
 # Mass of a corner shoe (a small slider under the panel), kg; the same as a rod tip.
 SHOE_MASS = 0.03
-# Servo lag of the actuator's inner position loop, in physics timesteps: the slide is an
-# overdamped servo (joint damping d, stiffness kp = d / tau_s) with tau_s = 5 timesteps,
-# fast against every commanded lag and stable with the explicit kp (kp dt / d = 0.2).
-SERVO_LAG_STEPS = 2
+# Time-based parameters are physical (seconds), independent of the timestep, so that
+# halving [twin] timestep changes the integration, not the model. A floor of a few
+# timesteps applies only where the explicit integration needs it for stability; at every
+# timestep up to 5 ms (the twin scenarios' 0.005 s and finer) no floor is active.
+#
+# Servo lag of the actuator's inner position loop, s: the slide is an overdamped servo
+# (joint damping d, stiffness kp = d / tau_s). 4 ms: fast against every commanded lag
+# (>= 0.2 s in our scenarios; the L12-I's 100 mm stroke takes 4.3 s at 23 mm/s), and the
+# cascade's step response then stays within 2 % of the first-order lag for tau >= 0.2 s
+# (its error is first order in tau_s / tau; tests/test_contact_physics.py). Floor
+# SERVO_LAG_MIN_STEPS timesteps: with the armature kp tau_s^2 below, the explicit kp and
+# implicit damping of one slide are stable for dt < (1 + sqrt 5) tau_s (linear analysis
+# of MuJoCo's implicitfast step); the floor keeps dt <= 2 tau_s (inactive up to 8 ms).
+SERVO_LAG = 0.004
+SERVO_LAG_MIN_STEPS = 0.5
 # Static sag the servo may show under its mean load when no speed limit sets kp, metres.
 SERVO_SAG = 1e-4
-# Slide armature in units of kp dt^2 (see `actuator_params`).
-ARMATURE_RATIO = 4.0
-# Equality (corner connect) solref, in timesteps: 2 dt is the stiffest MuJoCo accepts
-# without its solref safety clamp (MuJoCo docs, "Solver parameters": timeconst >= 2 dt).
-EQ_SOLREF_STEPS = 2.0
+# Equality (corner connect) solref timeconst, s: 4 ms, near-rigid (residuals < 0.5 mm in
+# tests/test_check_kinematics.py). Floor 2 dt: MuJoCo clamps any smaller timeconst to 2 dt
+# itself (MuJoCo docs, "Solver parameters": timeconst >= 2 dt, the refsafe flag), so above
+# dt = 2 ms the connects are as stiff as the timestep allows (10 ms at 5 ms).
+EQ_TIMECONST = 0.004
+EQ_MIN_STEPS = 2.0
 EQ_SOLIMP = (0.95, 0.99, 0.001)  # near-rigid connects (MuJoCo docs, "solimp")
-# Wall contact: the contact's spring period in timesteps (solref given as -stiffness,
-# -damping; MuJoCo docs "Solver parameters", negative solref), resolved by 40 steps
-# (measured: restitution within 0.02 of the setting for e >= 0.5; 20 steps: 0.04).
-WALL_PERIOD_STEPS = 40.0
+# Wall contact: the period of the contact's unit-mass spring, s (solref given as
+# -stiffness, -damping; MuJoCo docs "Solver parameters", negative solref). 0.1 s: a 1 m/s
+# object sinks v T / (2 pi) = 16 mm into the wall. Floor 20 timesteps: resolved by fewer
+# steps the bounce's restitution drifts (measured: within 0.02 of the setting for e >= 0.5
+# at 40 steps, 0.04 at 20 steps); the floor acts only at timesteps above 5 ms.
+WALL_PERIOD = 0.1
+WALL_PERIOD_MIN_STEPS = 20.0
 WALL_SOLIMP = (0.99, 0.99, 0.001)
 # Puck (cylinder) half-height as a fraction of its radius: a puck 2 r wide, r/2 tall.
 PUCK_HALF_HEIGHT = 0.25
@@ -111,9 +127,24 @@ class ActuatorParams:
     """Reflected inertia on the slide, kg."""
 
 
-SEAMS = ("overlap", "corner", "exact")
+SEAMS = ("overlap", "bevel", "corner", "exact")
 """Seam designs of `panel_params` (docs/seams.md); the first is the default. ``corner``
-passes every seam but kicks objects at its plates' inner edges (docs/seams.md)."""
+passes every seam but kicks objects at its plates' inner edges; ``bevel`` is ``corner``
+with every top edge of every plate chamfered (convex meshes, docs/seams.md)."""
+# Chamfer of the ``bevel`` design's plates: every top edge drops BEVEL_DROP (m; at most
+# half the plate thickness) at the slope BEVEL_SLOPE (4 mm over 4 cm on the paper's 2 m
+# cells, 1.5 mm over 15 mm on the prototype's 3 mm plates). The drop is well more than the
+# object-panel contact sink (soft contact: an acceleration, the same for every object
+# mass; measured in docs/seams.md), so an object sunk into one plate meets the next one's
+# chamfer, never its vertical side.
+BEVEL_DROP = 0.004
+BEVEL_SLOPE = 0.1
+
+
+def bevel_chamfer(layout: Layout) -> tuple[float, float]:
+    """``(drop, width)`` of the ``bevel`` plates' chamfer, m."""
+    drop = min(BEVEL_DROP, 0.5 * PANEL_THICKNESS_RATIO * min(layout.cell_size))
+    return drop, drop / BEVEL_SLOPE
 # Corner plates reach this far (as a fraction of the plate thickness) past the middle of
 # the largest in-plane cell size the stroke allows, so that the two plates of an edge
 # still overlap by one thickness at full tilt (docs/seams.md).
@@ -169,10 +200,13 @@ def panel_params(layout: Layout, *, seam: str = "overlap") -> PanelParams:
     if seam == "exact":
         return PanelParams(mass=mass, thickness=thickness, lo=(0.0, 0.0), hi=(w, l_),
                            seam=seam)
-    if seam == "corner":
+    if seam in ("corner", "bevel"):
         # In the panel frame P2 = (W / cos(theta), 0) and P4 = (DZ2 sin(theta),
         # sqrt(L^2 + DZ2^2 cos(theta)^2)): the in-plane sizes peak at |DZ| = l.
         margin = CORNER_PLATE_MARGIN * thickness
+        if seam == "bevel":
+            # The two plates of an edge overlap by both chamfers at full tilt: no dip.
+            margin += bevel_chamfer(layout)[1]
         ex = math.hypot(w, layout.stroke) / 2 + margin
         ey = math.hypot(l_, layout.stroke) / 2 + margin
         return PanelParams(mass=mass, thickness=thickness, lo=(0.0, 0.0), hi=(ex, ey),
@@ -216,6 +250,64 @@ def object_geometry(shape: str, size: float) -> tuple[float, float]:
     raise ValueError(f"unknown object shape {shape!r}")
 
 
+def servo_lag(timestep: float) -> float:
+    """The servo's inner-loop lag tau_s, s: `SERVO_LAG`, floored at
+    `SERVO_LAG_MIN_STEPS` timesteps (stability of the explicit servo stiffness)."""
+    return max(SERVO_LAG, SERVO_LAG_MIN_STEPS * timestep)
+
+
+def eq_timeconst(timestep: float) -> float:
+    """Corner-connect solref timeconst, s: `EQ_TIMECONST`, floored at `EQ_MIN_STEPS` dt."""
+    return max(EQ_TIMECONST, EQ_MIN_STEPS * timestep)
+
+
+def wall_period(timestep: float) -> float:
+    """Wall contact spring period, s: `WALL_PERIOD`, floored at `WALL_PERIOD_MIN_STEPS` dt."""
+    return max(WALL_PERIOD, WALL_PERIOD_MIN_STEPS * timestep)
+
+
+def start_positions(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
+    """``(positions (N, 2) m, shift (N,) m)``: where the twin starts the objects.
+
+    A scenario's positions are points (the paper's objects are point masses); the twin's
+    objects have a size r (``[objects] size``: radius, or half side of a box). An object
+    whose centre lies closer than r to a wall (every boundary edge of the mask, holes
+    included) would start inside it and be expelled by the wall contact at a speed set by
+    the contact stiffness. The twin moves it straight away from each such wall until its
+    side touches it: a shift of at most r per wall (``shift``, reported by `lsan_mj.twin.run`
+    as ``start_shift``). Objects that still overlap each other are refused with a
+    `ScenarioError` naming both (there is no small shift that is right for both).
+    """
+    from lsan_mj.scenario import ScenarioError
+
+    r = scenario.objects.size
+    pos = np.array(scenario.objects.positions, float).copy()
+    for x0, y0, x1, y1, out in _boundary_edges(scenario.layout):
+        axis = 0 if out[1] == "x" else 1
+        along = 1 - axis
+        lo, hi = sorted(((x0, y0)[along], (x1, y1)[along]))
+        line = (x0, y0)[axis]
+        inward = -1.0 if out[0] == "+" else 1.0
+        # Objects beside this wall segment, within r of its line on the cell side.
+        near = ((pos[:, along] >= lo) & (pos[:, along] <= hi)
+                & (inward * (pos[:, axis] - line) < r))
+        pos[near, axis] = line + inward * r
+    shift = np.linalg.norm(pos - scenario.objects.positions, axis=-1)
+    d = np.abs(pos[:, None, :] - pos[None, :, :])
+    if scenario.objects.shape == "box":
+        overlap = (d < 2 * r).all(-1)
+    else:
+        overlap = np.hypot(d[..., 0], d[..., 1]) < 2 * r
+    np.fill_diagonal(overlap, False)
+    if overlap.any():
+        a, b = (int(v) for v in np.argwhere(overlap)[0])
+        raise ScenarioError(
+            f"[objects] positions[{a}] = {pos[a].round(4).tolist()} and positions[{b}] = "
+            f"{pos[b].round(4).tolist()}: the twin's objects (size {r:g} m) would start "
+            f"overlapping; place them at least {2 * r:g} m apart (or another seed)")
+    return pos, shift
+
+
 def actuator_params(scenario: Scenario) -> ActuatorParams:
     """Servo parameters from ``scenario.actuators`` (see models/README.md).
 
@@ -231,7 +323,7 @@ def actuator_params(scenario: Scenario) -> ActuatorParams:
     # Loads sized at standard gravity (9.81 m/s^2) even when a test turns gravity off.
     g = max(scenario.gravity, 9.81)
     dt = scenario.twin.timestep
-    tau_s = SERVO_LAG_STEPS * dt
+    tau_s = servo_lag(dt)
     pp = panel_params(layout)
     n_obj = scenario.n_objects
     mean_load = g * (TIP_MASS + pp.mass + obj.mass * n_obj / len(layout.cells))
@@ -246,10 +338,10 @@ def actuator_params(scenario: Scenario) -> ActuatorParams:
         force = act.force_limit if act.force_limit > 0 else max(4.0 * carry, kp * layout.stroke)
     # Reflected inertia of the drive (gear and lead screw; a geared lead-screw actuator's
     # reflected rotor inertia is large, thousands of kg for the L12's 100:1 gear): we give
-    # the slide ARMATURE_RATIO kp dt^2, enough to keep the explicit servo stiffness stable
-    # against the panels hung on the tips (omega dt = 1/sqrt(ratio)) while the mechanical
-    # pole d / armature stays above 1 / dt, far faster than the servo lag.
-    armature = ARMATURE_RATIO * kp * dt * dt
+    # the slide kp tau_s^2 (= d tau_s, a mechanical pole at 1 / tau_s), so the servo's
+    # natural frequency is 1 / tau_s whatever hangs on the tip: omega dt <= 0.5 with the
+    # floor on tau_s, stable with the explicit kp. Physical: it does not depend on dt.
+    armature = kp * tau_s * tau_s
     return ActuatorParams(kp=kp, damping=damping, force_limit=force,
                           time_constant=act.time_constant, servo_lag=damping / kp,
                           armature=armature)
@@ -320,6 +412,11 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = "ove
     # implicitfast: the slide and object damping are integrated implicitly (stable at
     # any damping); MuJoCo docs, "Numerical integration".
     opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    # CG instead of MuJoCo's default Newton: the constraint solve is 93 % of mj_step and
+    # Newton's Hessian factorization grows ~ cells^2 (scripts/bench_twin.py: exponent
+    # 1.99 Newton, 1.1 CG; S(5,6) at 5 ms: 771 vs 491 us/step); same tolerance, same
+    # solution (tests unchanged).
+    opt.solver = mujoco.mjtSolver.mjSOL_CG
     opt.cone = (mujoco.mjtCone.mjCONE_ELLIPTIC if twin.cone == "elliptic"
                 else mujoco.mjtCone.mjCONE_PYRAMIDAL)
     opt.impratio = twin.impratio
@@ -337,6 +434,9 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = "ove
                     type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL)
 
     pp = panel_params(layout, seam=seam)
+    if seam == "bevel":
+        spec.add_mesh(name="bevel_plate",
+                      uservert=_bevel_plate_vertices(pp, *bevel_chamfer(layout)))
     if open_chain:
         _open_chain_panels(spec, scenario, pp)
     else:
@@ -349,7 +449,7 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = "ove
     model = spec.compile()
     qpos = model.qpos0.copy()
     rest, _ = object_geometry(objects.shape, objects.size)
-    for k, (x, y) in enumerate(objects.positions if with_objects else ()):
+    for k, (x, y) in enumerate(start_positions(scenario)[0] if with_objects else ()):
         adr = model.jnt_qposadr[model.joint(_name("obj", k)).id]
         qpos[adr : adr + 3] = [x, y, rest]
     key.qpos = qpos.tolist()
@@ -394,7 +494,7 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
         act.forcerange = [-ap.force_limit, ap.force_limit]
         act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
     vis, col = spec.find_default("visual"), spec.find_default("panel")
-    eq_solref = [EQ_SOLREF_STEPS * dt, 1.0]
+    eq_solref = [eq_timeconst(dt), 1.0]
     for i, j in layout.cells:
         parent = tips[(i, j)]
         panel = parent.add_body(name=_name("cell", i, j))
@@ -422,7 +522,7 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
             eq.data[:3] = [0.0, 0.0, 0.0]  # anchor: the shoe's origin, in the shoe frame
             eq.solref = eq_solref
             eq.solimp = list(EQ_SOLIMP) + [0.5, 2.0]
-            if pp.seam == "corner":
+            if pp.seam in ("corner", "bevel"):
                 # The shoe sits on the cell's true corner (on the panel plane) at every
                 # tilt: its plate's outer edges lie on the cell's edges.
                 _corner_plate(shoe, pp, c, _name("shoe", i, j, c), vis, col)
@@ -430,7 +530,7 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
 
 def _plates(panel, pp, w, l_, i, j, vis, col) -> None:
     t = pp.thickness
-    if pp.seam == "corner":
+    if pp.seam in ("corner", "bevel"):
         # The SW corner plate, from P1 (the panel origin) towards the cell's interior.
         _corner_plate(panel, pp, 0, _name("cell", i, j), vis, col)
     else:
@@ -458,14 +558,33 @@ def _corner_plate(body, pp, c, name, vis, col, origin=(0.0, 0.0)) -> None:
     e = CORNER_PLATE_OVERHANG_RATIO * t
     hx, hy = pp.hi[0] / 2 + e / 2, pp.hi[1] / 2 + e / 2
     pos = [origin[0] + (1 - 2 * di) * (hx - e), origin[1] + (1 - 2 * dj) * (hy - e), -t / 2]
-    body.add_geom(name=name, default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
-                  size=[hx, hy, t / 2], pos=pos)
+    if pp.seam == "bevel":
+        body.add_geom(name=name, default=col, type=mujoco.mjtGeom.mjGEOM_MESH,
+                      meshname="bevel_plate", pos=pos)
+    else:
+        body.add_geom(name=name, default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
+                      size=[hx, hy, t / 2], pos=pos)
     # Visual copy just below the collision top; a different depth per corner keeps the
     # overlapping plates from z-fighting in the viewer.
     vpos = list(pos)
     vpos[2] -= (c + 1) * 1e-3 * t
     body.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
                   size=[hx, hy, t / 2 * 0.99], pos=vpos, material="panel")
+
+
+def _bevel_plate_vertices(pp: PanelParams, drop: float, width: float) -> list[float]:
+    """Vertices of a ``bevel`` corner plate (convex hull, centred like `_corner_plate`'s
+    box): the top face (z = t/2) is the plate rectangle inset by ``width`` on every side,
+    a chamfer drops ``drop`` to the full rectangle, vertical sides below. Symmetric, so one
+    mesh serves all four corners."""
+    t = pp.thickness
+    hx, hy = pp.hi[0] / 2, pp.hi[1] / 2
+    verts = []
+    for ax, ay, z in ((hx - width, hy - width, t / 2), (hx, hy, t / 2 - drop),
+                      (hx, hy, -t / 2)):
+        for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            verts += [sx * ax, sy * ay, z]
+    return verts
 
 
 def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
@@ -497,7 +616,7 @@ def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams)
             a.ctrlrange = [-amax, amax]
             a.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
         _plates(panel, pp, w, l_, i, j, vis, col)
-        if pp.seam == "corner":
+        if pp.seam in ("corner", "bevel"):
             # No shoes on an open chain: the other three plates ride on the panel at the
             # level cell's corners (same geoms and contacts as the actuated surface).
             for c in (1, 2, 3):
@@ -560,13 +679,13 @@ def _kelvin_voigt_restitution(zeta: float) -> float:
 def wall_solref(scenario: Scenario) -> tuple[float, float]:
     """``(-stiffness, -damping)`` of the wall contacts for ``twin.wall_restitution``.
 
-    A unit-mass spring-dashpot with period `WALL_PERIOD_STEPS` timesteps (MuJoCo's
+    A unit-mass spring-dashpot with period `wall_period` (`WALL_PERIOD` s; MuJoCo's
     negative solref: direct stiffness and damping of the reference acceleration), its
     damping ratio solved so that the contact, letting go when its force reaches zero,
     returns the impact speed times ``e`` (`_kelvin_voigt_restitution`, bisection).
     """
     e = scenario.twin.wall_restitution
-    omega = 2 * math.pi / (WALL_PERIOD_STEPS * scenario.twin.timestep)
+    omega = 2 * math.pi / wall_period(scenario.twin.timestep)
     lo, hi = 0.0, 1.0
     for _ in range(40):
         mid = (lo + hi) / 2
@@ -624,7 +743,8 @@ def _objects(spec: mujoco.MjSpec, scenario: Scenario) -> None:
     if shape == "half-sphere":
         mesh = spec.add_mesh(name="half_sphere", uservert=_half_sphere_vertices(r))
         del mesh
-    for k, (x, y) in enumerate(objects.positions):
+    start, _ = start_positions(scenario)
+    for k, (x, y) in enumerate(start):
         body = spec.worldbody.add_body(name=_name("obj", k), pos=[float(x), float(y), rest])
         body.mass = m * (1 - SHELL_MASS_FRACTION)
         body.explicitinertial = True

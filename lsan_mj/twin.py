@@ -376,7 +376,9 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
       ``max_constraint_residual`` (m), ``objects_lost`` (count) and ``lost_objects``
       (``{"object": k, "time": s, "position": [x, y, z] m}`` where each was first seen
       lost, at a control instant), ``warnings`` (MuJoCo warning counts by name),
-      ``timestep`` (s), ``n_sub_steps``.
+      ``timestep`` (s), ``n_sub_steps``, ``start_shift`` (m, the largest distance an
+      object was moved off a wall at the start, `lsan_mj.model.start_positions`) and
+      ``start_shifted`` (``{"object": k, "shift": m}`` for each moved object).
     Raises:
       TwinDivergence: on a non-finite state or any MuJoCo warning, with the partial
         trajectory and summary attached.
@@ -391,6 +393,9 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
     layout = scenario.layout
     controller = controllers.make(scenario)
     monitor: _Monitor | None = None
+    from lsan_mj.model import start_positions
+
+    _, shift = start_positions(scenario)
 
     rec: dict[str, list[np.ndarray]] = {k: [] for k in (
         "time", "positions", "velocities", "observed", "commands", "heights")}
@@ -435,6 +440,9 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
                                                      strict=False) if c},
             timestep=scenario.twin.timestep,
             n_sub_steps=n_sub_steps(scenario),
+            start_shift=float(shift.max(initial=0.0)),
+            start_shifted=[{"object": int(k), "shift": float(shift[k])}
+                           for k in np.flatnonzero(shift > 0)],
         )
         if error is not None:
             summary["diverged"] = error

@@ -1,7 +1,7 @@
 <mujoco model="lsan_paper_s56">
   <compiler angle="radian"/>
 
-  <option integrator="implicitfast" cone="elliptic"/>
+  <option integrator="implicitfast" cone="elliptic" solver="CG"/>
 
   <size nkey="1"/>
 
@@ -34,49 +34,49 @@
   </asset>
 
   <worldbody>
-    <geom name="wall_0" class="wall" size="0.05 1.1 0.85" pos="-0.05 1 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_0" class="wall" size="0.05 1.1 0.85" pos="-0.05 1 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="-0.05 1 0.55" type="box" material="wall"/>
-    <geom name="wall_1" class="wall" size="1.1 0.05 0.85" pos="1 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_1" class="wall" size="1.1 0.05 0.85" pos="1 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="1 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_2" class="wall" size="0.05 1.1 0.85" pos="-0.05 3 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_2" class="wall" size="0.05 1.1 0.85" pos="-0.05 3 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="-0.05 3 0.55" type="box" material="wall"/>
-    <geom name="wall_3" class="wall" size="0.05 1.1 0.85" pos="-0.05 5 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_3" class="wall" size="0.05 1.1 0.85" pos="-0.05 5 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="-0.05 5 0.55" type="box" material="wall"/>
-    <geom name="wall_4" class="wall" size="0.05 1.1 0.85" pos="-0.05 7 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_4" class="wall" size="0.05 1.1 0.85" pos="-0.05 7 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="-0.05 7 0.55" type="box" material="wall"/>
-    <geom name="wall_5" class="wall" size="0.05 1.1 0.85" pos="-0.05 9 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_5" class="wall" size="0.05 1.1 0.85" pos="-0.05 9 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="-0.05 9 0.55" type="box" material="wall"/>
-    <geom name="wall_6" class="wall" size="0.05 1.1 0.85" pos="-0.05 11 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_6" class="wall" size="0.05 1.1 0.85" pos="-0.05 11 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="-0.05 11 0.55" type="box" material="wall"/>
-    <geom name="wall_7" class="wall" size="1.1 0.05 0.85" pos="1 12.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_7" class="wall" size="1.1 0.05 0.85" pos="1 12.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="1 12.05 0.55" type="box" material="wall"/>
-    <geom name="wall_8" class="wall" size="1.1 0.05 0.85" pos="3 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_8" class="wall" size="1.1 0.05 0.85" pos="3 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="3 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_9" class="wall" size="1.1 0.05 0.85" pos="3 12.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_9" class="wall" size="1.1 0.05 0.85" pos="3 12.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="3 12.05 0.55" type="box" material="wall"/>
-    <geom name="wall_10" class="wall" size="1.1 0.05 0.85" pos="5 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_10" class="wall" size="1.1 0.05 0.85" pos="5 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="5 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_11" class="wall" size="1.1 0.05 0.85" pos="5 12.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_11" class="wall" size="1.1 0.05 0.85" pos="5 12.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="5 12.05 0.55" type="box" material="wall"/>
-    <geom name="wall_12" class="wall" size="1.1 0.05 0.85" pos="7 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_12" class="wall" size="1.1 0.05 0.85" pos="7 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="7 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_13" class="wall" size="1.1 0.05 0.85" pos="7 12.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_13" class="wall" size="1.1 0.05 0.85" pos="7 12.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="7 12.05 0.55" type="box" material="wall"/>
-    <geom name="wall_14" class="wall" size="0.05 1.1 0.85" pos="10.05 1 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_14" class="wall" size="0.05 1.1 0.85" pos="10.05 1 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="10.05 1 0.55" type="box" material="wall"/>
-    <geom name="wall_15" class="wall" size="1.1 0.05 0.85" pos="9 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_15" class="wall" size="1.1 0.05 0.85" pos="9 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="9 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_16" class="wall" size="0.05 1.1 0.85" pos="10.05 3 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_16" class="wall" size="0.05 1.1 0.85" pos="10.05 3 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="10.05 3 0.55" type="box" material="wall"/>
-    <geom name="wall_17" class="wall" size="0.05 1.1 0.85" pos="10.05 5 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_17" class="wall" size="0.05 1.1 0.85" pos="10.05 5 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="10.05 5 0.55" type="box" material="wall"/>
-    <geom name="wall_18" class="wall" size="0.05 1.1 0.85" pos="10.05 7 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_18" class="wall" size="0.05 1.1 0.85" pos="10.05 7 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="10.05 7 0.55" type="box" material="wall"/>
-    <geom name="wall_19" class="wall" size="0.05 1.1 0.85" pos="10.05 9 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_19" class="wall" size="0.05 1.1 0.85" pos="10.05 9 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="10.05 9 0.55" type="box" material="wall"/>
-    <geom name="wall_20" class="wall" size="0.05 1.1 0.85" pos="10.05 11 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_20" class="wall" size="0.05 1.1 0.85" pos="10.05 11 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="10.05 11 0.55" type="box" material="wall"/>
-    <geom name="wall_21" class="wall" size="1.1 0.05 0.85" pos="9 12.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_21" class="wall" size="1.1 0.05 0.85" pos="9 12.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="9 12.05 0.55" type="box" material="wall"/>
     <light name="sun" pos="5 6 36" type="directional"/>
     <body name="tip_0_0">
@@ -994,7 +994,7 @@
         <geom name="obj_4" class="object" size="0.1" friction="0.02 0 0" material="object"/>
       </body>
     </body>
-    <body name="obj_5" pos="0.0566393 2.24857 0.1">
+    <body name="obj_5" pos="0.1 2.24857 0.1">
       <inertial pos="0 0 0" mass="0.999" diaginertia="4e-06 4e-06 4e-06"/>
       <joint name="obj_5" type="free" damping="0.1"/>
       <body name="obj_5_shell">
@@ -1021,7 +1021,7 @@
         <geom name="obj_7" class="object" size="0.1" friction="0.02 0 0" material="object"/>
       </body>
     </body>
-    <body name="obj_8" pos="1.99442 11.9617 0.1">
+    <body name="obj_8" pos="1.99442 11.9 0.1">
       <inertial pos="0 0 0" mass="0.999" diaginertia="4e-06 4e-06 4e-06"/>
       <joint name="obj_8" type="free" damping="0.1"/>
       <body name="obj_8_shell">

@@ -1,7 +1,7 @@
 <mujoco model="lsan_prototype_t">
   <compiler angle="radian"/>
 
-  <option integrator="implicitfast" cone="elliptic"/>
+  <option integrator="implicitfast" cone="elliptic" solver="CG"/>
 
   <size nkey="1"/>
 
@@ -35,25 +35,25 @@
   </asset>
 
   <worldbody>
-    <geom name="wall_0" class="wall" size="0.0075 0.165 0.1475" pos="-0.0075 0.45 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_0" class="wall" size="0.0075 0.165 0.1475" pos="-0.0075 0.45 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.0075 0.165 0.1475" pos="-0.0075 0.45 0.1125" type="box" material="wall"/>
-    <geom name="wall_1" class="wall" size="0.165 0.0075 0.1475" pos="0.15 0.2925 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_1" class="wall" size="0.165 0.0075 0.1475" pos="0.15 0.2925 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.165 0.0075 0.1475" pos="0.15 0.2925 0.1125" type="box" material="wall"/>
-    <geom name="wall_2" class="wall" size="0.165 0.0075 0.1475" pos="0.15 0.6075 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_2" class="wall" size="0.165 0.0075 0.1475" pos="0.15 0.6075 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.165 0.0075 0.1475" pos="0.15 0.6075 0.1125" type="box" material="wall"/>
-    <geom name="wall_3" class="wall" size="0.0075 0.165 0.1475" pos="0.2925 0.15 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_3" class="wall" size="0.0075 0.165 0.1475" pos="0.2925 0.15 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.0075 0.165 0.1475" pos="0.2925 0.15 0.1125" type="box" material="wall"/>
-    <geom name="wall_4" class="wall" size="0.0075 0.165 0.1475" pos="0.6075 0.15 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_4" class="wall" size="0.0075 0.165 0.1475" pos="0.6075 0.15 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.0075 0.165 0.1475" pos="0.6075 0.15 0.1125" type="box" material="wall"/>
-    <geom name="wall_5" class="wall" size="0.165 0.0075 0.1475" pos="0.45 -0.0075 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_5" class="wall" size="0.165 0.0075 0.1475" pos="0.45 -0.0075 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.165 0.0075 0.1475" pos="0.45 -0.0075 0.1125" type="box" material="wall"/>
-    <geom name="wall_6" class="wall" size="0.165 0.0075 0.1475" pos="0.45 0.6075 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_6" class="wall" size="0.165 0.0075 0.1475" pos="0.45 0.6075 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.165 0.0075 0.1475" pos="0.45 0.6075 0.1125" type="box" material="wall"/>
-    <geom name="wall_7" class="wall" size="0.0075 0.165 0.1475" pos="0.9075 0.45 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_7" class="wall" size="0.0075 0.165 0.1475" pos="0.9075 0.45 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.0075 0.165 0.1475" pos="0.9075 0.45 0.1125" type="box" material="wall"/>
-    <geom name="wall_8" class="wall" size="0.165 0.0075 0.1475" pos="0.75 0.2925 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_8" class="wall" size="0.165 0.0075 0.1475" pos="0.75 0.2925 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.165 0.0075 0.1475" pos="0.75 0.2925 0.1125" type="box" material="wall"/>
-    <geom name="wall_9" class="wall" size="0.165 0.0075 0.1475" pos="0.75 0.6075 0.1125" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_9" class="wall" size="0.165 0.0075 0.1475" pos="0.75 0.6075 0.1125" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.165 0.0075 0.1475" pos="0.75 0.6075 0.1125" type="box" material="wall"/>
     <light name="sun" pos="0.45 0.3 2.7" type="directional"/>
     <body name="tip_0_1" pos="0 0.3 0">

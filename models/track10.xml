@@ -1,7 +1,7 @@
 <mujoco model="lsan_track10">
   <compiler angle="radian"/>
 
-  <option integrator="implicitfast" cone="elliptic"/>
+  <option integrator="implicitfast" cone="elliptic" solver="CG"/>
 
   <size nkey="1"/>
 
@@ -34,49 +34,49 @@
   </asset>
 
   <worldbody>
-    <geom name="wall_0" class="wall" size="0.05 1.1 0.85" pos="-0.05 1 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_0" class="wall" size="0.05 1.1 0.85" pos="-0.05 1 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="-0.05 1 0.55" type="box" material="wall"/>
-    <geom name="wall_1" class="wall" size="1.1 0.05 0.85" pos="1 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_1" class="wall" size="1.1 0.05 0.85" pos="1 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="1 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_2" class="wall" size="1.1 0.05 0.85" pos="1 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_2" class="wall" size="1.1 0.05 0.85" pos="1 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="1 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_3" class="wall" size="1.1 0.05 0.85" pos="3 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_3" class="wall" size="1.1 0.05 0.85" pos="3 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="3 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_4" class="wall" size="1.1 0.05 0.85" pos="3 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_4" class="wall" size="1.1 0.05 0.85" pos="3 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="3 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_5" class="wall" size="1.1 0.05 0.85" pos="5 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_5" class="wall" size="1.1 0.05 0.85" pos="5 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="5 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_6" class="wall" size="1.1 0.05 0.85" pos="5 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_6" class="wall" size="1.1 0.05 0.85" pos="5 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="5 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_7" class="wall" size="1.1 0.05 0.85" pos="7 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_7" class="wall" size="1.1 0.05 0.85" pos="7 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="7 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_8" class="wall" size="1.1 0.05 0.85" pos="7 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_8" class="wall" size="1.1 0.05 0.85" pos="7 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="7 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_9" class="wall" size="1.1 0.05 0.85" pos="9 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_9" class="wall" size="1.1 0.05 0.85" pos="9 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="9 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_10" class="wall" size="1.1 0.05 0.85" pos="9 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_10" class="wall" size="1.1 0.05 0.85" pos="9 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="9 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_11" class="wall" size="1.1 0.05 0.85" pos="11 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_11" class="wall" size="1.1 0.05 0.85" pos="11 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="11 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_12" class="wall" size="1.1 0.05 0.85" pos="11 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_12" class="wall" size="1.1 0.05 0.85" pos="11 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="11 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_13" class="wall" size="1.1 0.05 0.85" pos="13 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_13" class="wall" size="1.1 0.05 0.85" pos="13 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="13 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_14" class="wall" size="1.1 0.05 0.85" pos="13 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_14" class="wall" size="1.1 0.05 0.85" pos="13 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="13 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_15" class="wall" size="1.1 0.05 0.85" pos="15 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_15" class="wall" size="1.1 0.05 0.85" pos="15 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="15 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_16" class="wall" size="1.1 0.05 0.85" pos="15 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_16" class="wall" size="1.1 0.05 0.85" pos="15 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="15 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_17" class="wall" size="1.1 0.05 0.85" pos="17 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_17" class="wall" size="1.1 0.05 0.85" pos="17 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="17 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_18" class="wall" size="1.1 0.05 0.85" pos="17 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_18" class="wall" size="1.1 0.05 0.85" pos="17 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="17 2.05 0.55" type="box" material="wall"/>
-    <geom name="wall_19" class="wall" size="0.05 1.1 0.85" pos="20.05 1 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_19" class="wall" size="0.05 1.1 0.85" pos="20.05 1 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="0.05 1.1 0.85" pos="20.05 1 0.55" type="box" material="wall"/>
-    <geom name="wall_20" class="wall" size="1.1 0.05 0.85" pos="19 -0.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_20" class="wall" size="1.1 0.05 0.85" pos="19 -0.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="19 -0.05 0.55" type="box" material="wall"/>
-    <geom name="wall_21" class="wall" size="1.1 0.05 0.85" pos="19 2.05 0.55" type="box" solref="-6168.5 0" solimp="0.99 0.99"/>
+    <geom name="wall_21" class="wall" size="1.1 0.05 0.85" pos="19 2.05 0.55" type="box" solref="-3947.84 0" solimp="0.99 0.99"/>
     <geom class="visual" size="1.1 0.05 0.85" pos="19 2.05 0.55" type="box" material="wall"/>
     <light name="sun" pos="10 1 60" type="directional"/>
     <body name="tip_0_0">

@@ -4,18 +4,20 @@ Sections (all on one thread; MuJoCo steps single-threaded unless a thread pool i
 
 1. ``rtf``: real-time factor of the paper's S(5,6) with 20 objects: the bare ``mj_step``
    loop under the wave law's command at the start, and the whole closed loop
-   (`lsan_mj.twin.run`, with its per-step bookkeeping), for the model as built and with
-   MuJoCo's CG solver instead (a candidate model.py setting, priced in the same run).
+   (`lsan_mj.twin.run`, with its per-step bookkeeping), for the model as built (CG
+   solver) and with MuJoCo's default Newton solver instead, priced in the same run.
 2. ``scaling``: mean ``mj_step`` time from S(4,4) to S(32,32) with objects in proportion
-   (20 per 30 cells, as in the paper), for the panel mechanism as built, with the CG
-   solver, and for ``build_spec(..., open_chain=True)`` (each panel on its own slide and
+   (20 per 30 cells, as in the paper), for the panel mechanism as built (CG), with the
+   Newton solver, and for ``build_spec(..., open_chain=True)`` (each panel on its own slide and
    hinges, no shared actuators); the exponent of a log-log fit of step time against cells.
 3. ``accuracy`` (``--accuracy``): the paper's S(5,6) closed loop at ``dt`` and ``dt / 2``,
    and, as a control, with one object's start moved by 1 um at each timestep.
 4. ``profile`` (``--profile``): MuJoCo's timers and the step time under option variants.
 
-The paper's actuators are ideal (Z = Z_com); the twin's would then step the surface and
-throw the objects, so the benchmark gives them a lag ``--time-constant`` (0.5 s).
+The base scenario is the built-in ``paper_s56_twin`` (the paper's S(5,6) with a 0.5 s
+actuator lag and a 5 ms timestep; its comments give the reasons). The last line
+(``[summary]``) repeats the headline figures: real-time factor, per-size step times,
+fitted exponent and the panel/open-chain ratio.
 
 Usage: ``python scripts/bench_twin.py [--timestep 0.005] [--sizes 4 8 16 32] [--steps 40]
 [--duration 60] [--accuracy [--accuracy-duration 30] [--laws wave]] [--profile]``.
@@ -46,10 +48,17 @@ OBJECTS_PER_CELL = 20 / 30
 
 def grid_scenario(k: int, base: scenario_mod.Scenario) -> scenario_mod.Scenario:
     """S(k, k) with the paper's cells, stroke and law, objects in proportion to cells
-    (uniform at random, seed 0), and the base scenario's actuator and twin settings."""
+    (uniform at random, seed 0, none overlapping), and the base scenario's actuator and twin settings."""
     count = max(1, round(OBJECTS_PER_CELL * k * k))
     layout = Layout.grid(k, k, cell_size=base.layout.cell_size, stroke=base.layout.stroke)
-    positions = scenario_mod.random_positions(layout, count, np.random.default_rng(0))
+    # Uniform at random, redrawing any object that would overlap an earlier one (the twin
+    # refuses overlapping starts, `lsan_mj.model.start_positions`).
+    rng = np.random.default_rng(0)
+    positions = scenario_mod.random_positions(layout, count, rng)
+    gap = 2.0 * base.objects.size
+    for k in range(count):
+        while (np.hypot(*(positions[:k] - positions[k]).T) < gap).any():
+            positions[k] = scenario_mod.random_positions(layout, 1, rng)[0]
     return base.replace(layout=layout, name=f"S({k},{k})").with_objects(positions=positions)
 
 
@@ -129,7 +138,8 @@ def fit_exponent(cells, times) -> float:
 def section_rtf(base, duration: float, steps: int) -> None:
     dt = base.twin.timestep
     sc = base.replace(duration=duration)
-    for label, solver in (("as built", None), ("CG solver", mujoco.mjtSolver.mjSOL_CG)):
+    out = {}
+    for label, solver in (("as built", None), ("Newton solver", mujoco.mjtSolver.mjSOL_NEWTON)):
         m = compiled(base, solver=solver)
         r = step_time(m, held_command(base, m), steps=max(steps, 1000), warmup=200)
         print(f"[rtf] S(5,6), {base.n_objects} objects, timestep {dt:g} s, {label} "
@@ -147,33 +157,37 @@ def section_rtf(base, duration: float, steps: int) -> None:
               f"per-step bookkeeping included); converged_at {s['converged_at']}, peak force "
               f"{s['peak_actuator_force']:.0f} N, residual {s['max_constraint_residual']:.2e} m, "
               f"lost {s['objects_lost']}, warnings {s['warnings']}")
+        out[label] = (dt / r["step"], duration / wall)
+    return out
 
 
 def section_scaling(base, sizes, steps: int) -> None:
     print(f"[scaling] {'surface':>9} {'cells':>5} {'objs':>5} {'nv':>6} {'panel us':>10} "
-          f"{'nefc':>6} {'iters':>5} {'panel CG us':>11} {'iters':>5} {'open us':>9} "
-          f"{'panel/open':>10} {'CG/open':>8}")
+          f"{'nefc':>6} {'iters':>5} {'Newton us':>11} {'iters':>5} {'open us':>9} "
+          f"{'panel/open':>10} {'Newton/open':>11}")
     cells = []
-    times: dict[str, list[float]] = {"panel": [], "panel CG": [], "open": []}
+    times: dict[str, list[float]] = {"panel": [], "panel Newton": [], "open": []}
     for k in sizes:
         sc = grid_scenario(k, base)
         warm = max(20, steps // 2)
         runs = {}
-        for name, kw in (("panel", {}), ("panel CG", {"solver": mujoco.mjtSolver.mjSOL_CG}),
+        for name, kw in (("panel", {}),
+                         ("panel Newton", {"solver": mujoco.mjtSolver.mjSOL_NEWTON}),
                          ("open", {"open_chain": True})):
             m = compiled(sc, **kw)
             runs[name] = step_time(m, held_command(sc, m), steps, warm)
             times[name].append(runs[name]["step"])
         cells.append(k * k)
-        a, c, b = runs["panel"], runs["panel CG"], runs["open"]
+        a, c, b = runs["panel"], runs["panel Newton"], runs["open"]
         warn = {n: r["warnings"] for n, r in runs.items() if r["warnings"]}
         print(f"[scaling] {f'S({k},{k})':>9} {k * k:>5} {sc.n_objects:>5} {a['nv']:>6} "
               f"{a['step'] * 1e6:>10.1f} {a['nefc']:>6.0f} {a['iters']:>5.1f} "
               f"{c['step'] * 1e6:>11.1f} {c['iters']:>5.1f} {b['step'] * 1e6:>9.1f} "
-              f"{a['step'] / b['step']:>10.2f} {c['step'] / b['step']:>8.2f}"
+              f"{a['step'] / b['step']:>10.2f} {c['step'] / b['step']:>11.2f}"
               + (f"  warnings {warn}" if warn else ""))
     print("[scaling] fitted exponent (step time ~ cells^p): " + ", ".join(
         f"{name} p = {fit_exponent(cells, t):.3f}" for name, t in times.items()))
+    return cells, times
 
 
 def section_accuracy(base, duration: float, laws) -> None:
@@ -282,22 +296,37 @@ def main() -> None:
     p.add_argument("--skip", nargs="*", default=[], choices=["rtf", "scaling"])
     p.add_argument("--timestep", type=float, default=None,
                    help="physics timestep, s (default: the scenario's [twin] timestep)")
-    p.add_argument("--time-constant", type=float, default=0.5,
-                   help="actuator lag tau, s. The paper's ideal actuators (0) step the surface "
-                   "and throw objects; 0.5 s keeps a 1 m step's deceleration (1 m / tau^2 = "
-                   "4 m/s^2) below g (default: %(default)s)")
+    p.add_argument("--time-constant", type=float, default=None,
+                   help="actuator lag tau, s (default: paper_s56_twin's 0.5 s; the paper's "
+                   "ideal actuators, 0, step the surface and throw objects)")
     args = p.parse_args()
-    base = scenario_mod.load("paper_s56")
-    base = base.replace(actuators=dataclasses.replace(base.actuators,
-                                                      time_constant=args.time_constant))
+    base = scenario_mod.load("paper_s56_twin")
+    if args.time_constant is not None:
+        base = base.replace(actuators=dataclasses.replace(base.actuators,
+                                                          time_constant=args.time_constant))
     if args.timestep is not None:
         base = base.replace(twin=dataclasses.replace(base.twin, timestep=args.timestep))
     print(f"[bench] mujoco {mujoco.__version__}, paper S(5,6) timestep "
           f"{base.twin.timestep:g} s, control period {base.controller.period:g} s")
-    if "rtf" not in args.skip:
-        section_rtf(base, args.duration, args.steps)
-    if "scaling" not in args.skip:
-        section_scaling(base, args.sizes, args.steps)
+    rtf = section_rtf(base, args.duration, args.steps) if "rtf" not in args.skip else None
+    scal = (section_scaling(base, args.sizes, args.steps) if "scaling" not in args.skip
+            else None)
+    parts = []
+    if rtf:
+        bare, loop = rtf["as built"]
+        parts.append(f"RTF S(5,6) {loop:.1f} closed loop ({bare:.1f} bare mj_step), Newton "
+                     f"{rtf['Newton solver'][1]:.1f}")
+    if scal:
+        cells, times = scal
+        parts.append("step us " + ", ".join(
+            f"{c} cells {t * 1e6:.0f}" for c, t in zip(cells, times["panel"], strict=True)))
+        parts.append(f"exponent {fit_exponent(cells, times['panel']):.2f} (Newton "
+                     f"{fit_exponent(cells, times['panel Newton']):.2f}, open chain "
+                     f"{fit_exponent(cells, times['open']):.2f})")
+        parts.append("panel/open-chain " + ", ".join(
+            f"{a / b:.2f}" for a, b in zip(times["panel"], times["open"], strict=True)))
+    if parts:
+        print("[summary] " + "; ".join(parts))
     if args.accuracy:
         section_accuracy(base, args.accuracy_duration, args.laws)
     if args.profile:

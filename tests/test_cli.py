@@ -118,3 +118,24 @@ def test_atomic_write_keeps_the_old_file_when_writing_fails(tmp_path):
         io.write_json(path, {"a": float("nan")})  # JSON refuses NaN midway
     assert json.loads(path.read_text()) == {"a": 1}
     assert [p.name for p in tmp_path.iterdir()] == ["result.json"]  # no temporary left
+
+
+def test_a_divergence_keeps_what_was_computed_and_exits_3(tmp_path, capsys, monkeypatch):
+    from lsan_mj import analytic, scenario, twin
+
+    partial = analytic.run(scenario.parse(GOOD).replace(duration=1.0))
+
+    def diverging_run(sc, **kwargs):
+        raise twin.TwinDivergence("qacc not finite at t = 1.00 s", time=1.0,
+                                  trajectory=partial.trajectory,
+                                  summary={**partial.summary, "diverged": "qacc"})
+
+    monkeypatch.setattr(twin, "run", diverging_run)
+    out, traj = tmp_path / "r.json", tmp_path / "t.npz"
+    code = main(["run", _write(tmp_path, GOOD), "--engine", "mujoco", "--out", str(out),
+                 "--trajectory", str(traj), "--quiet"])
+    err = capsys.readouterr().err
+    assert code == 3
+    assert err.count("\n") == 1 and "diverged: qacc not finite" in err
+    assert json.loads(out.read_text())["diverged"] == "qacc"
+    assert len(Trajectory.load(traj).time) == len(partial.trajectory.time)

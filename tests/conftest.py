@@ -1,0 +1,10 @@
+"""Test session set-up shared by every test module.
+
+Off-screen rendering: mujoco fixes its GL backend when it is first imported, by whichever
+test module imports it first, so the headless default is set here, before any of them
+(the library never sets ``MUJOCO_GL``; the CLI and the tests do).
+"""
+
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")

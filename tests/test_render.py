@@ -1,0 +1,253 @@
+"""Headless rendering: MP4s of short rollouts, read back frame by frame, and what is in them.
+
+Videos are read back with imageio-ffmpeg's frame reader (mediapy's reader passes
+``-vsync``, which the bundled ffmpeg 9 no longer accepts).
+"""
+
+import os
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco is imported
+
+import signal  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+
+import imageio_ffmpeg  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+from lsan_mj import analytic, render, twin  # noqa: E402
+from lsan_mj import scenario as sc  # noqa: E402
+from lsan_mj.cli import main  # noqa: E402
+
+SCENARIO = """
+[surface]
+columns = 3
+rows = 2
+cell = [1.0, 1.0]
+stroke = 0.5
+[reference]
+cell = [2, 1]
+[controller]
+name = "wave"
+a = 0.5
+b = 0.5
+[objects]
+positions = [[0.5, 1.5], [2.5, 0.5], [1.5, 1.5]]
+viscous_friction = 0.5
+shape = "sphere"
+size = 0.08
+friction = 0.02
+[run]
+duration = 2.0
+"""
+W, H, FPS, DURATION = 320, 240, 10.0, 2.0
+
+
+def read_video(path):
+    """``(frames (F, H, W, 3) uint8, meta)`` read with imageio-ffmpeg."""
+    gen = imageio_ffmpeg.read_frames(str(path))
+    meta = next(gen)
+    w, h = meta["size"]
+    frames = [np.frombuffer(f, np.uint8).reshape(h, w, 3) for f in gen]
+    return np.array(frames), meta
+
+
+def hue_mask(img, rgba, tol=60):
+    """Pixels near an overlay colour blended at its alpha over the panels' light grey."""
+    a = rgba[3]
+    target = np.array([255 * (a * c + (1 - a) * 0.8) for c in rgba[:3]])
+    return np.abs(img.astype(float) - target).max(-1) < tol
+
+
+def is_blue(img):
+    """The ghosts' blue, over a panel, an object or the green reference patch (teal)."""
+    i = img.astype(int)
+    return i[..., 2] - i[..., 0] > 60
+
+
+def is_green(img):
+    i = img.astype(int)
+    return (i[..., 1] - i[..., 0] > 60) & (i[..., 1] - i[..., 2] > 60)
+
+
+@pytest.fixture(scope="module")
+def scenario():
+    return sc.parse(SCENARIO, source="test_render")
+
+
+@pytest.fixture(scope="module")
+def config():
+    return render.VideoConfig(width=W, height=H, fps=FPS, camera="top")
+
+
+@pytest.fixture(scope="module")
+def twin_video(tmp_path_factory, scenario, config):
+    """The twin filmed with analytic ghosts: (path, analytic trajectory, twin result)."""
+    path = tmp_path_factory.mktemp("render") / "twin.mp4"
+    ghosts = analytic.run(scenario).trajectory
+    with render.TwinVideo(scenario, path, config=config, ghosts=ghosts) as video:
+        result = twin.run(scenario, observer=video.observe)
+    return path, ghosts, result, video
+
+
+def camera_projection(scenario, config):
+    """A renderer of the same rig, to project world points to pixels."""
+    scene = render.Scene(scenario, width=config.width, height=config.height)
+    r = render.Renderer(scene, config)
+    r.render(0.0)
+    return scene, r
+
+
+def test_gl_info_names_backend_and_renderer():
+    info = render.gl_info()
+    assert info.backend in ("egl", "osmesa", "glfw")
+    assert info.renderer and info.renderer != "?"
+    assert isinstance(info.software, bool)
+    assert info.renderer in info.describe()
+
+
+def test_video_has_duration_times_fps_frames_of_the_size(twin_video):
+    path, _, _, video = twin_video
+    frames, meta = read_video(path)
+    assert len(frames) == round(DURATION * FPS) == video.frames
+    assert frames.shape[1:] == (H, W, 3)
+    assert meta["fps"] == pytest.approx(FPS)
+    # Not blank: every frame has contrast, and the sky, panels and overlays differ.
+    assert (frames.reshape(len(frames), -1, 3).std(1).mean(-1) > 20).all()
+
+
+def test_reference_marker_colour_is_present(twin_video, scenario, config):
+    path, *_ = twin_video
+    frames, _ = read_video(path)
+    assert is_green(frames[0]).sum() > 200
+    # ... and where the reference cell projects.
+    scene, r = camera_projection(scenario, config)
+    ir, jr = scenario.reference
+    centre = np.array([ir + 0.5, jr + 0.5, 0.0])  # 1 m cells, level reference
+    u, v = render.project(r.mjv_scene, centre, W, H).round().astype(int)
+    r.close()
+    assert is_green(frames[0][v - 3:v + 4, u - 3:u + 4]).mean() > 0.8
+
+
+def test_pixels_change_where_objects_move(twin_video, scenario, config):
+    path, _, result, _ = twin_video
+    frames, _ = read_video(path)
+    traj = result.trajectory
+    scene, r = camera_projection(scenario, config)
+    start = np.column_stack([traj.positions[0], np.full(3, scene.rest)])
+    moved = np.linalg.norm(traj.positions[-1] - traj.positions[0], axis=1) > 0.3
+    assert moved.any(), "the wave law should move some object 0.3 m in 2 s"
+    px0 = render.project(r.mjv_scene, start, W, H).round().astype(int)
+    r.close()
+    diff = np.abs(frames[-1].astype(int) - frames[0].astype(int)).max(-1)
+    for k in np.flatnonzero(moved):
+        u, v = px0[k]
+        assert diff[v - 1:v + 2, u - 1:u + 2].max() > 60, f"object {k} left no change"
+    # Elsewhere the picture stays put (up to the encoder's noise).
+    assert np.median(diff) < 6
+
+
+def test_ghost_markers_follow_the_analytic_trajectory(twin_video, scenario, config):
+    path, ghosts, _, _ = twin_video
+    frames, _ = read_video(path)
+    scene, r = camera_projection(scenario, config)
+    times = render.frame_times(scenario.duration, config)
+    found = total = 0
+    for k in (0, len(frames) // 2, len(frames) - 1):
+        xy = render.interpolate_positions(ghosts, times[k])
+        z, _, _ = scene.surface_height(xy, heights=render.interpolate_heights(ghosts, times[k]))
+        px = render.project(r.mjv_scene, np.column_stack([xy, z + scene.rest]), W, H)
+        for u, v in px.round().astype(int):
+            total += 1
+            found += is_blue(frames[k][v - 4:v + 5, u - 4:u + 5]).sum() >= 3
+    r.close()
+    assert found == total
+    # Blue appears only near ghosts: none in the sky corner.
+    assert not is_blue(frames[-1][:10, :10]).any()
+
+
+def test_error_midway_leaves_a_playable_video(tmp_path, scenario, config):
+    path = tmp_path / "broken.mp4"
+
+    def boom(k, n, t):
+        if k == 7:
+            raise RuntimeError("stop here")
+
+    with pytest.raises(RuntimeError, match="stop here"):
+        with render.TwinVideo(scenario, path, config=config, on_frame=boom) as video:
+            twin.run(scenario, observer=video.observe)
+    frames, _ = read_video(path)
+    assert len(frames) == 7
+
+
+def test_cli_analytic_video_and_size_fps_validation(tmp_path, capsys):
+    toml = tmp_path / "s.toml"
+    toml.write_text(SCENARIO)
+    out = tmp_path / "ana.mp4"
+    assert main(["run", str(toml), "--engine", "analytic", "--video", str(out), "--fps", "5",
+                 "--size", "160x120", "--camera", "three-quarter", "--quiet"]) == 0
+    frames, _ = read_video(out)
+    assert frames.shape == (10, 120, 160, 3)
+    err = capsys.readouterr().err
+    assert "rendering with" in err and ("software" in err or "hardware" in err)
+    for bad in (["--size", "640by480"], ["--size", "641x480"], ["--fps", "0"]):
+        assert main(["run", str(toml), "--video", str(out), "--quiet", *bad]) == 2
+        err = capsys.readouterr().err.strip().splitlines()
+        assert len(err) == 1 and err[0].startswith("lsan: error: --")
+
+
+@pytest.mark.parametrize("camera", render.CAMERAS)
+def test_every_rig_camera_shows_the_reference_cell(scenario, camera):
+    cfg = render.VideoConfig(width=160, height=120, camera=camera)
+    scene = render.Scene(scenario, width=160, height=120)
+    r = render.Renderer(scene, cfg)
+    img = r.render(0.0)
+    r.close()
+    assert img.shape == (120, 160, 3)
+    assert is_green(img).sum() > 20
+
+
+def _cli(*args, env=None, **kw):
+    return subprocess.Popen([sys.executable, "-m", "lsan_mj.cli", *args], env=env,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
+
+
+def test_ctrl_c_leaves_a_playable_video(tmp_path):
+    toml = tmp_path / "s.toml"
+    toml.write_text(SCENARIO.replace("duration = 2.0", "duration = 120.0"))
+    out = tmp_path / "cut.mp4"
+    # A new session: SIGINT to its process group is what a terminal's Ctrl-C sends, to the
+    # CLI and to its ffmpeg child alike.
+    p = _cli("run", str(toml), "--engine", "mujoco", "--video", str(out), "--fps", "10",
+             "--size", "160x120", start_new_session=True)
+    line = ""
+    deadline = time.monotonic() + 60
+    while "rendering with" not in line and time.monotonic() < deadline:
+        line = p.stderr.readline()
+        assert line or p.poll() is None, "the CLI ended before rendering"
+    time.sleep(2.0)
+    os.killpg(p.pid, signal.SIGINT)
+    _, err = p.communicate(timeout=60)
+    assert p.returncode == 130, err
+    assert "frames written" in err
+    frames, _ = read_video(out)
+    assert 0 < len(frames) < 1200
+    assert frames.shape[1:] == (120, 160, 3)
+
+
+def test_egl_failure_falls_back_to_osmesa(tmp_path):
+    toml = tmp_path / "s.toml"
+    toml.write_text(SCENARIO)
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM")}
+    env["__EGL_VENDOR_LIBRARY_FILENAMES"] = str(tmp_path / "no-such-vendor.json")
+    p = _cli("run", str(toml), "--video", str(tmp_path / "v.mp4"), "--fps", "5", "--size",
+             "160x120", "--quiet", env=env)
+    _, err = p.communicate(timeout=120)
+    assert "EGL could not start" in err and "OSMesa" in err
+    if p.returncode == 0:  # OSMesa installed: it rendered
+        assert "rendering with OSMESA" in err
+    else:  # no libOSMesa here: one line, exit 2
+        assert p.returncode == 2
+        assert err.strip().splitlines()[-1].startswith("lsan: error: cannot start off-screen")
