@@ -150,9 +150,15 @@ def simulate(
     # after some object changed cell: same command, a fraction of the cost.
     cell_based = getattr(law, "cell_based", False)
     command = np.zeros((bsz,) + grid)
+    rows_none, unchanged = np.zeros(0, int), np.zeros(bsz, bool)
     for k in range(steps + 1):
         t0 = k * period
-        rows = np.flatnonzero(stepper.crossed) if cell_based else np.arange(bsz)
+        if not cell_based:
+            rows = np.arange(bsz)
+        elif _any(stepper.crossed):
+            rows = np.flatnonzero(stepper.crossed)
+        else:
+            rows = rows_none
         if rows.size == bsz:
             new = law(x).heights
             changed = (new != command).any((1, 2)) if k else np.ones(bsz, bool)
@@ -163,7 +169,7 @@ def simulate(
             changed[rows] = (new != command[rows]).any((1, 2))
             command[rows] = new
         else:
-            changed = np.zeros(bsz, bool)
+            changed = unchanged
         stepper.crossed[:] = False
         if not lagging:
             heights = command
@@ -176,7 +182,7 @@ def simulate(
                 mid = _actuate(heights, command, dt / 2, time_constant, speed_limit)
                 stepper.set_surface(mid)  # every run, every piece: the surface moves
                 heights = _actuate(heights, command, dt, time_constant, speed_limit)
-            elif p == 0 and changed.any():
+            elif p == 0 and _any(changed):
                 stepper.set_surface(heights, np.flatnonzero(changed))
             # Control instants are k * period exactly, however the period is cut.
             t1 = (k + 1) * period if p == pieces - 1 else t0 + (p + 1) * dt
@@ -248,6 +254,7 @@ class _Stepper:
         bsz, nobj, _ = x.shape
         self.nobj = nobj
         self.b = np.repeat(b, nobj)  # (K,) per object, 1/s
+        self.b_positive = bool((self.b > 0).all())
         self.size = np.array(layout.cell_size)
         self.x = x.reshape(-1, 2).copy()  # (K, 2) state at the current time
         self.v = np.zeros_like(self.x)
@@ -333,18 +340,23 @@ class _Stepper:
         """
         # Fast path: re-anchor where the surface changed, jump to t1; objects whose jump
         # may leave the cell (end outside, or a turning point in between) take `_events`.
-        if self.stale.any():
+        if _any(self.stale):
             idx = np.flatnonzero(self.stale)
             changed = (self.accel[self._cell(idx)] != self.aa[idx]).any(-1)
             if changed.any():
                 self._reanchor(idx[changed], t0)
             self.stale[:] = False
-        e1, e2, decay = _kernels(self.b, t1 - self.ta)
-        e1, e2, decay = e1[:, None], e2[:, None], decay[:, None]
+        if self.b_positive:  # _kernels without its b -> 0 branch (the common case)
+            bt = self.b * (t1 - self.ta)
+            decay = np.exp(-bt)[:, None]
+            e1 = (-np.expm1(-bt) / self.b)[:, None]
+            e2 = ((t1 - self.ta)[:, None] - e1) / self.b[:, None]
+        else:
+            e1, e2, decay = (k[:, None] for k in _kernels(self.b, t1 - self.ta))
         xn = self.xa + self.va * e1 + self.aa * e2
         vn = self.va * decay + self.aa * e1
         suspect = ((xn < self.lo) | (xn > self.hi) | (self.v * vn < 0)).any(-1)
-        if not suspect.any():
+        if not _any(suspect):
             self.x[:], self.v[:] = xn, vn
             return None, None
         calm = ~suspect
@@ -406,6 +418,9 @@ class _Stepper:
         self.x[idx] = np.clip(xq, ij * self.size, (ij + 1) * self.size)
         self.v[idx] = vq
         return entered, inside
+
+
+_any = np.logical_or.reduce  # ndarray.any without its Python-level wrapper (hot loop)
 
 
 def _kernels(b, t):
