@@ -67,8 +67,12 @@ PANEL_THICKNESS_RATIO = 0.01
 # Moving mass of one actuator rod, kg: the Firgelli L12 100 mm model weighs 56 g in all
 # (datasheet "L12 Series Miniature Linear Motion", mass); we put 30 g on the moving rod.
 TIP_MASS = 0.03
-# Mass of a corner shoe (a small slider under the panel), kg; the same as a rod tip.
-SHOE_MASS = 0.03
+# Mass of a corner shoe (the slider under the panel that rides on a tip), kg. 0.3 kg (a
+# small linear-bearing carriage; ours): MuJoCo's soft contact gives more on a light body,
+# and with 30 g shoes a 1 kg object sank 2.3-2.7 mm into a shoe's plate against 0.6 mm
+# into the panel's own, a step at every plate edge (box valley -13.6 %, rolling sphere
+# -5.5 %); at 0.3 kg: box valley -4.7 %, rolling sphere -1.2 % (docs/seams.md).
+SHOE_MASS = 0.3
 # Time-based parameters are physical (seconds), independent of the timestep, so that
 # halving [twin] timestep changes the integration, not the model. A floor of a few
 # timesteps applies only where the explicit integration needs it for stability; at every
@@ -127,17 +131,20 @@ class ActuatorParams:
     """Reflected inertia on the slide, kg."""
 
 
+DEFAULT_SEAM = "corner"
+"""The seam design of the twin (docs/seams.md): crosses every ridge and valley the laws make
+within 5 % of the paper's model, spheres and boxes."""
 SEAMS = ("overlap", "bevel", "corner", "exact")
-"""Seam designs of `panel_params` (docs/seams.md); the first is the default. ``corner``
-passes every seam but kicks objects at its plates' inner edges; ``bevel`` is ``corner``
-with every top edge of every plate chamfered (convex meshes, docs/seams.md)."""
+"""Seam designs of `panel_params` (docs/seams.md). ``corner``: exact footprint from four
+plates; ``overlap``: one oversized plate (snags at ridges); ``exact``: one nominal plate
+(gaps at valleys); ``bevel``: ``corner`` with chamfered convex-mesh plates (no better)."""
 # Chamfer of the ``bevel`` design's plates: every top edge drops BEVEL_DROP (m; at most
-# half the plate thickness) at the slope BEVEL_SLOPE (4 mm over 4 cm on the paper's 2 m
-# cells, 1.5 mm over 15 mm on the prototype's 3 mm plates). The drop is well more than the
-# object-panel contact sink (soft contact: an acceleration, the same for every object
-# mass; measured in docs/seams.md), so an object sunk into one plate meets the next one's
-# chamfer, never its vertical side.
-BEVEL_DROP = 0.004
+# half the plate thickness) at the slope BEVEL_SLOPE (2 mm over 2 cm on the paper's 2 m
+# cells, 1.5 mm over 15 mm on the prototype's 3 mm plates). Measured (docs/seams.md): a
+# 1 kg sphere sinks 0.6 mm into a P1 plate but 2.3-2.7 mm into a shoe plate (MuJoCo's
+# soft contact scales with the light shoe's inverse inertia), so the catch is a load step,
+# not an edge; deeper chamfers (4 mm) only turn each seam into a groove.
+BEVEL_DROP = 0.002
 BEVEL_SLOPE = 0.1
 
 
@@ -145,6 +152,8 @@ def bevel_chamfer(layout: Layout) -> tuple[float, float]:
     """``(drop, width)`` of the ``bevel`` plates' chamfer, m."""
     drop = min(BEVEL_DROP, 0.5 * PANEL_THICKNESS_RATIO * min(layout.cell_size))
     return drop, drop / BEVEL_SLOPE
+
+
 # Corner plates reach this far (as a fraction of the plate thickness) past the middle of
 # the largest in-plane cell size the stroke allows, so that the two plates of an edge
 # still overlap by one thickness at full tilt (docs/seams.md).
@@ -172,11 +181,11 @@ class PanelParams:
     """Upper corner of the collision plate in the panel frame (x, y), m. For the
     ``corner`` design: of the SW corner plate; the plates at P2, P3, P4 (on the shoes) are
     its mirror images about their corners."""
-    seam: str = "overlap"
+    seam: str = DEFAULT_SEAM
     """The seam design (one of `SEAMS`)."""
 
 
-def panel_params(layout: Layout, *, seam: str = "overlap") -> PanelParams:
+def panel_params(layout: Layout, *, seam: str = DEFAULT_SEAM) -> PanelParams:
     """Panel plate size for a seam design (docs/seams.md).
 
     ``seam = "corner"``: four coplanar plates per cell, one at each true
@@ -186,11 +195,12 @@ def panel_params(layout: Layout, *, seam: str = "overlap") -> PanelParams:
     y). Their union ends on the cell's true edges at every pure pitch or pure roll, so
     neighbours meet at the shared tips: no gap, no overhang (with pitch and roll both
     non-zero the cell is a parallelogram in its own frame and the plate edges step by up
-    to ``DZ2 sin(theta)`` along a seam). Not the default yet: a soft-contact object sunk into
-    one plate catches the next plate's edge on its front face where it slides onto it
-    (inner overlap bands and valleys; docs/seams.md). ``"overlap"`` (the default): one
+    to ``DZ2 sin(theta)`` along a seam). The default (`DEFAULT_SEAM`). ``"overlap"``: one
     plate covering the footprint at every tilt (snags at ridges). ``"exact"``: one nominal
-    ``W x L`` plate (gaps at valleys).
+    ``W x L`` plate (gaps at valleys). ``"bevel"``: ``corner`` with chamfered convex-mesh
+    plates, reaching one chamfer width further inwards (`bevel_chamfer`; measured in
+    docs/seams.md: the catch comes from the shoe plates' deeper contact sink, which a
+    chamfer does not remove).
     """
     if seam not in SEAMS:
         raise ValueError(f"seam must be one of {SEAMS}, got {seam!r}")
@@ -386,7 +396,7 @@ def _defaults(spec: mujoco.MjSpec) -> None:
     panel.geom.friction = [0.0, 0.0, 0.0]  # irrelevant: objects have priority
 
 
-def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = "overlap",
+def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFAULT_SEAM,
                with_objects: bool = True) -> mujoco.MjSpec:
     """The model of a scenario as an `mujoco.MjSpec` (see the module docstring for names).
 
@@ -394,8 +404,8 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = "ove
       scenario: the run description; its layout, actuators, objects, gravity and twin
         settings are used.
       open_chain: build each panel on its own slide and two hinges, driven directly.
-      seam: panel plate design, ``"overlap"`` (default), ``"corner"`` or ``"exact"``
-        (`panel_params`, docs/seams.md).
+      seam: panel plate design, ``"overlap"`` (default), ``"bevel"``, ``"corner"`` or
+        ``"exact"`` (`panel_params`, docs/seams.md).
       with_objects: add the scenario's objects (False: the bare surface, for checks).
     """
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects

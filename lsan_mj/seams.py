@@ -205,7 +205,7 @@ def _plates(m: mujoco.MjModel) -> list[int]:
 
 
 def twin_crossing(axis: str, line, start: float, v0: float, end: float, *,
-                  cross_heights=(0.0, 0.0), cross: float = 1.0, seam: str = "corner",
+                  cross_heights=(0.0, 0.0), cross: float = 1.0, seam: str = mdl.DEFAULT_SEAM,
                   shape: str = "box", size: float = 0.1, viscous_friction: float = 0.1,
                   flight_allowance: float = 0.0, t_max: float = 10.0) -> Crossing:
     """The twin: the object set on the plane at ``start`` (along-track, m; ``cross``

@@ -87,22 +87,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_0_0" axis="0 1 0"/>
         <joint name="roll_0_0" axis="1 0 0"/>
-        <geom name="cell_0_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_0_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_0_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_0_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_0_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -114,22 +120,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_0_1" axis="0 1 0"/>
         <joint name="roll_0_1" axis="1 0 0"/>
-        <geom name="cell_0_1" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_0_1" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_0_1_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_1_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_1_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_1_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_0_1_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_1_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_1_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_1_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_0_1_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_1_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_1_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_1_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -141,22 +153,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_0_2" axis="0 1 0"/>
         <joint name="roll_0_2" axis="1 0 0"/>
-        <geom name="cell_0_2" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_0_2" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_0_2_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_2_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_2_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_2_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_0_2_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_2_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_2_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_2_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_0_2_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_2_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_2_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_2_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -168,22 +186,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_0_3" axis="0 1 0"/>
         <joint name="roll_0_3" axis="1 0 0"/>
-        <geom name="cell_0_3" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_0_3_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_3_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_3_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_3_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_0_3_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_3_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_3_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_3_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_0_3_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_3_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_3_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_3_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -195,22 +219,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_0_4" axis="0 1 0"/>
         <joint name="roll_0_4" axis="1 0 0"/>
-        <geom name="cell_0_4" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_0_4" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_0_4_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_4_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_4_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_4_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_0_4_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_4_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_4_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_4_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_0_4_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_4_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_4_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_4_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -222,22 +252,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_0_5" axis="0 1 0"/>
         <joint name="roll_0_5" axis="1 0 0"/>
-        <geom name="cell_0_5" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_0_5" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_0_5_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_5_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_5_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_5_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_0_5_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_5_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_5_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_5_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_0_5_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_5_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_5_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_5_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -254,22 +290,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_1_0" axis="0 1 0"/>
         <joint name="roll_1_0" axis="1 0 0"/>
-        <geom name="cell_1_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_1_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_1_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_1_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_1_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -281,22 +323,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_1_1" axis="0 1 0"/>
         <joint name="roll_1_1" axis="1 0 0"/>
-        <geom name="cell_1_1" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_1_1" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_1_1_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_1_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_1_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_1_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_1_1_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_1_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_1_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_1_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_1_1_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_1_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_1_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_1_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -308,22 +356,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_1_2" axis="0 1 0"/>
         <joint name="roll_1_2" axis="1 0 0"/>
-        <geom name="cell_1_2" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_1_2" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_1_2_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_2_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_2_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_2_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_1_2_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_2_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_2_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_2_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_1_2_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_2_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_2_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_2_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -335,22 +389,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_1_3" axis="0 1 0"/>
         <joint name="roll_1_3" axis="1 0 0"/>
-        <geom name="cell_1_3" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_1_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_1_3_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_3_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_3_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_3_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_1_3_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_3_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_3_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_3_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_1_3_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_3_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_3_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_3_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -362,22 +422,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_1_4" axis="0 1 0"/>
         <joint name="roll_1_4" axis="1 0 0"/>
-        <geom name="cell_1_4" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_1_4" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_1_4_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_4_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_4_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_4_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_1_4_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_4_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_4_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_4_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_1_4_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_4_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_4_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_4_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -389,22 +455,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_1_5" axis="0 1 0"/>
         <joint name="roll_1_5" axis="1 0 0"/>
-        <geom name="cell_1_5" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_1_5" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_1_5_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_5_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_5_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_5_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_1_5_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_5_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_5_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_5_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_1_5_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_5_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_5_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_5_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -421,22 +493,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_2_0" axis="0 1 0"/>
         <joint name="roll_2_0" axis="1 0 0"/>
-        <geom name="cell_2_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_2_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_2_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_2_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_2_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -448,22 +526,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_2_1" axis="0 1 0"/>
         <joint name="roll_2_1" axis="1 0 0"/>
-        <geom name="cell_2_1" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_2_1" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_2_1_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_1_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_1_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_1_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_2_1_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_1_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_1_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_1_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_2_1_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_1_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_1_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_1_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -475,22 +559,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_2_2" axis="0 1 0"/>
         <joint name="roll_2_2" axis="1 0 0"/>
-        <geom name="cell_2_2" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_2_2" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_2_2_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_2_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_2_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_2_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_2_2_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_2_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_2_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_2_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_2_2_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_2_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_2_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_2_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -502,22 +592,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_2_3" axis="0 1 0"/>
         <joint name="roll_2_3" axis="1 0 0"/>
-        <geom name="cell_2_3" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_2_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_2_3_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_3_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_3_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_3_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_2_3_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_3_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_3_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_3_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_2_3_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_3_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_3_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_3_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -529,22 +625,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_2_4" axis="0 1 0"/>
         <joint name="roll_2_4" axis="1 0 0"/>
-        <geom name="cell_2_4" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_2_4" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_2_4_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_4_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_4_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_4_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_2_4_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_4_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_4_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_4_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_2_4_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_4_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_4_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_4_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -556,22 +658,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_2_5" axis="0 1 0"/>
         <joint name="roll_2_5" axis="1 0 0"/>
-        <geom name="cell_2_5" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_2_5" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_2_5_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_5_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_5_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_5_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_2_5_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_5_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_5_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_5_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_2_5_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_5_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_5_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_5_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -588,22 +696,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_3_0" axis="0 1 0"/>
         <joint name="roll_3_0" axis="1 0 0"/>
-        <geom name="cell_3_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_3_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_3_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_3_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_3_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -615,22 +729,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_3_1" axis="0 1 0"/>
         <joint name="roll_3_1" axis="1 0 0"/>
-        <geom name="cell_3_1" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_3_1" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_3_1_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_1_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_1_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_1_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_3_1_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_1_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_1_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_1_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_3_1_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_1_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_1_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_1_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -642,22 +762,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_3_2" axis="0 1 0"/>
         <joint name="roll_3_2" axis="1 0 0"/>
-        <geom name="cell_3_2" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_3_2" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_3_2_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_2_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_2_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_2_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_3_2_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_2_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_2_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_2_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_3_2_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_2_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_2_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_2_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -669,22 +795,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_3_3" axis="0 1 0"/>
         <joint name="roll_3_3" axis="1 0 0"/>
-        <geom name="cell_3_3" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_3_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_3_3_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_3_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_3_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_3_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_3_3_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_3_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_3_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_3_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_3_3_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_3_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_3_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_3_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -696,22 +828,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_3_4" axis="0 1 0"/>
         <joint name="roll_3_4" axis="1 0 0"/>
-        <geom name="cell_3_4" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_3_4" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_3_4_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_4_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_4_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_4_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_3_4_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_4_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_4_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_4_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_3_4_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_4_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_4_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_4_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -723,22 +861,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_3_5" axis="0 1 0"/>
         <joint name="roll_3_5" axis="1 0 0"/>
-        <geom name="cell_3_5" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_3_5" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_3_5_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_5_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_5_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_5_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_3_5_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_5_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_5_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_5_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_3_5_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_5_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_5_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_5_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -755,22 +899,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_4_0" axis="0 1 0"/>
         <joint name="roll_4_0" axis="1 0 0"/>
-        <geom name="cell_4_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_4_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_4_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_4_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_4_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -782,22 +932,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_4_1" axis="0 1 0"/>
         <joint name="roll_4_1" axis="1 0 0"/>
-        <geom name="cell_4_1" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_4_1" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_4_1_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_1_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_1_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_1_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_4_1_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_1_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_1_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_1_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_4_1_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_1_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_1_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_1_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -809,22 +965,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_4_2" axis="0 1 0"/>
         <joint name="roll_4_2" axis="1 0 0"/>
-        <geom name="cell_4_2" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_4_2" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_4_2_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_2_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_2_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_2_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_4_2_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_2_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_2_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_2_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_4_2_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_2_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_2_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_2_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -836,22 +998,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_4_3" axis="0 1 0"/>
         <joint name="roll_4_3" axis="1 0 0"/>
-        <geom name="cell_4_3" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_4_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_4_3_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_3_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_3_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_3_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_4_3_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_3_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_3_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_3_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_4_3_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_3_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_3_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_3_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -863,22 +1031,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_4_4" axis="0 1 0"/>
         <joint name="roll_4_4" axis="1 0 0"/>
-        <geom name="cell_4_4" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_4_4" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_4_4_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_4_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_4_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_4_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_4_4_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_4_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_4_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_4_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_4_4_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_4_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_4_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_4_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -890,22 +1064,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_4_5" axis="0 1 0"/>
         <joint name="roll_4_5" axis="1 0 0"/>
-        <geom name="cell_4_5" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_4_5" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_4_5_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_5_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_5_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_5_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_4_5_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_5_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_5_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_5_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_4_5_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_5_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_5_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_5_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>

@@ -64,22 +64,28 @@
         <inertial pos="0.15 0.15 -0.0015" mass="0.063" diaginertia="0.000472547 0.000472547 0.000945"/>
         <joint name="pitch_0_1" axis="0 1 0"/>
         <joint name="roll_0_1" axis="1 0 0"/>
-        <geom name="cell_0_1" class="panel" size="0.189737 0.158114 0.0015" pos="0.158114 0.158114 -0.0015" type="box"/>
-        <geom class="visual" size="0.189737 0.158114 0.001485" pos="0.158114 0.158114 -0.0015" type="box" material="panel"/>
+        <geom name="cell_0_1" class="panel" size="0.0798069 0.0798069 0.0015" pos="0.0798069 0.0798069 -0.0015" type="box"/>
+        <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="0.0798069 0.0798069 -0.001503" type="box" material="panel"/>
         <body name="shoe_0_1_1" pos="0.3 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_1_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_1_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_1_1" class="panel" size="0.0798069 0.0798069 0.0015" pos="-0.0798069 0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="-0.0798069 0.0798069 -0.001506" type="box" material="panel"/>
         </body>
         <body name="shoe_0_1_2" pos="0.3 0.3 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_1_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_1_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_1_2" class="panel" size="0.0798069 0.0798069 0.0015" pos="-0.0798069 -0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="-0.0798069 -0.0798069 -0.001509" type="box" material="panel"/>
         </body>
         <body name="shoe_0_1_3" pos="0 0.3 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_1_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_1_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_1_3" class="panel" size="0.0798069 0.0798069 0.0015" pos="0.0798069 -0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="0.0798069 -0.0798069 -0.001512" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -96,22 +102,28 @@
         <inertial pos="0.15 0.15 -0.0015" mass="0.063" diaginertia="0.000472547 0.000472547 0.000945"/>
         <joint name="pitch_1_0" axis="0 1 0"/>
         <joint name="roll_1_0" axis="1 0 0"/>
-        <geom name="cell_1_0" class="panel" size="0.189737 0.158114 0.0015" pos="0.158114 0.158114 -0.0015" type="box"/>
-        <geom class="visual" size="0.189737 0.158114 0.001485" pos="0.158114 0.158114 -0.0015" type="box" material="panel"/>
+        <geom name="cell_1_0" class="panel" size="0.0798069 0.0798069 0.0015" pos="0.0798069 0.0798069 -0.0015" type="box"/>
+        <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="0.0798069 0.0798069 -0.001503" type="box" material="panel"/>
         <body name="shoe_1_0_1" pos="0.3 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_1" class="panel" size="0.0798069 0.0798069 0.0015" pos="-0.0798069 0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="-0.0798069 0.0798069 -0.001506" type="box" material="panel"/>
         </body>
         <body name="shoe_1_0_2" pos="0.3 0.3 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_2" class="panel" size="0.0798069 0.0798069 0.0015" pos="-0.0798069 -0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="-0.0798069 -0.0798069 -0.001509" type="box" material="panel"/>
         </body>
         <body name="shoe_1_0_3" pos="0 0.3 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_3" class="panel" size="0.0798069 0.0798069 0.0015" pos="0.0798069 -0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="0.0798069 -0.0798069 -0.001512" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -123,22 +135,28 @@
         <inertial pos="0.15 0.15 -0.0015" mass="0.063" diaginertia="0.000472547 0.000472547 0.000945"/>
         <joint name="pitch_1_1" axis="0 1 0"/>
         <joint name="roll_1_1" axis="1 0 0"/>
-        <geom name="cell_1_1" class="panel" size="0.189737 0.158114 0.0015" pos="0.158114 0.158114 -0.0015" type="box"/>
-        <geom class="visual" size="0.189737 0.158114 0.001485" pos="0.158114 0.158114 -0.0015" type="box" material="panel"/>
+        <geom name="cell_1_1" class="panel" size="0.0798069 0.0798069 0.0015" pos="0.0798069 0.0798069 -0.0015" type="box"/>
+        <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="0.0798069 0.0798069 -0.001503" type="box" material="panel"/>
         <body name="shoe_1_1_1" pos="0.3 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_1_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_1_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_1_1" class="panel" size="0.0798069 0.0798069 0.0015" pos="-0.0798069 0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="-0.0798069 0.0798069 -0.001506" type="box" material="panel"/>
         </body>
         <body name="shoe_1_1_2" pos="0.3 0.3 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_1_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_1_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_1_2" class="panel" size="0.0798069 0.0798069 0.0015" pos="-0.0798069 -0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="-0.0798069 -0.0798069 -0.001509" type="box" material="panel"/>
         </body>
         <body name="shoe_1_1_3" pos="0 0.3 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_1_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_1_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_1_3" class="panel" size="0.0798069 0.0798069 0.0015" pos="0.0798069 -0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="0.0798069 -0.0798069 -0.001512" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -160,22 +178,28 @@
         <inertial pos="0.15 0.15 -0.0015" mass="0.063" diaginertia="0.000472547 0.000472547 0.000945"/>
         <joint name="pitch_2_1" axis="0 1 0"/>
         <joint name="roll_2_1" axis="1 0 0"/>
-        <geom name="cell_2_1" class="panel" size="0.189737 0.158114 0.0015" pos="0.158114 0.158114 -0.0015" type="box"/>
-        <geom class="visual" size="0.189737 0.158114 0.001485" pos="0.158114 0.158114 -0.0015" type="box" material="panel"/>
+        <geom name="cell_2_1" class="panel" size="0.0798069 0.0798069 0.0015" pos="0.0798069 0.0798069 -0.0015" type="box"/>
+        <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="0.0798069 0.0798069 -0.001503" type="box" material="panel"/>
         <body name="shoe_2_1_1" pos="0.3 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_1_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_1_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_1_1" class="panel" size="0.0798069 0.0798069 0.0015" pos="-0.0798069 0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="-0.0798069 0.0798069 -0.001506" type="box" material="panel"/>
         </body>
         <body name="shoe_2_1_2" pos="0.3 0.3 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_1_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_1_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_1_2" class="panel" size="0.0798069 0.0798069 0.0015" pos="-0.0798069 -0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="-0.0798069 -0.0798069 -0.001509" type="box" material="panel"/>
         </body>
         <body name="shoe_2_1_3" pos="0 0.3 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_1_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_1_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_1_3" class="panel" size="0.0798069 0.0798069 0.0015" pos="0.0798069 -0.0798069 -0.0015" type="box"/>
+          <geom class="visual" size="0.0798069 0.0798069 0.001485" pos="0.0798069 -0.0798069 -0.001512" type="box" material="panel"/>
         </body>
       </body>
     </body>

@@ -87,22 +87,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_0_0" axis="0 1 0"/>
         <joint name="roll_0_0" axis="1 0 0"/>
-        <geom name="cell_0_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_0_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_0_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_0_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_0_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_0_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_0_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_0_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -119,22 +125,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_1_0" axis="0 1 0"/>
         <joint name="roll_1_0" axis="1 0 0"/>
-        <geom name="cell_1_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_1_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_1_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_1_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_1_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_1_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_1_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_1_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -151,22 +163,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_2_0" axis="0 1 0"/>
         <joint name="roll_2_0" axis="1 0 0"/>
-        <geom name="cell_2_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_2_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_2_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_2_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_2_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_2_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_2_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_2_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -183,22 +201,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_3_0" axis="0 1 0"/>
         <joint name="roll_3_0" axis="1 0 0"/>
-        <geom name="cell_3_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_3_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_3_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_3_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_3_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_3_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_3_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_3_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -215,22 +239,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_4_0" axis="0 1 0"/>
         <joint name="roll_4_0" axis="1 0 0"/>
-        <geom name="cell_4_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_4_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_4_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_4_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_4_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_4_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_4_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_4_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -247,22 +277,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_5_0" axis="0 1 0"/>
         <joint name="roll_5_0" axis="1 0 0"/>
-        <geom name="cell_5_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_5_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_5_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_5_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_5_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_5_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_5_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_5_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_5_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_5_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_5_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_5_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_5_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_5_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -279,22 +315,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_6_0" axis="0 1 0"/>
         <joint name="roll_6_0" axis="1 0 0"/>
-        <geom name="cell_6_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_6_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_6_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_6_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_6_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_6_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_6_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_6_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_6_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_6_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_6_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_6_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_6_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_6_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -311,22 +353,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_7_0" axis="0 1 0"/>
         <joint name="roll_7_0" axis="1 0 0"/>
-        <geom name="cell_7_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_7_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_7_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_7_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_7_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_7_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_7_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_7_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_7_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_7_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_7_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_7_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_7_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_7_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -343,22 +391,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_8_0" axis="0 1 0"/>
         <joint name="roll_8_0" axis="1 0 0"/>
-        <geom name="cell_8_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_8_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_8_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_8_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_8_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_8_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_8_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_8_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_8_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_8_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_8_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_8_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_8_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_8_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>
@@ -375,22 +429,28 @@
         <inertial pos="1 1 -0.01" mass="2.8" diaginertia="0.933427 0.933427 1.86667"/>
         <joint name="pitch_9_0" axis="0 1 0"/>
         <joint name="roll_9_0" axis="1 0 0"/>
-        <geom name="cell_9_0" class="panel" size="1.56525 1.11803 0.01" pos="1.11803 1.11803 -0.01" type="box"/>
-        <geom class="visual" size="1.56525 1.11803 0.0099" pos="1.11803 1.11803 -0.01" type="box" material="panel"/>
+        <geom name="cell_9_0" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 0.564017 -0.01" type="box"/>
+        <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 0.564017 -0.01002" type="box" material="panel"/>
         <body name="shoe_9_0_1" pos="2 0 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_9_0_1_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_9_0_1_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_9_0_1" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 0.564017 -0.01004" type="box" material="panel"/>
         </body>
         <body name="shoe_9_0_2" pos="2 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_9_0_2_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_9_0_2_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_9_0_2" class="panel" size="0.564017 0.564017 0.01" pos="-0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="-0.564017 -0.564017 -0.01006" type="box" material="panel"/>
         </body>
         <body name="shoe_9_0_3" pos="0 2 0">
-          <inertial pos="0 0 0" mass="0.03" diaginertia="1e-06 1e-06 1e-06"/>
+          <inertial pos="0 0 0" mass="0.3" diaginertia="1e-06 1e-06 1e-06"/>
           <joint name="shoe_9_0_3_x" type="slide" axis="1 0 0"/>
           <joint name="shoe_9_0_3_y" type="slide" axis="0 1 0"/>
+          <geom name="shoe_9_0_3" class="panel" size="0.564017 0.564017 0.01" pos="0.564017 -0.564017 -0.01" type="box"/>
+          <geom class="visual" size="0.564017 0.564017 0.0099" pos="0.564017 -0.564017 -0.01008" type="box" material="panel"/>
         </body>
       </body>
     </body>

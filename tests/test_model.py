@@ -218,7 +218,15 @@ def test_open_chain_has_no_shared_actuators_or_equalities():
 
 def test_panel_plate_covers_the_footprint_at_every_tilt():
     layout = Layout.grid(1, 1)
-    pp = mdl.panel_params(layout)
     w, l_ = layout.cell_size
-    assert pp.hi[0] >= w / np.cos(np.arctan(layout.stroke / w)) - 1e-9
-    assert pp.hi[1] >= l_ / np.cos(np.arctan(layout.stroke / l_)) - 1e-9
+    # In-plane size of the cell at the steepest tilt the stroke allows.
+    reach = np.array([w / np.cos(np.arctan(layout.stroke / w)),
+                      l_ / np.cos(np.arctan(layout.stroke / l_))])
+    pp = mdl.panel_params(layout, seam="overlap")  # one plate covers it all
+    assert (np.array(pp.hi) >= reach - 1e-9).all()
+    # corner (the default): four plates, each mirrored about its own corner, so the SW
+    # plate must reach at least half-way: the union then covers the cell at every tilt.
+    pp = mdl.panel_params(layout)
+    assert pp.seam == "corner"
+    assert np.allclose(pp.lo, 0.0)
+    assert (np.array(pp.hi) >= reach / 2).all()

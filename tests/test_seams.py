@@ -47,13 +47,8 @@ def test_object_crosses_the_seam(axis, case, shape):
     h = seams.track_heights(axis, line)
     paper = seams.paper_crossing(axis, h, start, v0, 3.0)
     rigid = seams.rigid_crossing(line, start, v0, 3.0)
-    c = seams.twin_crossing(axis, line, start, v0, 3.0, shape=shape, seam="corner")
+    c = seams.twin_crossing(axis, line, start, v0, 3.0, shape=shape)  # the default design
     assert not c.fell and not c.snagged
     assert c.flight < rigid.flight + seams.LAUNCH_MARGIN, "launched"
-    if shape == "sphere":  # the paper scenario's object (0.1 m sphere)
-        assert c.speed == pytest.approx(paper.speed, rel=0.05)
-    else:
-        # A 0.1 m box: its front edge meets the next plane half a length before its
-        # centre reaches the fold, and at a valley it catches the neighbour's plate edge
-        # (docs/seams.md: -13.6 %); held to 15 % here, the known limitation.
-        assert c.speed == pytest.approx(paper.speed, rel=0.15)
+    # Spheres (the paper scenarios' object) and boxes alike (docs/seams.md).
+    assert c.speed == pytest.approx(paper.speed, rel=0.05)
