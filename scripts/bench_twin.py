@@ -48,7 +48,8 @@ OBJECTS_PER_CELL = 20 / 30
 
 def grid_scenario(k: int, base: scenario_mod.Scenario) -> scenario_mod.Scenario:
     """S(k, k) with the paper's cells, stroke and law, objects in proportion to cells
-    (uniform at random, seed 0, none overlapping), and the base scenario's actuator and twin settings."""
+    (uniform at random, seed 0, none overlapping), and the base scenario's actuator and
+    twin settings."""
     count = max(1, round(OBJECTS_PER_CELL * k * k))
     layout = Layout.grid(k, k, cell_size=base.layout.cell_size, stroke=base.layout.stroke)
     # Uniform at random, redrawing any object that would overlap an earlier one (the twin
