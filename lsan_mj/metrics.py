@@ -12,7 +12,10 @@ Definitions (used in every result file):
   never).
 
 The analytic engine reports entries at exactly located events; the twin samples every
-physics step, so its times carry that resolution.
+physics step, so its times carry that resolution. One approximation: the analytic
+engine takes ``first_all_inside`` as the latest last-entry at the end of the integration
+piece (the control period, by default) in which all objects are first inside together,
+so an object that left and re-entered within that same piece shifts it to its re-entry.
 """
 
 from __future__ import annotations
