@@ -537,13 +537,13 @@ def _summary_table(rows: list[tuple[dict, object]]) -> str:
     def fmt(v):
         return "never" if v is None else f"{v:8.2f} s"
 
-    lines = [f"{'engine':<10}{'scenario':<16}{'law':<13}{'converged_at':>13}"
+    lines = [f"{'engine':<10}{'scenario':<19}{'law':<13}{'converged_at':>13}"
              f"{'first_all_in':>14}{'median_arr':>12}{'inside':>8}{'sim_time':>10}{'wall':>9}"]
     for s, scenario in rows:
         arr = sorted(a for a in s["arrival_times"] if a is not None)
         med = f"{arr[len(arr) // 2]:8.2f} s" if arr else "never"
         inside = f"{len(arr)}/{len(s['arrival_times'])}"
-        lines.append(f"{s['engine']:<10}{scenario.name:<16}{s['controller']:<13}"
+        lines.append(f"{s['engine']:<10}{scenario.name:<19}{s['controller']:<13}"
                      f"{fmt(s['converged_at']):>13}{fmt(s['first_all_inside']):>14}{med:>12}"
                      f"{inside:>8}{s['sim_time']:>8.1f} s{s['wall_time']:>7.1f} s")
     for s, _ in rows:

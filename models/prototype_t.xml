@@ -236,15 +236,6 @@
         <geom name="obj_1" class="object" pos="0 0 -0.015" quat="1 0 0 0" type="mesh" friction="0.3 0 0" material="object" mesh="half_sphere"/>
       </body>
     </body>
-    <body name="obj_2" pos="0.45 0.15 0.015">
-      <inertial pos="0 0 0" mass="0.04995" diaginertia="3.2e-08 3.2e-08 3.2e-08"/>
-      <joint name="obj_2" type="free" damping="0.005"/>
-      <body name="obj_2_shell">
-        <inertial pos="0 0 0" mass="5e-05" diaginertia="3.2e-05 3.2e-05 3.2e-05"/>
-        <joint name="obj_2_spin" type="ball"/>
-        <geom name="obj_2" class="object" pos="0 0 -0.015" quat="1 0 0 0" type="mesh" friction="0.3 0 0" material="object" mesh="half_sphere"/>
-      </body>
-    </body>
   </worldbody>
 
   <equality>
