@@ -101,8 +101,8 @@ def run_figure(traj: Trajectory, layout: Layout, reference, *, title: str = ""):
     return fig
 
 
-def save(fig, path: str | Path) -> None:
-    """Write a figure as PNG, atomically."""
+def save(fig, path: str | Path, *, dpi: int = 110) -> None:
+    """Write a figure as PNG, atomically (no software stamp: same figure, same bytes)."""
     with atomic_open(path, "wb") as f:
-        fig.savefig(f, format="png", dpi=110)
+        fig.savefig(f, format="png", dpi=dpi, metadata={"Software": None})
     plt.close(fig)

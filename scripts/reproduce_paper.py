@@ -34,7 +34,6 @@ Usage: ``python scripts/reproduce_paper.py [--out docs] [--jobs 2] [--seeds 20]
 from __future__ import annotations
 
 import argparse
-import io
 import math
 import os
 import platform
@@ -56,7 +55,7 @@ import numpy as np  # noqa: E402
 from tqdm import tqdm  # noqa: E402
 
 import controllers  # noqa: E402
-from lsan_mj import analytic  # noqa: E402
+from lsan_mj import analytic, plots  # noqa: E402
 from lsan_mj import scenario as scenario_mod  # noqa: E402
 from lsan_mj.io import atomic_open, write_json  # noqa: E402
 from lsan_mj.layout import Layout  # noqa: E402
@@ -256,11 +255,7 @@ def paper_distance(table: dict) -> float | None:
 
 
 def save_figure(fig, path: Path) -> None:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=130, metadata={"Software": None})
-    plt.close(fig)
-    with atomic_open(path, "wb") as f:
-        f.write(buf.getvalue())
+    plots.save(fig, path, dpi=130)
 
 
 def legend_handles(band: str = "reference cell C[3,1]") -> list:
