@@ -477,15 +477,8 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
     rod_r = 0.01 * min(w, l_)
     tips = {}
     for ia, ja in layout.actuators:
-        tip = world.add_body(name=_name("tip", ia, ja), pos=[ia * w, ja * l_, 0.0])
-        tip.mass = TIP_MASS
-        tip.explicitinertial = True
-        tip.ipos = [0.0, 0.0, 0.0]
-        tip.inertia = [1e-6, 1e-6, 1e-6]
-        j = tip.add_joint(name=_name("slide", ia, ja), type=mujoco.mjtJoint.mjJNT_SLIDE,
-                          axis=[0, 0, 1], range=[0.0, stroke])
-        j.damping = [ap.damping, 0.0, 0.0]
-        j.armature = ap.armature
+        tip = _slide_body(world, _name("tip", ia, ja), _name("slide", ia, ja),
+                          [ia * w, ja * l_, 0.0], stroke, ap)
         # Visual rod: the actuator's body below the tip.
         tip.add_geom(default=spec.find_default("visual"), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
                      fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
@@ -597,6 +590,21 @@ def _bevel_plate_vertices(pp: PanelParams, drop: float, width: float) -> list[fl
     return verts
 
 
+def _slide_body(parent, name: str, joint: str, pos, stroke: float, ap: ActuatorParams):
+    """A body of an actuator rod's moving mass on a vertical slide over the stroke, with the
+    servo's damping and armature (`actuator_params`)."""
+    body = parent.add_body(name=name, pos=pos)
+    body.mass = TIP_MASS
+    body.explicitinertial = True
+    body.ipos = [0.0, 0.0, 0.0]
+    body.inertia = [1e-6, 1e-6, 1e-6]
+    j = body.add_joint(name=joint, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
+                       range=[0.0, stroke])
+    j.damping = [ap.damping, 0.0, 0.0]
+    j.armature = ap.armature
+    return body
+
+
 def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
     layout = scenario.layout
     w, l_ = layout.cell_size
@@ -604,15 +612,8 @@ def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams)
     ap = actuator_params(scenario)
     vis, col = spec.find_default("visual"), spec.find_default("panel")
     for i, j in layout.cells:
-        base = spec.worldbody.add_body(name=_name("oc", i, j), pos=[i * w, j * l_, 0.0])
-        base.mass = TIP_MASS
-        base.explicitinertial = True
-        base.ipos = [0.0, 0.0, 0.0]
-        base.inertia = [1e-6, 1e-6, 1e-6]
-        jz = base.add_joint(name=_name("oc_z", i, j), type=mujoco.mjtJoint.mjJNT_SLIDE,
-                            axis=[0, 0, 1], range=[0.0, stroke])
-        jz.damping = [ap.damping, 0.0, 0.0]
-        jz.armature = ap.armature
+        base = _slide_body(spec.worldbody, _name("oc", i, j), _name("oc_z", i, j),
+                           [i * w, j * l_, 0.0], stroke, ap)
         panel = base.add_body(name=_name("cell", i, j))
         amax = math.atan(stroke / min(w, l_))
         for jname, axis in (("pitch", [0, 1, 0]), ("roll", [1, 0, 0])):
