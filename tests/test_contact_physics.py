@@ -88,8 +88,8 @@ def test_block_stays_put_below_the_friction_angle(mu, tan_theta):
     p0 = d.qpos[adr : adr + 3].copy()
     _run(m, d, 1.0, start, downhill, adr)
     creep = float(np.dot(d.qpos[adr : adr + 3] - p0, downhill)) / 1.0
-    # Soft contacts creep (MuJoCo docs, "Contact"); measured creep speeds are reported
-    # in docs/seams.md. A sliding block would have moved g (sin - mu cos) / 2 >= 0.1 m.
+    # Soft contacts creep (MuJoCo docs, "Contact"); scripts/creep_study.py measures it
+    # (models/README.md). A sliding block would have moved g (sin - mu cos) / 2 >= 0.1 m.
     assert abs(creep) < 1e-3, f"creep {creep * 1e3:.3f} mm/s"
 
 
