@@ -17,10 +17,6 @@ from pathlib import Path
 EXIT_USAGE = 2
 EXIT_DIVERGED = 3
 
-
-class Diverged(Exception):
-    """A run stopped by a divergence; what was computed is already saved."""
-
 ENGINES = ("analytic", "mujoco")
 CAMERAS = ("top", "three-quarter", "side")  # lsan_mj.render.CAMERAS (not imported: mujoco)
 # Whether MUJOCO_GL was chosen by this CLI (then EGL may fall back to OSMesa).
@@ -37,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = _build_parser()
     args = parser.parse_args(argv)
     args.argv = list(sys.argv[1:] if argv is None else argv)
-    from lsan_mj.errors import UserError
+    from lsan_mj.errors import TwinDivergence, UserError
     from lsan_mj.layout import LayoutError
     from lsan_mj.scenario import ScenarioError
 
@@ -46,8 +42,18 @@ def main(argv: list[str] | None = None) -> int:
     except (UserError, ScenarioError, LayoutError) as e:
         print(f"lsan: error: {e}", file=sys.stderr)
         return EXIT_USAGE
-    except Diverged as e:
-        print(f"lsan: error: the simulation diverged: {e}", file=sys.stderr)
+    except TwinDivergence as e:
+        # What was computed up to the divergence is kept (--out, --trajectory).
+        saved = []
+        traj_path, out_path = getattr(args, "trajectory", None), getattr(args, "out", None)
+        if traj_path is not None and e.trajectory is not None:
+            e.trajectory.save(traj_path)
+            saved.append(str(traj_path))
+        if out_path is not None and e.summary is not None:
+            _write_json(out_path, e.summary)
+            saved.append(str(out_path))
+        where = f"; kept what was computed in {', '.join(saved)}" if saved else ""
+        print(f"lsan: error: the simulation diverged: {e}{where}", file=sys.stderr)
         return EXIT_DIVERGED
     except KeyboardInterrupt:
         print("lsan: interrupted", file=sys.stderr)
@@ -218,18 +224,17 @@ def _cmd_run(args) -> int:
     if args.duration is not None:
         scenario = scenario.replace(duration=_positive("--duration", args.duration))
     progress = not (args.quiet or args.json)
-    with _keep_partial(args):
-        if args.video is not None:
-            config = _video_config(args, scenario)
-            code = _start_gl(args)
-            if code is not None:
-                return code
-            from lsan_mj.render import VideoConfig
+    if args.video is not None:
+        config = _video_config(args, scenario)
+        code = _start_gl(args)
+        if code is not None:
+            return code
+        from lsan_mj.render import VideoConfig
 
-            result = _film(scenario, args.engine, args.video, VideoConfig(**config),
-                           progress=progress)
-        else:
-            result = _run_engine(scenario, args.engine, progress=progress)
+        result = _film(scenario, args.engine, args.video, VideoConfig(**config),
+                       progress=progress)
+    else:
+        result = _run_engine(scenario, args.engine, progress=progress)
     if args.trajectory is not None:
         result.trajectory.save(args.trajectory)
     if args.out is not None:
@@ -476,26 +481,6 @@ def _progress_frames(total: int, label: str, *, enabled: bool) -> Iterator[Calla
             bar.update(done - bar.n)
 
         yield update
-
-
-@contextlib.contextmanager
-def _keep_partial(args) -> Iterator[None]:
-    """On a twin divergence, save what was computed (--trajectory, --out), then raise
-    `Diverged` with the twin's one-line message."""
-    try:
-        yield
-    except Exception as e:
-        if type(e).__name__ != "TwinDivergence":
-            raise
-        saved = []
-        if args.trajectory is not None and e.trajectory is not None:
-            e.trajectory.save(args.trajectory)
-            saved.append(str(args.trajectory))
-        if args.out is not None and e.summary is not None:
-            _write_json(args.out, e.summary)
-            saved.append(str(args.out))
-        where = f"; kept what was computed in {', '.join(saved)}" if saved else ""
-        raise Diverged(f"{e}{where}") from None
 
 
 def _run_engine(scenario, engine: str, *, progress: bool):

@@ -38,6 +38,7 @@ from dm_control.mujoco import wrapper
 from dm_control.rl import control
 from dm_env import specs
 
+from lsan_mj.errors import TwinDivergence
 from lsan_mj.scenario import Scenario, ScenarioError, TrackerConfig
 
 __all__ = [
@@ -55,22 +56,6 @@ _MULTIPLE_RTOL = 1e-8
 # Time comparisons between sums of timesteps and sample instants, seconds (far below any
 # timestep we use, far above the rounding of a sum of 1e6 steps of 1 ms: ~1e-10 s).
 _TIME_EPS = 1e-9
-
-
-class TwinDivergence(RuntimeError):
-    """The simulation diverged (non-finite state or a MuJoCo warning).
-
-    Attributes:
-      time: simulated time of the divergence, seconds.
-      trajectory: the `Trajectory` recorded up to the last control instant before it.
-      summary: the result summary computed up to then (``diverged`` holds the message).
-    """
-
-    def __init__(self, message: str, *, time: float, trajectory=None, summary=None):
-        super().__init__(message)
-        self.time = time
-        self.trajectory = trajectory
-        self.summary = summary
 
 
 def n_sub_steps(scenario: Scenario) -> int:
