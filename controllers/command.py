@@ -60,13 +60,19 @@ class MultiCellLaw:
     def drops(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         raise NotImplementedError
 
+    def columns_rows(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Column ``i`` and row ``j`` of every object, two ``(B, N)`` int arrays."""
+        lay = self.layout
+        i = np.clip((positions[..., 0] // lay.width).astype(int), 0, lay.n - 1)
+        j = np.clip((positions[..., 1] // lay.length).astype(int), 0, lay.m - 1)
+        return i, j
+
     def occupied(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Columns ``(B, n)`` and rows ``(B, m)`` holding at least one object (the sets
         C-bar and R-bar of Section "Distributed Allocation Control Logic")."""
         lay = self.layout
+        i, j = self.columns_rows(positions)
         bsz = positions.shape[0]
-        i = np.clip((positions[..., 0] // lay.width).astype(int), 0, lay.n - 1)
-        j = np.clip((positions[..., 1] // lay.length).astype(int), 0, lay.m - 1)
         rows = np.arange(bsz)[:, None]
         cols = np.zeros((bsz, lay.n), bool)
         cols[rows, i] = True

@@ -21,8 +21,7 @@ class Wave(MultiCellLaw):
     def drops(self, positions):
         lay = self.layout
         al, bl = self.strokes
-        i = np.clip((positions[..., 0] // lay.width).astype(int), 0, lay.n - 1)
-        j = np.clip((positions[..., 1] // lay.length).astype(int), 0, lay.m - 1)
+        i, j = self.columns_rows(positions)
         return _ripple(i, lay.n, self.reference[0], al), _ripple(j, lay.m, self.reference[1], bl)
 
 
