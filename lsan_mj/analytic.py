@@ -35,7 +35,7 @@ import controllers
 from lsan_mj import kinematics
 from lsan_mj.layout import Layout
 from lsan_mj.metrics import ArrivalTracker
-from lsan_mj.trajectory import Trajectory
+from lsan_mj.trajectory import RunResult, Trajectory
 
 __all__ = ["RunResult", "BatchRollout", "simulate", "run", "REST_SPEED"]
 
@@ -45,14 +45,6 @@ MAX_EVENTS = 200
 """Events per object and period before the engine gives up locating them (then counted
 in ``event_overflows`` and the object is clamped to its cell for the rest of the period)."""
 _NEWTON_ITERATIONS = 60
-
-
-@dataclasses.dataclass
-class RunResult:
-    """One run: its sampled trajectory and the result-file fields."""
-
-    trajectory: Trajectory
-    summary: dict
 
 
 @dataclasses.dataclass

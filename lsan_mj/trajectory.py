@@ -32,7 +32,7 @@ import numpy as np
 
 from lsan_mj.io import atomic_open
 
-__all__ = ["Trajectory"]
+__all__ = ["Trajectory", "RunResult"]
 
 _ARRAYS = ("time", "positions", "velocities", "observed", "commands", "heights")
 
@@ -71,3 +71,11 @@ class Trajectory:
             if missing:
                 raise ValueError(f"{path}: not a trajectory file, missing {', '.join(missing)}")
             return cls(**{k: z[k] for k in _ARRAYS}, meta=json.loads(str(z["meta"])))
+
+
+@dataclasses.dataclass
+class RunResult:
+    """One run of any engine: its sampled trajectory and the result-file fields."""
+
+    trajectory: Trajectory
+    summary: dict

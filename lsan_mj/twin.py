@@ -369,8 +369,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         trajectory and summary attached.
     """
     import controllers
-    from lsan_mj.analytic import RunResult
-    from lsan_mj.trajectory import Trajectory
+    from lsan_mj.trajectory import RunResult, Trajectory
 
     wall0 = _time.perf_counter()
     env = make_environment(scenario)
