@@ -15,11 +15,11 @@ Sections (all on one thread; MuJoCo steps single-threaded unless a thread pool i
 4. ``profile`` (``--profile``): MuJoCo's timers and the step time under option variants.
 
 The base scenario is the built-in ``paper_s56_twin`` (the paper's S(5,6) with a 0.5 s
-actuator lag and a 5 ms timestep; its comments give the reasons). The last line
+actuator lag and a 2.5 ms timestep; its comments give the reasons). The last line
 (``[summary]``) repeats the headline figures: real-time factor, per-size step times,
 fitted exponent and the panel/open-chain ratio.
 
-Usage: ``python scripts/bench_twin.py [--timestep 0.005] [--sizes 4 8 16 32] [--steps 40]
+Usage: ``python scripts/bench_twin.py [--timestep 0.0025] [--sizes 4 8 16 32] [--steps 40]
 [--duration 60] [--accuracy [--accuracy-duration 30] [--laws wave]] [--profile]``.
 """
 

@@ -10,7 +10,7 @@ import pytest
 
 import controllers
 from lsan_mj import analytic, twin
-from lsan_mj.scenario import ScenarioError, parse
+from lsan_mj.scenario import ScenarioError, load, parse
 
 # A small surface for the contract tests: S(2,2) of 1 m cells, 0.1 m stroke.
 SMALL = """
@@ -253,11 +253,13 @@ def test_closed_loop_delivers_and_agrees_with_analytic(law):
     np.testing.assert_allclose(np.diff(res.trajectory.time), sc.controller.period, atol=1e-9)
 
 
-@pytest.mark.parametrize("law", ["funnel", "wave"])
+@pytest.mark.parametrize("law", ["funnel", "distributed", "wave"])
 def test_halving_the_timestep_moves_arrivals_by_under_2_percent(law):
-    # The accuracy criterion of issue 3, item 6, at the scenario's default timestep.
+    # The accuracy criterion of issue 3, item 6, at the timestep the benchmark and the
+    # paper_s56_twin scenario use.
     sc = parse(TRACK.format(law=law))
-    dt = sc.twin.timestep
+    dt = load("paper_s56_twin").twin.timestep
+    sc = sc.replace(twin=dataclasses.replace(sc.twin, timestep=dt))
     fine = sc.replace(twin=dataclasses.replace(sc.twin, timestep=dt / 2))
     a = np.array(twin.run(sc).summary["arrival_times"], float)
     b = np.array(twin.run(fine).summary["arrival_times"], float)
