@@ -287,8 +287,8 @@ def _cmd_analyze(args) -> int:
 
 
 def _cmd_model(args) -> int:
-    from lsan_mj import model
     from lsan_mj import scenario as sc
+    from lsan_mj.twin import model
 
     xml = model.to_xml(sc.load(args.scenario))
     if args.out is None:
@@ -302,9 +302,9 @@ def _cmd_model(args) -> int:
 
 
 def _cmd_check_kinematics(args) -> int:
-    from lsan_mj import checks
     from lsan_mj import scenario as sc
     from lsan_mj.errors import UserError
+    from lsan_mj.twin import checks
 
     if args.configs < 1:
         raise UserError(f"--configs {args.configs}: must be at least 1")

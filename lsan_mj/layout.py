@@ -252,3 +252,25 @@ def _runs(mask: np.ndarray) -> list[tuple[int, int, int]]:
             else:
                 j += 1
     return runs
+
+
+def boundary_edges(layout: Layout) -> list[tuple[float, float, float, float, str]]:
+    """``(x0, y0, x1, y1, outward)`` of every cell edge without a neighbour across it."""
+    w, l_ = layout.cell_size
+    mask = layout.mask
+    edges = []
+
+    def cell(i, j):
+        return 0 <= i < layout.n and 0 <= j < layout.m and mask[i, j]
+
+    for i, j in layout.cells:
+        if not cell(i - 1, j):
+            edges.append((i * w, j * l_, i * w, (j + 1) * l_, "-x"))
+        if not cell(i + 1, j):
+            edges.append(((i + 1) * w, j * l_, (i + 1) * w, (j + 1) * l_, "+x"))
+        if not cell(i, j - 1):
+            edges.append((i * w, j * l_, (i + 1) * w, j * l_, "-y"))
+        if not cell(i, j + 1):
+            edges.append((i * w, (j + 1) * l_, (i + 1) * w, (j + 1) * l_, "+y"))
+    return edges
+

@@ -37,10 +37,10 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 import controllers  # noqa: E402
-from lsan_mj import model as model_builder  # noqa: E402
 from lsan_mj import scenario as scenario_mod  # noqa: E402
 from lsan_mj import twin  # noqa: E402
 from lsan_mj.layout import Layout  # noqa: E402
+from lsan_mj.twin import model as model_builder  # noqa: E402
 
 # Objects per cell in the paper's study: 20 objects on S(5,6) (paper, "Numerical Simulations").
 OBJECTS_PER_CELL = 20 / 30
@@ -53,7 +53,7 @@ def grid_scenario(k: int, base: scenario_mod.Scenario) -> scenario_mod.Scenario:
     count = max(1, round(OBJECTS_PER_CELL * k * k))
     layout = Layout.grid(k, k, cell_size=base.layout.cell_size, stroke=base.layout.stroke)
     # Uniform at random, redrawing any object that would overlap an earlier one (the twin
-    # refuses overlapping starts, `lsan_mj.model.start_positions`).
+    # refuses overlapping starts, `lsan_mj.twin.model.start_positions`).
     rng = np.random.default_rng(0)
     positions = scenario_mod.random_positions(layout, count, rng)
     gap = 2.0 * base.objects.size
@@ -77,7 +77,7 @@ def compiled(sc, *, open_chain: bool = False, solver=None) -> mujoco.MjModel:
 
 @contextlib.contextmanager
 def solver_override(solver):
-    """Make `lsan_mj.model.build_model` (as `twin.run` calls it) use ``solver``.
+    """Make `lsan_mj.twin.model.build_model` (as `twin.run` calls it) use ``solver``.
 
     Benchmark only: it prices a model.py setting before its owner adopts it.
     """

@@ -1,7 +1,7 @@
 """Seam study (issue 3, item 1): one frictionless object (box or sphere, 0.1 m, b_f = 0.1 1/s)
 crosses the seam of a 2-cell track (W = L = 2 m, l = 1 m, dt = 2 ms) along x and along y,
 at every seam type the stroke allows at its largest slope difference, for every seam design
-of `lsan_mj.model.panel_params`. Printed per case: the paper's model (closed form of eq.
+of `lsan_mj.twin.model.panel_params`. Printed per case: the paper's model (closed form of eq.
 eom), a rigid point mass on the same folded surface (what rigid panels can at best give),
 and the twin's horizontal speed 1 m past the seam, with fell through / snagged / launched.
 
@@ -27,8 +27,8 @@ from __future__ import annotations
 import argparse
 import math
 
-from lsan_mj import model as mdl
-from lsan_mj import seams
+from lsan_mj.twin import model as mdl
+from lsan_mj.twin import seams
 
 CASES = {
     # name: (line heights, start along track, v0, end, cross heights)

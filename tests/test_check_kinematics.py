@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from lsan_mj import checks
 from lsan_mj import scenario as sc
+from lsan_mj.twin import checks
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -122,11 +122,12 @@ def test_atomic_write_keeps_the_old_file_when_writing_fails(tmp_path):
 
 def test_a_divergence_keeps_what_was_computed_and_exits_3(tmp_path, capsys, monkeypatch):
     from lsan_mj import analytic, scenario, twin
+    from lsan_mj.errors import TwinDivergence
 
     partial = analytic.run(scenario.parse(GOOD).replace(duration=1.0))
 
     def diverging_run(sc, **kwargs):
-        raise twin.TwinDivergence("qacc not finite at t = 1.00 s", time=1.0,
+        raise TwinDivergence("qacc not finite at t = 1.00 s", time=1.0,
                                   trajectory=partial.trajectory,
                                   summary={**partial.summary, "diverged": "qacc"})
 

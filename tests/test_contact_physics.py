@@ -11,8 +11,8 @@ import mujoco
 import numpy as np
 import pytest
 
-from lsan_mj import model as mdl
 from lsan_mj import scenario as sc
+from lsan_mj.twin import model as mdl
 
 G = 9.81
 

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from lsan_mj import kinematics
-from lsan_mj import model as mdl
 from lsan_mj import scenario as sc
 from lsan_mj.layout import Layout
+from lsan_mj.twin import model as mdl
 
 ROOT = Path(__file__).resolve().parents[1]
 MODELS = ("paper_s56", "track10", "prototype_t")
@@ -186,7 +186,7 @@ def test_viscous_friction_damps_translation_not_rolling():
 
 
 def test_planarity_breaking_command_shows_up_as_residual_and_force():
-    from lsan_mj.checks import equality_residuals
+    from lsan_mj.twin.checks import equality_residuals
     s = _scenario("columns = 1\nrows = 1")
     m = mdl.build_model(s, with_objects=False)
     d = mujoco.MjData(m)

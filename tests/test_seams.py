@@ -15,8 +15,9 @@ import numpy as np
 import pytest
 
 from controllers.command import Command
-from lsan_mj import analytic, seams
+from lsan_mj import analytic
 from lsan_mj.layout import Layout
+from lsan_mj.twin import seams
 
 RIDGE = ([1.0, 1.0, 0.0], 1.0, 1.0)  # level -> downhill, start 1 m before at 1 m/s
 SLOW_RIDGE = ([1.0, 1.0, 0.0], 1.0, 0.3)

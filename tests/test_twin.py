@@ -10,6 +10,7 @@ import pytest
 
 import controllers
 from lsan_mj import analytic, twin
+from lsan_mj.errors import TwinDivergence
 from lsan_mj.scenario import ScenarioError, load, parse
 
 # A small surface for the contract tests: S(2,2) of 1 m cells, 0.1 m stroke.
@@ -283,7 +284,7 @@ def test_divergence_raises_with_partial_data(monkeypatch):
         return command
 
     monkeypatch.setattr(controllers, "make", poisoned)
-    with pytest.raises(twin.TwinDivergence) as info:
+    with pytest.raises(TwinDivergence) as info:
         twin.run(sc)
     e = info.value
     assert "\n" not in str(e) and "mjWARN_BADCTRL" in str(e)

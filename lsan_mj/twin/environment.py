@@ -1,4 +1,4 @@
-"""The MuJoCo twin: the generated model (`lsan_mj.model`) as a `dm_env` environment.
+"""The MuJoCo twin: the generated model (`lsan_mj.twin.model`) as a `dm_env` environment.
 
 Built on dm_control (`dm_control.mujoco.Physics`, `dm_control.rl.control.Environment`):
 
@@ -270,13 +270,13 @@ def _id(model, kind: mujoco.mjtObj, name: str) -> int:
     i = mujoco.mj_name2id(model.ptr, kind, name)
     if i < 0:
         raise ValueError(f"the twin's model has no {kind.name[6:].lower()} named {name!r} "
-                         "(lsan_mj.model names them slide_/act_{ia}_{ja}, obj_{k})")
+                         "(lsan_mj.twin.model.build names them slide_/act_{ia}_{ja}, obj_{k})")
     return i
 
 
 def make_physics(scenario: Scenario) -> TwinPhysics:
-    """The compiled model of `lsan_mj.model.build_model` with the scenario's timestep."""
-    from lsan_mj import model as model_builder
+    """The compiled model of `lsan_mj.twin.model.build_model` with the scenario's timestep."""
+    from lsan_mj.twin import model as model_builder
 
     m = model_builder.build_model(scenario)
     # The twin owns the timestep (scenario [twin] timestep, seconds).
@@ -362,7 +362,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
       (``{"object": k, "time": s, "position": [x, y, z] m}`` where each was first seen
       lost, at a control instant), ``warnings`` (MuJoCo warning counts by name),
       ``timestep`` (s), ``n_sub_steps``, ``start_shift`` (m, the largest distance an
-      object was moved off a wall at the start, `lsan_mj.model.start_positions`) and
+      object was moved off a wall at the start, `lsan_mj.twin.model.start_positions`) and
       ``start_shifted`` (``{"object": k, "shift": m}`` for each moved object).
     Raises:
       TwinDivergence: on a non-finite state or any MuJoCo warning, with the partial
@@ -377,7 +377,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
     layout = scenario.layout
     controller = controllers.make(scenario)
     monitor: _Monitor | None = None
-    from lsan_mj.model import start_positions
+    from lsan_mj.twin.model import start_positions
 
     _, shift = start_positions(scenario)
 

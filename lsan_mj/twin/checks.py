@@ -14,8 +14,8 @@ import mujoco
 import numpy as np
 
 from lsan_mj import kinematics
-from lsan_mj.model import actuator_params, build_model
 from lsan_mj.scenario import Scenario
+from lsan_mj.twin.model import actuator_params, build_model
 
 __all__ = ["random_legal_heights", "panel_angles", "equality_residuals", "settle_time",
            "check_kinematics"]

@@ -26,8 +26,8 @@ import mujoco
 import numpy as np
 
 from lsan_mj import kinematics
-from lsan_mj import model as mdl
 from lsan_mj import scenario as sc
+from lsan_mj.twin import model as mdl
 
 __all__ = ["Crossing", "track_scenario", "track_heights", "paper_crossing",
            "rigid_crossing", "twin_crossing", "PLATE_PREFIXES"]

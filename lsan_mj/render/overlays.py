@@ -1,0 +1,248 @@
+"""One frame with its overlays: reference patch, trails, ghost markers, burnt-in text.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from lsan_mj.render.camera import rig_camera
+from lsan_mj.render.config import VideoConfig
+from lsan_mj.render.gl import gl_info
+from lsan_mj.render.scene import (
+    GHOST_RGBA,
+    GHOST_SCALE,
+    OBJECT_RGBA,
+    REFERENCE_RGBA,
+    TRAIL_RGBA,
+    Scene,
+)
+
+# Trail vertex spacing: this many object sizes, and at least TRAIL_MIN_SPACING of the
+# surface's largest extent. Line geoms are cheap to add but not to rasterize in software
+# (measured on llvmpipe: 1700 segments a frame tripled mjr_render's time).
+TRAIL_SPACING = 2.0
+TRAIL_MIN_SPACING = 0.01
+TRAIL_MAX_POINTS = 120  # per object (bounds the user geoms drawn per frame)
+
+
+_FONT = "DejaVuSans.ttf"  # ships with matplotlib (matplotlib/mpl-data/fonts/ttf)
+
+
+class Renderer:
+    """Frames of a `Scene` with the overlays (module docstring) and burnt-in text."""
+
+    def __init__(self, scene: Scene, config: VideoConfig, *, label: str = "",
+                 ghost_label: str = "analytic model (paper)"):
+        self.scene = scene
+        self.config = config
+        m = scene.model
+        info = gl_info()
+        high = config.quality == "high" or (config.quality == "auto" and not info.software)
+        m.vis.quality.offsamples = 4 if high else 0
+        m.light_castshadow[:] = 1 if high else 0
+        m.vis.quality.shadowsize = 4096
+        if not high:
+            # Coarser cylinders and spheres (MuJoCo's default 28 slices x 16 stacks): the
+            # 2 (n+1)(m+1) rods under the panels cost half a frame on llvmpipe.
+            m.vis.quality.numslices = 12
+            m.vis.quality.numstacks = 8
+        self.gl = info
+        self._r = mujoco.Renderer(m, config.height, config.width, max_geom=20000)
+        self.camera = rig_camera(scene.scenario, config.camera,
+                                 aspect=config.width / config.height, fovy=m.vis.global_.fovy)
+        self._option = mujoco.MjvOption()
+        n = scene.scenario.n_objects
+        self._trail: list[list[tuple[float, float, float]]] = [[] for _ in range(n)]
+        self.label = label
+        self.ghost_label = ghost_label
+        self._text = _TextLayer(config.width, config.height)
+        self._size = scene.scenario.objects.size * scene.object_scale
+        self.has_ghosts = False
+
+    def close(self) -> None:
+        self._r.close()
+
+    @property
+    def mjv_scene(self) -> mujoco.MjvScene:
+        """The abstract scene of the last frame (its camera: `project`)."""
+        return self._r.scene
+
+    def render(self, t: float, *, ghosts: np.ndarray | None = None) -> np.ndarray:
+        """The frame of the scene's current pose at sim time ``t`` (seconds).
+
+        Args:
+          ghosts: ``(N, 2)`` analytic positions at ``t``, metres (None: none drawn).
+        Returns:
+          ``(height, width, 3)`` uint8 RGB.
+        """
+        sc = self.scene
+        r = self._r
+        r.update_scene(sc.data, camera=self.camera, scene_option=self._option)
+        mscene = r.scene
+        self._reference_patch(mscene)
+        xyz = sc.object_positions()
+        if self.config.trail > 0:
+            self._trails(mscene, t, xyz[:, :2])
+        if ghosts is not None and self.config.ghosts:
+            self.has_ghosts = True
+            self._ghosts(mscene, np.asarray(ghosts, float))
+        frame = r.render()
+        return self._text.burn(frame, t, self)
+
+    # -- overlays ------------------------------------------------------------------------
+
+    def _add(self, mscene) -> mujoco.MjvGeom | None:
+        if mscene.ngeom >= mscene.maxgeom:
+            return None
+        g = mscene.geoms[mscene.ngeom]
+        mscene.ngeom += 1
+        return g
+
+    def _reference_patch(self, mscene) -> None:
+        sc = self.scene
+        d = sc.data
+        b = sc.reference_body
+        w, l_ = sc.cell_size
+        rot = d.xmat[b].reshape(3, 3)
+        lift = 0.004 * max(sc.layout.extent) + 1e-3
+        centre = d.xpos[b] + rot @ np.array([w / 2, l_ / 2, lift])
+        g = self._add(mscene)
+        if g is None:
+            return
+        mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_BOX,
+                            np.array([0.47 * w, 0.47 * l_, 1e-3 * min(w, l_)]), centre,
+                            rot.ravel(), np.array(REFERENCE_RGBA, np.float32))
+        g.emission = 0.4
+
+    def _trails(self, mscene, t: float, xy: np.ndarray) -> None:
+        sc, cfg = self.scene, self.config
+        spacing = max(TRAIL_SPACING * self._size, TRAIL_MIN_SPACING * max(sc.layout.extent))
+        width = max(1.5, cfg.height / 240.0)
+        lift = 0.15 * self._size
+        # Trails are drawn on the surface only: an object that leaves the footprint (lost
+        # over a wall) leaves its trail at the edge, where it fades out.
+        on = sc.layout.contains(np.asarray(xy, float))
+        for k, p in enumerate(xy):
+            pts = self._trail[k]
+            if on[k] and (not pts or math.hypot(p[0] - pts[-1][1], p[1] - pts[-1][2])
+                          >= spacing):
+                pts.append((t, float(p[0]), float(p[1])))
+            while pts and (len(pts) > TRAIL_MAX_POINTS or pts[0][0] < t - cfg.trail):
+                pts.pop(0)
+        all_pts = [np.array([(x, y) for _, x, y in pts] + ([tuple(xy[k])] if on[k] else []))
+                   for k, pts in enumerate(self._trail)]
+        all_pts = [a for a in all_pts if len(a) > 1]
+        if not all_pts:
+            return
+        counts = [len(a) for a in all_pts]
+        flat = np.concatenate(all_pts)
+        z, _, _ = sc.surface_height(flat)
+        flat3 = np.column_stack([flat, z + lift])
+        rgba = np.array(TRAIL_RGBA, np.float32)
+        line = mujoco.mjtGeom.mjGEOM_LINE
+        zero3, eye = np.zeros(3), np.eye(3).ravel()
+        start = 0
+        for c in counts:
+            seg = flat3[start:start + c]
+            start += c
+            for a, b in zip(seg[:-1], seg[1:], strict=True):
+                if abs(b[0] - a[0]) + abs(b[1] - a[1]) < 1e-9:
+                    continue  # a zero-length connector has no frame (NaNs)
+                g = self._add(mscene)
+                if g is None:
+                    return
+                # mjv_connector sets type, size, pos and mat only: initialise the rest
+                # (a geom slot left from an earlier frame holds stale material ids).
+                mujoco.mjv_initGeom(g, line, zero3, zero3, eye, rgba)
+                mujoco.mjv_connector(g, line, width, a, b)
+
+    def _ghosts(self, mscene, xy: np.ndarray) -> None:
+        sc = self.scene
+        z, _, _ = sc.surface_height(xy)
+        r = GHOST_SCALE * self._size
+        size = np.array([r, r, r])
+        eye = np.eye(3).ravel()
+        rgba = np.array(GHOST_RGBA, np.float32)
+        for p, zk in zip(xy, z, strict=True):
+            g = self._add(mscene)
+            if g is None:
+                return
+            mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_SPHERE, size,
+                                np.array([p[0], p[1], zk + sc.rest * sc.object_scale]), eye, rgba)
+
+
+class _TextLayer:
+    """Burns the sim time, the engine and a legend into frames (PIL, fonts of matplotlib)."""
+
+    def __init__(self, width: int, height: int):
+        import matplotlib
+        from PIL import ImageFont
+
+        font_dir = Path(matplotlib.get_data_path()) / "fonts" / "ttf"
+        self.scale = s = height / 480.0
+        self.big = ImageFont.truetype(str(font_dir / "DejaVuSans-Bold.ttf"), max(9, round(20 * s)))
+        self.small = ImageFont.truetype(str(font_dir / _FONT), max(8, round(13 * s)))
+        self.width, self.height = width, height
+
+    def burn(self, frame: np.ndarray, t: float, renderer: Renderer) -> np.ndarray:
+        from PIL import Image, ImageDraw
+
+        img = Image.fromarray(frame)
+        layer = self._static(renderer)
+        img.paste(layer, (0, 0), layer)  # the label and legend, drawn once
+        draw = ImageDraw.Draw(img, "RGBA")
+        pad = round(8 * self.scale)
+        text = f"t = {t:7.2f} s"
+        if renderer.config.speed != 1:
+            text += f"   (x{renderer.config.speed:g})"
+        box = draw.textbbox((pad, pad), text, font=self.big)
+        draw.rounded_rectangle((box[0] - pad // 2, box[1] - pad // 2, box[2] + pad // 2,
+                                box[3] + pad // 2), radius=pad // 2, fill=(255, 255, 255, 200))
+        draw.text((pad, pad), text, font=self.big, fill=(20, 20, 30, 255))
+        return np.asarray(img)
+
+    def _static(self, renderer: Renderer):
+        """The engine label (top right) and the legend (bottom left), an RGBA image."""
+        from PIL import Image, ImageDraw
+
+        scale = renderer.scene.object_scale
+        items = [(OBJECT_RGBA, "objects" if scale == 1 else f"objects (drawn x{scale:g})"),
+                 (REFERENCE_RGBA, "reference cell")]
+        if renderer.config.trail > 0:
+            items.append((TRAIL_RGBA, "trails"))
+        if renderer.has_ghosts:
+            items.append((GHOST_RGBA, renderer.ghost_label))
+        key = (renderer.label, tuple(label for _, label in items))
+        if getattr(self, "_key", None) == key:
+            return self._layer
+        img = Image.new("RGBA", (self.width, self.height), (0, 0, 0, 0))
+        draw = ImageDraw.Draw(img)
+        s = self.scale
+        pad = round(8 * s)
+        if renderer.label:
+            lbox = draw.textbbox((0, 0), renderer.label, font=self.small)
+            x = self.width - pad - (lbox[2] - lbox[0])
+            draw.rounded_rectangle((x - pad // 2, pad - pad // 2, self.width - pad // 2,
+                                    pad + (lbox[3] - lbox[1]) + pad), radius=pad // 2,
+                                   fill=(255, 255, 255, 200))
+            draw.text((x, pad), renderer.label, font=self.small, fill=(20, 20, 30, 255))
+        x, y = pad, self.height - pad - round(16 * s)
+        sw = round(12 * s)
+        widths = [draw.textbbox((0, 0), label, font=self.small)[2] for _, label in items]
+        total = sum(widths) + len(items) * (sw + round(18 * s))
+        draw.rounded_rectangle((x - pad // 2, y - pad // 2, x + total, y + round(16 * s)
+                                + pad // 2 - 2), radius=pad // 2, fill=(255, 255, 255, 200))
+        for (rgba, label), tw in zip(items, widths, strict=True):
+            col = tuple(round(255 * c) for c in rgba[:3]) + (255,)
+            draw.ellipse((x, y + round(2 * s), x + sw, y + round(2 * s) + sw), fill=col)
+            draw.text((x + sw + round(5 * s), y), label, font=self.small, fill=(20, 20, 30, 255))
+            x += sw + round(18 * s) + tw
+        self._key, self._layer = key, img
+        return img
+
+
+# -- timing and interpolation ----------------------------------------------------------------

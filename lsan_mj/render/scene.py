@@ -1,0 +1,209 @@
+"""The visual-only copy of a scenario's scene, posed from the twin's qpos or from the
+paper's kinematics; the colours of everything drawn.
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from lsan_mj import kinematics
+from lsan_mj.layout import CORNERS
+from lsan_mj.scenario import Scenario
+
+# Overlay colours (RGBA, 0..1). Chosen apart from each other and from the panels' greys,
+# so a test can find each by its hue.
+REFERENCE_RGBA = (0.05, 0.85, 0.25, 0.55)  # green patch
+GHOST_RGBA = (0.15, 0.45, 1.0, 0.45)  # translucent blue spheres
+OBJECT_RGBA = (0.95, 0.35, 0.05, 1.0)  # the objects (orange), as in lsan_mj.model
+TRAIL_RGBA = (0.75, 0.15, 0.55, 0.9)  # magenta polylines
+PANEL_SHADES = ((0.86, 0.86, 0.82), (0.76, 0.78, 0.80))  # checkerboard of the cells
+GHOST_SCALE = 1.25  # ghost radius / object radius: a blue halo where both coincide
+
+
+class Scene:
+    """The visual-only copy of a scenario's scene: model, data and pose setters."""
+
+    def __init__(self, scenario: Scenario, *, width: int, height: int,
+                 object_scale: float = 1.0):
+        from lsan_mj.twin import model as model_builder
+
+        self.scenario = scenario
+        self.layout = lay = scenario.layout
+        # Nominal W x L plates ("exact" seam): a clean checkerboard. The joints (and so
+        # qpos) are the same for every seam design, so the twin's state copies in.
+        spec = model_builder.build_spec(scenario, with_objects=True, seam="exact")
+        _decorate(spec, scenario)
+        m = spec.compile()
+        # The offscreen buffer is sized to the video before any context exists.
+        m.vis.global_.offwidth = max(width, m.vis.global_.offwidth)
+        m.vis.global_.offheight = max(height, m.vis.global_.offheight)
+        m.vis.global_.fovy = 45.0
+        m.vis.map.znear = 0.01
+        m.vis.headlight.ambient[:] = 0.3
+        m.vis.headlight.diffuse[:] = 0.3
+        m.vis.headlight.specular[:] = 0.05
+        # The model's sun, slanted (from the south-west) and dimmed, so that tilted
+        # panels show as different shades and level ones do not saturate.
+        sun = m.light("sun").id
+        m.light_dir[sun] = np.array([0.35, 0.5, -1.0]) / np.linalg.norm([0.35, 0.5, -1.0])
+        m.light_diffuse[sun] = 0.5
+        m.light_specular[sun] = 0.1
+        self.model = m
+        self.data = mujoco.MjData(m)
+        key = m.key("home").id
+        mujoco.mj_resetDataKeyframe(m, self.data, key)
+        _shade_panels(m, lay)
+        w, l_ = lay.cell_size
+        self.cell_size = (w, l_)
+        jnt = lambda name: m.joint(name)  # noqa: E731
+        acts = lay.actuators
+        self._tip_q = np.array([m.jnt_qposadr[jnt(f"slide_{ia}_{ja}").id] for ia, ja in acts])
+        self._tip_body = np.array([m.body(f"tip_{ia}_{ja}").id for ia, ja in acts])
+        self._acts = acts
+        cells = lay.cells
+        self._cells = cells
+        self._pitch_q = np.array([m.jnt_qposadr[jnt(f"pitch_{i}_{j}").id] for i, j in cells])
+        self._roll_q = np.array([m.jnt_qposadr[jnt(f"roll_{i}_{j}").id] for i, j in cells])
+        self._shoe_q = np.array([[m.jnt_qposadr[jnt(f"shoe_{i}_{j}_{c}_x").id]
+                                  for c in (1, 2, 3)] for i, j in cells])
+        n = scenario.n_objects
+        self._obj_q = np.array([m.jnt_qposadr[jnt(f"obj_{k}").id] for k in range(n)])
+        self._spin_q = np.array([m.jnt_qposadr[jnt(f"obj_{k}_spin").id] for k in range(n)])
+        ir, jr = scenario.reference
+        self.reference_body = m.body(f"cell_{ir}_{jr}").id
+        self.rest = model_builder.object_geometry(scenario.objects.shape,
+                                                  scenario.objects.size)[0]
+        self._joint_names = [m.joint(k).name for k in range(m.njnt)]
+        # Objects drawn object_scale times their size, lifted to rest on the surface.
+        self.object_scale = object_scale
+        self._lift = (object_scale - 1.0) * self.rest
+        for k in range(n):
+            g = m.geom(f"obj_{k}").id
+            m.geom_size[g] *= object_scale
+            m.geom_pos[g] *= object_scale
+        self._update()
+
+    # -- poses ---------------------------------------------------------------------------
+
+    def check_compatible(self, model: mujoco.MjModel) -> None:
+        """Raise `ValueError` unless ``model`` (the twin's) has this scene's joints."""
+        names = [model.joint(k).name for k in range(model.njnt)]
+        if model.nq != self.model.nq or names != self._joint_names:
+            raise ValueError("the twin's model and the visual copy have different joints "
+                             f"(nq {model.nq} vs {self.model.nq}); cannot copy its state")
+
+    def set_qpos(self, qpos: np.ndarray) -> None:
+        """Pose the scene from the twin's ``qpos`` (same model joints; `check_compatible`)."""
+        self.data.qpos[:] = qpos
+        if self._lift:
+            self.data.qpos[self._obj_q + 2] += self._lift
+        self._update()
+
+    def set_state(self, heights: np.ndarray, positions: np.ndarray) -> None:
+        """Pose the scene from the paper's kinematics.
+
+        Args:
+          heights: ``(n+1, m+1)`` actuator heights, metres.
+          positions: ``(N, 2)`` object positions, metres; placed on the surface
+            (`kinematics.height_at`) at their rest height, tilted with their cell.
+        """
+        q = self.data.qpos
+        w, l_ = self.cell_size
+        h = np.asarray(heights, float)
+        q[self._tip_q] = h[self._acts[:, 0], self._acts[:, 1]]
+        dz1, dz2 = kinematics.drops(h)
+        ci, cj = self._cells[:, 0], self._cells[:, 1]
+        theta = kinematics.pitch(dz1[ci, cj], w)
+        phi = kinematics.roll(dz2[ci, cj], l_, theta)
+        q[self._pitch_q] = theta
+        q[self._roll_q] = phi
+        rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world
+        corners = kinematics.corner_heights(h)[ci, cj]  # (C, 4)
+        for c in (1, 2, 3):
+            di, dj = CORNERS[c]
+            d = np.stack([np.full_like(theta, di * w), np.full_like(theta, dj * l_),
+                          corners[:, c] - corners[:, 0]], -1)
+            local = np.einsum("cji,cj->ci", rot, d)  # R^T d: the corner in the panel frame
+            q[self._shoe_q[:, c - 1]] = local[:, 0] - di * w
+            q[self._shoe_q[:, c - 1] + 1] = local[:, 1] - dj * l_
+        xy = np.asarray(positions, float)
+        if len(xy):
+            z, ij, ok = self.surface_height(xy, heights=h)
+            adr = self._obj_q
+            q[adr] = xy[:, 0]
+            q[adr + 1] = xy[:, 1]
+            q[adr + 2] = z + self.rest + self._lift
+            quat = np.tile([1.0, 0.0, 0.0, 0.0], (len(xy), 1))
+            cell_index = {tuple(c): k for k, c in enumerate(self._cells)}
+            for k in np.flatnonzero(ok):
+                mujoco.mju_mat2Quat(quat[k], rot[cell_index[tuple(ij[k])]].ravel())
+            q[adr[:, None] + np.arange(3, 7)] = quat
+            q[self._spin_q[:, None] + np.arange(4)] = [1.0, 0.0, 0.0, 0.0]
+        self._update()
+
+    def _update(self) -> None:
+        mujoco.mj_kinematics(self.model, self.data)
+        mujoco.mj_camlight(self.model, self.data)
+
+    # -- what is shown -------------------------------------------------------------------
+
+    def heights(self) -> np.ndarray:
+        """``(n+1, m+1)`` actuator tip heights now shown, metres (0 off the actuators)."""
+        h = np.zeros(self.layout.actuator_mask.shape)
+        h[self._acts[:, 0], self._acts[:, 1]] = self.data.xpos[self._tip_body, 2]
+        return h
+
+    def surface_height(self, xy: np.ndarray, *, heights: np.ndarray | None = None
+                       ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(z (P,), cell (P, 2), on_surface (P,))`` of points ``xy`` ``(P, 2)``; points
+        off the cells are clamped to the nearest footprint point for their height."""
+        h = self.heights() if heights is None else heights
+        lay = self.layout
+        xy = np.clip(np.asarray(xy, float), 0.0, lay.extent)
+        ij = lay.cell_of(xy)
+        ok = (ij >= 0).all(-1)
+        z = np.zeros(len(xy))
+        if ok.any():
+            z[ok] = kinematics.height_at(h, ij[ok], xy[ok], lay.cell_size)
+        return z, ij, ok
+
+    def object_positions(self) -> np.ndarray:
+        """``(N, 3)`` object centres, metres (without the display lift)."""
+        p = self.data.qpos[self._obj_q[:, None] + np.arange(3)].copy()
+        p[:, 2] -= self._lift
+        return p
+
+
+def _decorate(spec: mujoco.MjSpec, scenario: Scenario) -> None:
+    """A sky for the visual copy (a texture only: bodies, joints and qpos unchanged).
+
+    No floor: on a software rasterizer a screen-filling plane costs about as much as the
+    whole surface (measured on llvmpipe, 640x480: 14.6 ms a frame without, 22.7 with).
+    """
+    spec.add_texture(name="lsan_sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
+                     builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.98, 0.99, 1.0],
+                     rgb2=[0.62, 0.70, 0.80], width=64, height=384)
+
+
+def _shade_panels(m: mujoco.MjModel, layout) -> None:
+    """Checkerboard the panels' visual plates so the cells read apart."""
+    for i, j in layout.cells:
+        b = m.body(f"cell_{i}_{j}").id
+        shade = PANEL_SHADES[(i + j) % 2]
+        for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
+            if m.geom_group[g] == 2:
+                m.geom_rgba[g] = (*shade, 1.0)
+                m.geom_matid[g] = -1
+    # Shoes (corner plates of the "corner" seam) carry their cell's shade too.
+    for b in range(m.nbody):
+        name = m.body(b).name
+        if name.startswith("shoe_"):
+            i, j = (int(s) for s in name.split("_")[1:3])
+            for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
+                if m.geom_group[g] == 2:
+                    m.geom_rgba[g] = (*PANEL_SHADES[(i + j) % 2], 1.0)
+                    m.geom_matid[g] = -1
+
+
+# -- frames -----------------------------------------------------------------------------------

@@ -1,0 +1,221 @@
+"""Videos: how a run is filmed, frame times, the MP4 sink (mediapy + imageio-ffmpeg),
+filming a saved trajectory or a live twin run.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import signal
+from collections.abc import Callable, Iterator
+from pathlib import Path
+
+import numpy as np
+
+from lsan_mj.render.config import VideoConfig
+from lsan_mj.render.gl import GLInfo
+from lsan_mj.render.overlays import Renderer
+from lsan_mj.render.scene import Scene
+from lsan_mj.scenario import Scenario
+
+
+def frame_times(duration: float, config: VideoConfig) -> np.ndarray:
+    """Sim times of the frames of a ``duration``-second run: ``round(duration / speed *
+    fps)`` frames, ``k speed / fps`` apart from 0 (the video lasts ``duration / speed``)."""
+    n = max(1, round(duration / config.speed * config.fps + 1e-9))
+    return np.arange(n) * (config.speed / config.fps)
+
+
+def interpolate_positions(traj, t: float) -> np.ndarray:
+    """``(N, 2)`` positions of a `Trajectory` at time ``t`` (linear between samples)."""
+    time = traj.time
+    k = int(np.clip(np.searchsorted(time, t, side="right") - 1, 0, len(time) - 1))
+    if k + 1 >= len(time) or time[k + 1] <= time[k]:
+        return traj.positions[k].copy()
+    a = (t - time[k]) / (time[k + 1] - time[k])
+    a = min(max(a, 0.0), 1.0)
+    return (1 - a) * traj.positions[k] + a * traj.positions[k + 1]
+
+
+def interpolate_heights(traj, t: float) -> np.ndarray:
+    """``(n+1, m+1)`` actuator heights of a `Trajectory` at time ``t`` (linear)."""
+    time = traj.time
+    k = int(np.clip(np.searchsorted(time, t, side="right") - 1, 0, len(time) - 1))
+    if k + 1 >= len(time) or time[k + 1] <= time[k]:
+        return traj.heights[k].copy()
+    a = min(max((t - time[k]) / (time[k + 1] - time[k]), 0.0), 1.0)
+    return (1 - a) * traj.heights[k] + a * traj.heights[k + 1]
+
+
+# -- video files ------------------------------------------------------------------------------
+
+
+class VideoSink:
+    """An MP4 written frame by frame with mediapy and imageio-ffmpeg's ffmpeg binary.
+
+    Use as a context manager: the encoder is closed on every exit (an error, Ctrl-C), so
+    the file holds a playable video of the frames written. The encoder is started with
+    SIGINT blocked, so a terminal's Ctrl-C reaches only this process, which then closes
+    the encoder itself instead of racing it.
+    """
+
+    def __init__(self, path: str | Path, *, width: int, height: int, fps: float,
+                 crf: float = 23.0):
+        import imageio_ffmpeg
+        import mediapy
+
+        mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
+        self.path = Path(path)
+        self.frames = 0
+        # x264 "superfast": a fraction of the CPU of its default ("medium") at the same
+        # crf, for larger files; the encoder shares the CPU with the renderer.
+        self._writer = mediapy.VideoWriter(self.path, shape=(height, width), fps=fps,
+                                           crf=crf, codec="h264",
+                                           ffmpeg_args=["-preset", "superfast"])
+        self._open = False
+
+    def __enter__(self) -> VideoSink:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        with _sigint_blocked():
+            self._writer.__enter__()
+        self._open = True
+        return self
+
+    def add(self, frame: np.ndarray) -> None:
+        """Append one ``(height, width, 3)`` uint8 frame."""
+        self._writer.add_image(frame)
+        self.frames += 1
+
+    def close(self) -> None:
+        if self._open:
+            self._open = False
+            self._writer.close()
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+@contextlib.contextmanager
+def _sigint_blocked() -> Iterator[None]:
+    """Block SIGINT in this thread while children are spawned (they inherit the mask)."""
+    if not hasattr(signal, "pthread_sigmask"):
+        yield
+        return
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, old)
+
+
+# -- whole runs -------------------------------------------------------------------------------
+
+
+def _ghost_source(ghosts):
+    return None if ghosts is None else (lambda t: interpolate_positions(ghosts, t))
+
+
+def render_trajectory(scenario: Scenario, traj, path: str | Path, *,
+                      config: VideoConfig = VideoConfig(), ghosts=None,
+                      label: str = "analytic model (paper's kinematics)",
+                      on_frame: Callable[[int, int, float], None] | None = None) -> dict:
+    """Film a recorded `Trajectory` through the visual-only scene (no physics).
+
+    Panels are posed from the trajectory's ``heights`` and objects placed at its
+    ``positions`` (both interpolated to the frame times).
+
+    Args:
+      ghosts: another `Trajectory` drawn as ghost markers (e.g. the analytic one under a
+        hardware log); None: none.
+      on_frame: called ``(frames done, frames in all, sim time)`` after every frame.
+    Returns:
+      ``{"frames", "fps", "duration", "path", "gl"}`` (video seconds in ``duration``).
+    """
+    times = frame_times(float(traj.time[-1]) if len(traj.time) else 0.0, config)
+    scene = Scene(scenario, width=config.width, height=config.height,
+                  object_scale=config.object_scale)
+    rend = Renderer(scene, config, label=label)
+    ghost = _ghost_source(ghosts)
+    try:
+        with VideoSink(path, width=config.width, height=config.height, fps=config.fps,
+                       crf=config.crf) as sink:
+            for k, t in enumerate(times):
+                scene.set_state(interpolate_heights(traj, t), interpolate_positions(traj, t))
+                sink.add(rend.render(float(t), ghosts=None if ghost is None else ghost(t)))
+                if on_frame is not None:
+                    on_frame(k + 1, len(times), float(t))
+    finally:
+        rend.close()
+    return {"frames": sink.frames, "fps": config.fps, "duration": sink.frames / config.fps,
+            "path": str(path), "gl": rend.gl.describe()}
+
+
+class TwinVideo:
+    """Films the MuJoCo twin while it runs: pass `observe` as ``twin.run``'s observer.
+
+    ``observe(physics, t)`` is called after physics steps; at the first step at or past
+    each frame time it copies the twin's ``qpos`` into the visual scene and writes a
+    frame. Use as a context manager around the run (the video is closed on any exit)::
+
+        with TwinVideo(scenario, "out.mp4", ghosts=analytic_traj) as video:
+            twin.run(scenario, observer=video.observe)
+    """
+
+    def __init__(self, scenario: Scenario, path: str | Path, *,
+                 config: VideoConfig = VideoConfig(), ghosts=None,
+                 label: str = "MuJoCo twin (contact physics)",
+                 on_frame: Callable[[int, int, float], None] | None = None):
+        self.config = config
+        self.times = frame_times(scenario.duration, config)
+        self.scene = Scene(scenario, width=config.width, height=config.height,
+                  object_scale=config.object_scale)
+        self.renderer = Renderer(self.scene, config, label=label)
+        self._ghost = _ghost_source(ghosts)
+        self._sink = VideoSink(path, width=config.width, height=config.height,
+                               fps=config.fps, crf=config.crf)
+        self._next = 0
+        self._checked = False
+        self.on_frame = on_frame
+        self.path = Path(path)
+
+    @property
+    def gl(self) -> GLInfo:
+        return self.renderer.gl
+
+    @property
+    def frames(self) -> int:
+        return self._sink.frames
+
+    def __enter__(self) -> TwinVideo:
+        self._sink.__enter__()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        try:
+            self._sink.close()
+        finally:
+            self.renderer.close()
+
+    def observe(self, physics, t: float) -> None:
+        """Write every frame whose time has come (``t`` the sim time now, seconds)."""
+        times = self.times
+        # Half a physics step of slack: a step that lands on a frame time films it.
+        eps = 0.5 * float(physics.model.opt.timestep)
+        if self._next >= len(times) or t + eps < times[self._next]:
+            return
+        if not self._checked:
+            self.scene.check_compatible(physics.model.ptr if hasattr(physics.model, "ptr")
+                                        else physics.model)
+            self._checked = True
+        self.scene.set_qpos(np.asarray(physics.data.qpos))
+        while self._next < len(times) and t + eps >= times[self._next]:
+            tf = float(times[self._next])
+            ghosts = None if self._ghost is None else self._ghost(tf)
+            self._sink.add(self.renderer.render(tf, ghosts=ghosts))
+            self._next += 1
+            if self.on_frame is not None:
+                self.on_frame(self._next, len(times), tf)
+
+    def summary(self) -> dict:
+        return {"frames": self.frames, "fps": self.config.fps,
+                "duration": self.frames / self.config.fps, "path": str(self.path),
+                "gl": self.gl.describe()}

@@ -1,0 +1,15 @@
+"""The MuJoCo twin: the model generator (`model`), the `dm_env` runtime (`environment`),
+the kinematic cross-check (`checks`) and the seam-crossing harness (`seams`)."""
+
+from lsan_mj.twin.environment import (
+    ConveyorTask,
+    Tracker,
+    TwinPhysics,
+    make_environment,
+    make_physics,
+    n_sub_steps,
+    run,
+)
+
+__all__ = ["ConveyorTask", "Tracker", "TwinPhysics", "make_environment", "make_physics",
+           "n_sub_steps", "run"]

@@ -1,0 +1,196 @@
+"""The surface in the spec: actuator slides and servos, hinged panels, corner shoes and
+their connect equalities, the seam plates; or open-chain panels for the benchmark.
+"""
+
+from __future__ import annotations
+
+import math
+
+import mujoco
+
+from lsan_mj.layout import CORNERS
+from lsan_mj.scenario import Scenario
+from lsan_mj.twin.model.params import (
+    CORNER_PLATE_OVERHANG_RATIO,
+    EQ_SOLIMP,
+    SHOE_MASS,
+    TIP_MASS,
+    ActuatorParams,
+    PanelParams,
+    actuator_params,
+    eq_timeconst,
+)
+from lsan_mj.twin.names import name as _name
+
+
+def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
+    layout, dt = scenario.layout, scenario.twin.timestep
+    w, l_ = layout.cell_size
+    stroke = layout.stroke
+    ap = actuator_params(scenario)
+    world = spec.worldbody
+    rod_r = 0.01 * min(w, l_)
+    tips = {}
+    for ia, ja in layout.actuators:
+        tip = _slide_body(world, _name("tip", ia, ja), _name("slide", ia, ja),
+                          [ia * w, ja * l_, 0.0], stroke, ap)
+        # Visual rod: the actuator's body below the tip.
+        tip.add_geom(default=spec.find_default("visual"), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                     fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
+                     size=[rod_r, 0, 0], material="rod")
+        tips[(ia, ja)] = tip
+        act = spec.add_actuator(name=_name("act", ia, ja), target=_name("slide", ia, ja),
+                                trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        # The command filter gets tau - tau_s: the servo's own lag tau_s in series makes
+        # the cascade's mean lag exactly tau (first moments add), so the step response is
+        # the configured first-order lag to second order in tau_s / tau.
+        filt = ap.time_constant - ap.servo_lag
+        act.set_to_position(kp=ap.kp, kv=0.0, timeconst=filt if filt > 0 else -1)
+        act.actearly = True  # force from the updated filter state: no extra step of delay
+        act.ctrlrange = [0.0, stroke]
+        act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        act.forcerange = [-ap.force_limit, ap.force_limit]
+        act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    vis, col = spec.find_default("visual"), spec.find_default("panel")
+    eq_solref = [eq_timeconst(dt), 1.0]
+    for i, j in layout.cells:
+        parent = tips[(i, j)]
+        panel = parent.add_body(name=_name("cell", i, j))
+        panel.add_joint(name=_name("pitch", i, j), type=mujoco.mjtJoint.mjJNT_HINGE,
+                        axis=[0, 1, 0])
+        panel.add_joint(name=_name("roll", i, j), type=mujoco.mjtJoint.mjJNT_HINGE,
+                        axis=[1, 0, 0])
+        _plates(panel, pp, w, l_, i, j, vis, col)
+        for c in (1, 2, 3):
+            di, dj = CORNERS[c]
+            shoe = panel.add_body(name=_name("shoe", i, j, c), pos=[di * w, dj * l_, 0.0])
+            shoe.mass = SHOE_MASS
+            shoe.explicitinertial = True
+            shoe.ipos = [0.0, 0.0, 0.0]
+            shoe.inertia = [1e-6, 1e-6, 1e-6]
+            shoe.add_joint(name=_name("shoe", i, j, c, "x"), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                           axis=[1, 0, 0])
+            shoe.add_joint(name=_name("shoe", i, j, c, "y"), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                           axis=[0, 1, 0])
+            eq = spec.add_equality(name=_name("corner", i, j, c),
+                                   type=mujoco.mjtEq.mjEQ_CONNECT,
+                                   objtype=mujoco.mjtObj.mjOBJ_BODY,
+                                   name1=_name("shoe", i, j, c),
+                                   name2=_name("tip", i + di, j + dj))
+            eq.data[:3] = [0.0, 0.0, 0.0]  # anchor: the shoe's origin, in the shoe frame
+            eq.solref = eq_solref
+            eq.solimp = list(EQ_SOLIMP) + [0.5, 2.0]
+            if pp.seam in ("corner", "bevel"):
+                # The shoe sits on the cell's true corner (on the panel plane) at every
+                # tilt: its plate's outer edges lie on the cell's edges.
+                _corner_plate(shoe, pp, c, _name("shoe", i, j, c), vis, col)
+
+
+def _plates(panel, pp, w, l_, i, j, vis, col) -> None:
+    t = pp.thickness
+    if pp.seam in ("corner", "bevel"):
+        # The SW corner plate, from P1 (the panel origin) towards the cell's interior.
+        _corner_plate(panel, pp, 0, _name("cell", i, j), vis, col)
+    else:
+        cx, cy = (pp.lo[0] + pp.hi[0]) / 2, (pp.lo[1] + pp.hi[1]) / 2
+        hx, hy = (pp.hi[0] - pp.lo[0]) / 2, (pp.hi[1] - pp.lo[1]) / 2
+        # Collision plate: top face in the plane of the actuator tips (panel z = 0).
+        panel.add_geom(name=_name("cell", i, j), default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
+                       size=[hx, hy, t / 2], pos=[cx, cy, -t / 2])
+        panel.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
+                       size=[hx, hy, t / 2 * 0.99], pos=[cx, cy, -t / 2], material="panel")
+    panel.mass = pp.mass
+    panel.explicitinertial = True
+    panel.ipos = [w / 2, l_ / 2, -t / 2]
+    panel.inertia = [pp.mass * (l_ * l_ + t * t) / 12, pp.mass * (w * w + t * t) / 12,
+                     pp.mass * (w * w + l_ * l_) / 12]
+
+
+def _corner_plate(body, pp, c, name, vis, col, origin=(0.0, 0.0)) -> None:
+    """Corner plate ``c`` (0..3 = SW, SE, NE, NW) of the ``corner`` seam design: a thin box,
+    top face on the cell's plane (z = 0 in ``body``'s frame), reaching ``pp.hi`` from the
+    corner ``origin`` towards the cell's interior and `CORNER_PLATE_OVERHANG_RATIO` times
+    its thickness past the corner outwards."""
+    t = pp.thickness
+    di, dj = CORNERS[c]
+    e = CORNER_PLATE_OVERHANG_RATIO * t
+    hx, hy = pp.hi[0] / 2 + e / 2, pp.hi[1] / 2 + e / 2
+    pos = [origin[0] + (1 - 2 * di) * (hx - e), origin[1] + (1 - 2 * dj) * (hy - e), -t / 2]
+    if pp.seam == "bevel":
+        body.add_geom(name=name, default=col, type=mujoco.mjtGeom.mjGEOM_MESH,
+                      meshname="bevel_plate", pos=pos)
+    else:
+        body.add_geom(name=name, default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
+                      size=[hx, hy, t / 2], pos=pos)
+    # Visual copy just below the collision top; a different depth per corner keeps the
+    # overlapping plates from z-fighting in the viewer.
+    vpos = list(pos)
+    vpos[2] -= (c + 1) * 1e-3 * t
+    body.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
+                  size=[hx, hy, t / 2 * 0.99], pos=vpos, material="panel")
+
+
+def _bevel_plate_vertices(pp: PanelParams, drop: float, width: float) -> list[float]:
+    """Vertices of a ``bevel`` corner plate (convex hull, centred like `_corner_plate`'s
+    box): the top face (z = t/2) is the plate rectangle inset by ``width`` on every side,
+    a chamfer drops ``drop`` to the full rectangle, vertical sides below. Symmetric, so one
+    mesh serves all four corners."""
+    t = pp.thickness
+    hx, hy = pp.hi[0] / 2, pp.hi[1] / 2
+    verts = []
+    for ax, ay, z in ((hx - width, hy - width, t / 2), (hx, hy, t / 2 - drop),
+                      (hx, hy, -t / 2)):
+        for sx, sy in ((-1, -1), (1, -1), (1, 1), (-1, 1)):
+            verts += [sx * ax, sy * ay, z]
+    return verts
+
+
+def _slide_body(parent, name: str, joint: str, pos, stroke: float, ap: ActuatorParams):
+    """A body of an actuator rod's moving mass on a vertical slide over the stroke, with the
+    servo's damping and armature (`actuator_params`)."""
+    body = parent.add_body(name=name, pos=pos)
+    body.mass = TIP_MASS
+    body.explicitinertial = True
+    body.ipos = [0.0, 0.0, 0.0]
+    body.inertia = [1e-6, 1e-6, 1e-6]
+    j = body.add_joint(name=joint, type=mujoco.mjtJoint.mjJNT_SLIDE, axis=[0, 0, 1],
+                       range=[0.0, stroke])
+    j.damping = [ap.damping, 0.0, 0.0]
+    j.armature = ap.armature
+    return body
+
+
+def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
+    layout = scenario.layout
+    w, l_ = layout.cell_size
+    stroke = layout.stroke
+    ap = actuator_params(scenario)
+    vis, col = spec.find_default("visual"), spec.find_default("panel")
+    for i, j in layout.cells:
+        base = _slide_body(spec.worldbody, _name("oc", i, j), _name("oc_z", i, j),
+                           [i * w, j * l_, 0.0], stroke, ap)
+        panel = base.add_body(name=_name("cell", i, j))
+        amax = math.atan(stroke / min(w, l_))
+        for jname, axis in (("pitch", [0, 1, 0]), ("roll", [1, 0, 0])):
+            jh = panel.add_joint(name=_name(jname, i, j), type=mujoco.mjtJoint.mjJNT_HINGE,
+                                 axis=axis)
+            # Angular servo damping: the panel's inertia about the hinge times 1/tau_s.
+            jh.damping = [pp.mass * max(w, l_) ** 2 / 3 / ap.servo_lag, 0.0, 0.0]
+            a = spec.add_actuator(name=_name("oc", jname, i, j), target=_name(jname, i, j),
+                                  trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            a.set_to_position(kp=jh.damping[0] / ap.servo_lag, kv=0.0)
+            a.ctrlrange = [-amax, amax]
+            a.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        _plates(panel, pp, w, l_, i, j, vis, col)
+        if pp.seam in ("corner", "bevel"):
+            # No shoes on an open chain: the other three plates ride on the panel at the
+            # level cell's corners (same geoms and contacts as the actuated surface).
+            for c in (1, 2, 3):
+                di, dj = CORNERS[c]
+                _corner_plate(panel, pp, c, _name("shoe", i, j, c), vis, col,
+                              origin=(di * w, dj * l_))
+        a = spec.add_actuator(name=_name("oc_z", i, j), target=_name("oc_z", i, j),
+                              trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        a.set_to_position(kp=ap.kp, kv=0.0)
+        a.ctrlrange = [0.0, stroke]
+        a.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
