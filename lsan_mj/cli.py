@@ -253,24 +253,7 @@ def _cmd_analyze(args) -> int:
 
     scenario = sc.load(args.scenario)
     lay = scenario.layout
-    info = {
-        "surface": f"S({lay.n},{lay.m})" if lay.is_full else "mask",
-        "mask": lay.to_text(),
-        "cell_size": list(lay.cell_size),
-        "stroke": lay.stroke,
-        "cells": len(lay.cells),
-        "actuators": len(lay.actuators),
-        "constraints_rank": len(lay.actuators) - lay.dof,
-        "dof": lay.dof,
-        "orientation_dof": lay.dof - 1,
-        "inputs": {
-            "columns": [{"I": i + 1, "J": [j0 + 1, j1 + 1], "input": f"DZ1 of column {i + 1}"}
-                        for i, j0, j1 in lay.column_runs],
-            "rows": [{"J": j + 1, "I": [i0 + 1, i1 + 1], "input": f"DZ2 of row {j + 1}"}
-                     for j, i0, i1 in lay.row_runs],
-        },
-        "reference": [scenario.reference[0] + 1, scenario.reference[1] + 1],
-    }
+    info = lay.facts(reference=scenario.reference)
     if args.json:
         print(json.dumps(info, indent=2))
         return 0

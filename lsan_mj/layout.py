@@ -174,17 +174,35 @@ class Layout:
 
     @cached_property
     def constraint_matrix(self) -> np.ndarray:
-        """``(C, A)`` planarity constraints ``Z1 - Z2 + Z3 - Z4 = 0`` (eq. ``4-1``), by cell."""
+        """``(C, A)`` planarity constraints ``Z1 - Z2 + Z3 - Z4 = 0`` (eq. ``4-1``), by cell.
+
+        Dense, ``C A`` floats: for small layouts and as the tests' oracle for
+        `constraint_rank` (S(200, 200) would take 12 GiB).
+        """
         a = np.zeros((len(self.cells), len(self.actuators)))
         rows = np.arange(len(self.cells))
         for corner, sign in enumerate((1.0, -1.0, 1.0, -1.0)):
             a[rows, self.incidence[:, corner]] = sign
         return a
 
-    @cached_property
+    @property
+    def constraint_rank(self) -> int:
+        """Rank of the planarity constraints: the number of cells, for every mask.
+
+        Proof: order the cells lexicographically by ``(i, j)`` and give each its NE
+        corner ``P3 = (i+1, j+1)``. That actuator is also a corner of cells ``(i+1, j)``,
+        ``(i, j+1)`` and ``(i+1, j+1)`` only, all later in the order. So the square
+        submatrix of `constraint_matrix` on the cells' NE corners (distinct actuators,
+        since a cell is its NE corner minus ``(1, 1)``) is triangular with ``+1`` on its
+        diagonal, its determinant is 1, and the ``C`` rows are independent. The tests
+        compare this with the dense rank on random masks.
+        """
+        return len(self.cells)
+
+    @property
     def dof(self) -> int:
         """Degrees of freedom of the surface: actuators minus the rank of the constraints."""
-        return len(self.actuators) - int(np.linalg.matrix_rank(self.constraint_matrix))
+        return len(self.actuators) - self.constraint_rank
 
     @cached_property
     def column_runs(self) -> list[tuple[int, int, int]]:
@@ -195,6 +213,36 @@ class Layout:
     def row_runs(self) -> list[tuple[int, int, int]]:
         """Runs of horizontally adjacent cells, ``(j, i_first, i_last)``; each shares one roll."""
         return _runs(self.mask.T)
+
+    def facts(self, *, reference: tuple[int, int] | None = None) -> dict:
+        """The kinematic facts ``lsan analyze --json`` prints, JSON-ready.
+
+        Sizes, the constraint rank and DOF (`constraint_rank`), and the independent
+        control inputs: one drop ``DZ1`` per column run and one ``DZ2`` per row run,
+        indices 1-based as in the paper. ``reference``, a 0-based cell ``(i, j)``, is
+        added 1-based when given. Linear in the number of cells (S(500, 500) included).
+        """
+        rank = self.constraint_rank
+        info = {
+            "surface": f"S({self.n},{self.m})" if self.is_full else "mask",
+            "mask": self.to_text(),
+            "cell_size": list(self.cell_size),
+            "stroke": self.stroke,
+            "cells": len(self.cells),
+            "actuators": len(self.actuators),
+            "constraints_rank": rank,
+            "dof": self.dof,
+            "orientation_dof": self.dof - 1,
+            "inputs": {
+                "columns": [{"I": i + 1, "J": [j0 + 1, j1 + 1], "input": f"DZ1 of column {i + 1}"}
+                            for i, j0, j1 in self.column_runs],
+                "rows": [{"J": j + 1, "I": [i0 + 1, i1 + 1], "input": f"DZ2 of row {j + 1}"}
+                         for j, i0, i1 in self.row_runs],
+            },
+        }
+        if reference is not None:
+            info["reference"] = [int(reference[0]) + 1, int(reference[1]) + 1]
+        return info
 
     # -- geometry ------------------------------------------------------------------------
 
@@ -226,16 +274,28 @@ class Layout:
 
 
 def _connected(mask: np.ndarray) -> bool:
-    cells = {tuple(c) for c in np.argwhere(mask)}
-    start = next(iter(cells))
-    seen, stack = {start}, [start]
-    while stack:
-        i, j = stack.pop()
-        for nb in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
-            if nb in cells and nb not in seen:
-                seen.add(nb)
-                stack.append(nb)
-    return len(seen) == len(cells)
+    """True if every cell reaches every other through shared edges.
+
+    Union-find in numpy (hook each edge's larger root onto the smaller, then compress the
+    paths fully): a few passes over the ``(n, m)`` grid, S(500, 500) in tens of ms.
+    """
+    n, m = mask.shape
+    index = np.arange(n * m).reshape(n, m)
+    east = mask[:-1, :] & mask[1:, :]
+    north = mask[:, :-1] & mask[:, 1:]
+    u = np.concatenate([index[:-1, :][east], index[:, :-1][north]])
+    v = np.concatenate([index[1:, :][east], index[:, 1:][north]])
+    parent = np.arange(n * m)
+    while True:
+        pu, pv = parent[u], parent[v]  # roots: parent is fully compressed here
+        apart = pu != pv
+        if not apart.any():
+            break
+        np.minimum.at(parent, np.maximum(pu, pv)[apart], np.minimum(pu, pv)[apart])
+        while not np.array_equal(grand := parent[parent], parent):
+            parent = grand
+    roots = parent[index[mask]]
+    return bool((roots == roots[0]).all())
 
 
 def _runs(mask: np.ndarray) -> list[tuple[int, int, int]]:

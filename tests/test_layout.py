@@ -26,7 +26,7 @@ def _random_connected_mask(rng, n, m):
     mask = np.zeros((n, m), bool)
     cell = (rng.integers(n), rng.integers(m))
     mask[cell] = True
-    for _ in range(rng.integers(1, n * m)):  # grow a random connected blob
+    for _ in range(rng.integers(1, max(2, n * m))):  # grow a random connected blob
         i, j = np.argwhere(mask)[rng.integers(mask.sum())]
         di, dj = [(1, 0), (-1, 0), (0, 1), (0, -1)][rng.integers(4)]
         if 0 <= i + di < n and 0 <= j + dj < m:
@@ -34,12 +34,70 @@ def _random_connected_mask(rng, n, m):
     return mask
 
 
-def test_planarity_constraints_are_independent_on_random_masks():
-    rng = np.random.default_rng(1)
-    for _ in range(40):
-        lay = Layout(_random_connected_mask(rng, rng.integers(1, 7), rng.integers(1, 7)))
-        assert np.linalg.matrix_rank(lay.constraint_matrix) == len(lay.cells)
-        assert lay.dof == len(lay.actuators) - len(lay.cells)
+def _component(mask, start):
+    """The cells reachable from ``start`` through shared edges (plain BFS, the oracle)."""
+    seen, stack = {start}, [start]
+    while stack:
+        i, j = stack.pop()
+        for nb in ((i + 1, j), (i - 1, j), (i, j + 1), (i, j - 1)):
+            if (0 <= nb[0] < mask.shape[0] and 0 <= nb[1] < mask.shape[1] and mask[nb]
+                    and nb not in seen):
+                seen.add(nb)
+                stack.append(nb)
+    out = np.zeros_like(mask)
+    out[tuple(np.array(sorted(seen)).T)] = True
+    return out
+
+
+def _random_masks(seed, count):
+    """Blobs grown cell by cell, and sparse random grids cut to one component (holes)."""
+    rng = np.random.default_rng(seed)
+    for k in range(count):
+        n, m = rng.integers(1, 9, size=2)
+        if k % 2:
+            yield _random_connected_mask(rng, n, m)
+        else:
+            mask = rng.random((n, m)) < rng.uniform(0.4, 0.9)
+            mask[rng.integers(n), rng.integers(m)] = True
+            yield _component(mask, tuple(np.argwhere(mask)[rng.integers(mask.sum())]))
+
+
+def test_constraint_rank_equals_the_dense_rank_on_random_masks():
+    # Oracle: the rank of the dense constraint matrix (SVD) against the proof's count.
+    holes = 0
+    for mask in _random_masks(1, 400):
+        lay = Layout(mask)
+        assert lay.constraint_rank == np.linalg.matrix_rank(lay.constraint_matrix)
+        assert lay.dof == len(lay.actuators) - np.linalg.matrix_rank(lay.constraint_matrix)
+        runs = len(lay.column_runs) + len(lay.row_runs)
+        assert lay.dof <= runs + 1  # every tilt is set by the runs' drops
+        holes += runs + 1 > lay.dof  # a hole couples the runs around it
+    assert holes > 20  # the sample holds many masks with holes (29 of 400)
+
+
+def test_connectivity_matches_a_plain_search_on_random_grids():
+    rng = np.random.default_rng(2)
+    refused = 0
+    for _ in range(300):
+        mask = rng.random(tuple(rng.integers(1, 9, size=2))) < 0.6
+        if not mask.any():
+            continue
+        connected = _component(mask, tuple(np.argwhere(mask)[0])).sum() == mask.sum()
+        if connected:
+            Layout(mask)
+        else:
+            refused += 1
+            with pytest.raises(LayoutError, match="not connected"):
+                Layout(mask)
+    assert 50 < refused < 250
+
+
+def test_facts_of_s500_without_a_dense_matrix():
+    facts = Layout.grid(500, 500).facts(reference=(0, 0))
+    assert (facts["cells"], facts["actuators"], facts["dof"]) == (250_000, 251_001, 1001)
+    assert len(facts["inputs"]["columns"]) == 500 and len(facts["inputs"]["rows"]) == 500
+    assert facts["inputs"]["columns"][4] == {"I": 5, "J": [1, 500], "input": "DZ1 of column 5"}
+    assert facts["reference"] == [1, 1]
 
 
 def test_ring_has_fewer_inputs_than_runs():
