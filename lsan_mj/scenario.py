@@ -24,6 +24,7 @@ __all__ = [
     "ObjectsConfig",
     "ActuatorConfig",
     "TwinConfig",
+    "CONTACT_MODES",
     "TrackerConfig",
     "CONTROLLERS",
     "OBJECT_SHAPES",
@@ -32,6 +33,19 @@ __all__ = [
 ]
 
 CONTROLLERS = ("funnel", "distributed", "wave", "single-cell")
+CONTACT_MODES: dict[str, dict[str, Any]] = {
+    # Today's settings: MuJoCo's defaults (elliptic cone, impratio 1, no noslip, solref
+    # (0.02 s, 1)). Creep below the friction angle up to ~1.4 mm/s (issue 7, measured).
+    "default": {"cone": "elliptic", "impratio": 1.0, "noslip_iterations": 0,
+                "solref": (0.02, 1.0)},
+    # Friction studies: the noslip post-solver removes the soft contacts' tangential
+    # drift (MuJoCo docs, "Solver parameters": noslip_iterations); values chosen by
+    # scripts/creep_study.py (README "The MuJoCo twin": creep and slide accuracy).
+    "friction": {"cone": "elliptic", "impratio": 1.0, "noslip_iterations": 10,
+                 "solref": (0.02, 1.0)},
+}
+"""Named contact presets of ``[twin] contact``: the values of cone, impratio,
+noslip_iterations and solref it stands for."""
 OBJECT_SHAPES = ("sphere", "box", "cylinder", "half-sphere")
 _REQUIRED = object()
 
@@ -96,8 +110,16 @@ class ActuatorConfig:
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
 class TwinConfig:
-    """MuJoCo twin settings (ignored by the analytic engine)."""
+    """MuJoCo twin settings (ignored by the analytic engine).
 
+    ``contact`` names a preset of the four contact settings below (`CONTACT_MODES`);
+    a key given explicitly in ``[twin]`` overrides its preset value.
+    """
+
+    contact: str = "default"
+    """Contact preset, one of `CONTACT_MODES`: "default" (fast; soft contacts creep up to
+    ~1 mm/s below the friction angle) or "friction" (noslip solver: creep-free statics for
+    friction studies, costlier; README "The MuJoCo twin")."""
     timestep: float = 0.002
     """Physics timestep, seconds."""
     cone: str = "elliptic"
@@ -255,11 +277,13 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
     "physics": {"gravity": (9.81, _NONNEG)},
     "run": {"duration": (600.0, _POS), "max_step": (None, _POS)},
     "twin": {
+        "contact": ("default", _choice(tuple(CONTACT_MODES))),
         "timestep": (0.002, _POS),
-        "cone": ("elliptic", _choice(("pyramidal", "elliptic"))),
-        "impratio": (1.0, _num(1.0)),
-        "noslip_iterations": (0, _num(0, integer=True)),
-        "solref": ([0.02, 1.0], _pair(_POS)),
+        # None: the value of the [twin] contact preset (CONTACT_MODES).
+        "cone": (None, _choice(("pyramidal", "elliptic"))),
+        "impratio": (None, _num(1.0)),
+        "noslip_iterations": (None, _num(0, integer=True)),
+        "solref": (None, _pair(_POS)),
         "wall_restitution": (1.0, _num(0.0, 1.0)),
         "wall_height": (0.0, _NONNEG),
     },
@@ -348,11 +372,18 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     return Scenario(
         layout=layout, reference=ref0, controller=controller, objects=objects,
         actuators=ActuatorConfig(**cfg["actuators"]),
-        twin=TwinConfig(**cfg["twin"]),
+        twin=_twin(cfg["twin"]),
         tracker=TrackerConfig(**cfg["tracker"]),
         gravity=cfg["physics"]["gravity"], duration=duration, max_step=cfg["run"]["max_step"],
         name=name or cfg["scenario"]["name"], text=text,
     )
+
+
+def _twin(values: dict[str, Any]) -> TwinConfig:
+    """`TwinConfig` from validated ``[twin]`` values: the contact preset, then explicit keys."""
+    preset = CONTACT_MODES[values["contact"]]
+    return TwinConfig(**{k: preset[k] if v is None and k in preset else v
+                         for k, v in values.items()})
 
 
 def _validate(raw: dict, source: str) -> dict[str, dict[str, Any]]:

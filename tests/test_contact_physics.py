@@ -17,9 +17,12 @@ from lsan_mj.twin import model as mdl
 G = 9.81
 
 
-def _incline(shape: str, mu: float, tan_theta: float, size: float = 0.1):
+def _incline(shape: str, mu: float, tan_theta: float, size: float = 0.1,
+             contact: str = "default", twin: str = "", y: float = 2.0):
     """A 1-cell surface tilted about y (west high) and held there by its actuators; the
-    object set at rest on the plane, 1 m from the west edge, aligned with the panel."""
+    object set at rest on the plane, 1 m from the west edge, at ``y`` (2 m: on the seam
+    of the panel's plate and the NW shoe's, 1 m: on the panel's plate), aligned with the
+    panel. ``contact``: the ``[twin] contact`` mode; ``twin``: further ``[twin]`` lines."""
     s = sc.parse(f"""
 [surface]
 columns = 1
@@ -34,6 +37,9 @@ shape = "{shape}"
 size = {size}
 friction = {mu}
 viscous_friction = 0.0
+[twin]
+contact = "{contact}"
+{twin}
 """)
     m = mdl.build_model(s)
     d = mujoco.MjData(m)
@@ -47,7 +53,7 @@ viscous_friction = 0.0
     rest, _ = mdl.object_geometry(shape, size)
     normal = np.array([np.sin(theta), 0.0, np.cos(theta)])
     downhill = np.array([np.cos(theta), 0.0, -np.sin(theta)])
-    start = np.array([0.0, 2.0, h]) + 1.0 * downhill / 1.0 + rest * normal
+    start = np.array([0.0, y, h]) + 1.0 * downhill / 1.0 + rest * normal
     adr = m.jnt_qposadr[m.joint("obj_0").id]
     d.qpos[adr : adr + 3] = start
     quat = np.zeros(4)
@@ -69,9 +75,13 @@ def _run(m, d, seconds, start, downhill, adr):
     return np.array(times), np.array(dist)
 
 
+CONTACT = pytest.mark.parametrize("contact", ["default", "friction"])
+
+
+@CONTACT
 @pytest.mark.parametrize("mu,tan_theta", [(0.3, 0.5), (0.1, 0.4), (0.0, 0.25)])
-def test_block_slides_with_textbook_acceleration(mu, tan_theta):
-    m, d, downhill, start, theta = _incline("box", mu, tan_theta)
+def test_block_slides_with_textbook_acceleration(mu, tan_theta, contact):
+    m, d, downhill, start, theta = _incline("box", mu, tan_theta, contact=contact)
     adr = m.jnt_qposadr[m.joint("obj_0").id]
     t0 = d.time
     t, s = _run(m, d, 0.8, start, downhill, adr)
@@ -80,9 +90,31 @@ def test_block_slides_with_textbook_acceleration(mu, tan_theta):
     assert d.warning.number.sum() == 0
 
 
+def test_effective_friction_above_the_angle_within_one_percent_in_friction_mode():
+    # mu_eff from the fitted acceleration g (sin - mu_eff cos) after a 0.2 s transient.
+    for mu, tan_theta in [(0.3, 0.5), (0.1, 0.4), (0.3, 0.32)]:
+        m, d, downhill, start, theta = _incline("box", mu, tan_theta, contact="friction")
+        adr = m.jnt_qposadr[m.joint("obj_0").id]
+        t0 = d.time
+        t, s = _run(m, d, 0.8, start, downhill, adr)
+        late = t - t0 > 0.2
+        acc = 2 * np.polyfit(t[late] - t0, s[late], 2)[0]
+        mu_eff = (np.sin(theta) - acc / G) / np.cos(theta)
+        assert mu_eff == pytest.approx(mu, rel=0.01), (mu, tan_theta, mu_eff)
+
+
+# Largest creep allowed, m/s: "default" (MuJoCo's soft contacts, measured 0.1-0.9 mm/s,
+# scripts/creep_study.py) against "friction" (the noslip mode, issue 7: <= 0.02 mm/s). The
+# friction mode's case sits on the panel's own plate (on the seam with a shoe's plate,
+# objects with mu <= 0.05 creep 0.1-0.3 mm/s: README "The MuJoCo twin").
+CREEP_LIMIT = {"default": 1e-3, "friction": 2e-5}
+
+
+@CONTACT
 @pytest.mark.parametrize("mu,tan_theta", [(0.3, 0.29), (0.5, 0.25), (0.02, 0.01)])
-def test_block_stays_put_below_the_friction_angle(mu, tan_theta):
-    m, d, downhill, start, theta = _incline("box", mu, tan_theta)
+def test_block_stays_put_below_the_friction_angle(mu, tan_theta, contact):
+    y = 2.0 if contact == "default" else 1.0
+    m, d, downhill, start, theta = _incline("box", mu, tan_theta, contact=contact, y=y)
     adr = m.jnt_qposadr[m.joint("obj_0").id]
     _run(m, d, 0.2, start, downhill, adr)  # let the contact load up
     p0 = d.qpos[adr : adr + 3].copy()
@@ -90,12 +122,13 @@ def test_block_stays_put_below_the_friction_angle(mu, tan_theta):
     creep = float(np.dot(d.qpos[adr : adr + 3] - p0, downhill)) / 1.0
     # Soft contacts creep (MuJoCo docs, "Contact"); scripts/creep_study.py measures it
     # (models/README.md). A sliding block would have moved g (sin - mu cos) / 2 >= 0.1 m.
-    assert abs(creep) < 1e-3, f"creep {creep * 1e3:.3f} mm/s"
+    assert abs(creep) < CREEP_LIMIT[contact], f"creep {creep * 1e3:.4f} mm/s"
 
 
+@CONTACT
 @pytest.mark.parametrize("tan_theta", [0.1, 0.3, 0.5])
-def test_sphere_rolls_without_slipping_at_five_sevenths_g_sin(tan_theta):
-    m, d, downhill, start, theta = _incline("sphere", 0.5, tan_theta)
+def test_sphere_rolls_without_slipping_at_five_sevenths_g_sin(tan_theta, contact):
+    m, d, downhill, start, theta = _incline("sphere", 0.5, tan_theta, contact=contact)
     adr = m.jnt_qposadr[m.joint("obj_0").id]
     t0 = d.time
     t, s = _run(m, d, 0.8, start, downhill, adr)

@@ -363,13 +363,18 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
       lost, at a control instant), ``warnings`` (MuJoCo warning counts by name),
       ``timestep`` (s), ``n_sub_steps``, ``start_shift`` (m, the largest distance an
       object was moved off a wall at the start, `lsan_mj.twin.model.start_positions`) and
-      ``start_shifted`` (``{"object": k, "shift": m}`` for each moved object).
+      ``start_shifted`` (``{"object": k, "shift": m}`` for each moved object),
+      ``contact`` (the ``[twin] contact`` mode), ``contact_settings`` (cone, impratio,
+      noslip_iterations, solref as run) and ``creep_floor`` (m/s, `lsan_mj.twin.creep`:
+      objects slower than this are at rest as far as the twin can tell; None if
+      frictionless).
     Raises:
       TwinDivergence: on a non-finite state or any MuJoCo warning, with the partial
         trajectory and summary attached.
     """
     import controllers
     from lsan_mj.trajectory import RunResult, Trajectory
+    from lsan_mj.twin.creep import creep_floor
 
     wall0 = _time.perf_counter()
     env = make_environment(scenario)
@@ -399,6 +404,8 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         rec["heights"].append(h)
         return cmd[layout.actuator_mask]
 
+    tw = scenario.twin
+
     def results(error: str | None):
         traj = Trajectory(
             time=np.array(rec["time"]), positions=np.array(rec["positions"]),
@@ -424,6 +431,11 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
                                                      strict=False) if c},
             timestep=scenario.twin.timestep,
             n_sub_steps=n_sub_steps(scenario),
+            contact=scenario.twin.contact,
+            contact_settings={"cone": tw.cone, "impratio": tw.impratio,
+                              "noslip_iterations": tw.noslip_iterations,
+                              "solref": list(tw.solref)},
+            creep_floor=creep_floor(scenario),
             start_shift=float(shift.max(initial=0.0)),
             start_shifted=[{"object": int(k), "shift": float(shift[k])}
                            for k in np.flatnonzero(shift > 0)],
