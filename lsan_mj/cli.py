@@ -10,8 +10,9 @@ import argparse
 import contextlib
 import json
 import os
+import signal
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from pathlib import Path
 
 EXIT_USAGE = 2
@@ -31,37 +32,113 @@ def main(argv: list[str] | None = None) -> int:
         os.environ["MUJOCO_GL"] = "egl"
         _GL_DEFAULTED = True
     parser = _build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # --help (0) or a bad argument (2, one line printed)
+        return e.code if isinstance(e.code, int) else 0
     args.argv = list(sys.argv[1:] if argv is None else argv)
     from lsan_mj.errors import TwinDivergence, UserError
     from lsan_mj.layout import LayoutError
     from lsan_mj.scenario import ScenarioError
 
+    with _sigterm_as_interrupt() as got:
+        try:
+            return args.func(args)
+        except (UserError, ScenarioError, LayoutError) as e:
+            print("lsan: error: " + " ".join(str(e).splitlines()), file=sys.stderr)
+            return EXIT_USAGE
+        except TwinDivergence as e:
+            # What was computed up to the divergence is kept (--out, --trajectory).
+            saved = []
+            traj_path, out_path = getattr(args, "trajectory", None), getattr(args, "out", None)
+            if traj_path is not None and e.trajectory is not None:
+                e.trajectory.save(traj_path)
+                saved.append(str(traj_path))
+            if out_path is not None and e.summary is not None:
+                _write_json(out_path, e.summary)
+                saved.append(str(out_path))
+            where = f"; kept what was computed in {', '.join(saved)}" if saved else ""
+            print(f"lsan: error: the simulation diverged: {e}{where}", file=sys.stderr)
+            return EXIT_DIVERGED
+        except KeyboardInterrupt:
+            name = "terminated (SIGTERM)" if got else "interrupted"
+            print(f"lsan: {name}", file=sys.stderr)
+            return 128 + (signal.SIGTERM if got else signal.SIGINT)
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt() -> Iterator[list]:
+    """SIGTERM handled as Ctrl-C (KeyboardInterrupt: videos closed playable, temporary
+    files removed, nothing half-written); yields a list that is non-empty once it came."""
+    got: list = []
+
+    def handler(signum, frame):
+        got.append(signum)
+        raise KeyboardInterrupt
+
     try:
-        return args.func(args)
-    except (UserError, ScenarioError, LayoutError) as e:
-        print(f"lsan: error: {e}", file=sys.stderr)
-        return EXIT_USAGE
-    except TwinDivergence as e:
-        # What was computed up to the divergence is kept (--out, --trajectory).
-        saved = []
-        traj_path, out_path = getattr(args, "trajectory", None), getattr(args, "out", None)
-        if traj_path is not None and e.trajectory is not None:
-            e.trajectory.save(traj_path)
-            saved.append(str(traj_path))
-        if out_path is not None and e.summary is not None:
-            _write_json(out_path, e.summary)
-            saved.append(str(out_path))
-        where = f"; kept what was computed in {', '.join(saved)}" if saved else ""
-        print(f"lsan: error: the simulation diverged: {e}{where}", file=sys.stderr)
-        return EXIT_DIVERGED
-    except KeyboardInterrupt:
-        print("lsan: interrupted", file=sys.stderr)
-        return 130
+        old = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread: leave signals alone
+        yield got
+        return
+    try:
+        yield got
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with bad arguments reported like every other bad input: one line."""
+
+    def error(self, message: str):
+        message = message.removeprefix("argument ")  # "--size: '640by480': must be ..."
+        print(f"lsan: error: {message} (see {self.prog} --help)", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE)
+
+
+def _number(lo: float, hi: float, *, lo_open: bool = False, integer: bool = False,
+            unit: str = "", why: str = ""):
+    """An argparse ``type`` for a number within explicit bounds (`lsan_mj.limits`): every
+    numeric option is checked here, when the command line is read."""
+
+    def convert(text: str):
+        from lsan_mj import limits
+
+        try:
+            value = int(text) if integer else float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(
+                f"{text!r}: must be {'an integer' if integer else 'a number'}") from None
+        try:
+            return limits.check_number(value, lo=lo, hi=hi, lo_open=lo_open,
+                                       integer=integer, unit=unit, why=why)
+        except limits.OutOfBounds as e:
+            raise argparse.ArgumentTypeError(f"{text}: must be {e}") from None
+
+    convert.__name__ = "integer" if integer else "number"
+    return convert
+
+
+def _size(text: str) -> tuple[int, int]:
+    """--size WxH: even widths and heights in [16, 8192] pixels (H.264 needs even sizes)."""
+    import re
+
+    m = re.fullmatch(r"\s*(\d{1,5})\s*[xX]\s*(\d{1,5})\s*", text)
+    if not m:
+        raise argparse.ArgumentTypeError(f"{text!r}: must be WIDTHxHEIGHT in pixels, e.g. "
+                                         "640x480")
+    width, height = int(m[1]), int(m[2])
+    if not (16 <= width <= 8192 and 16 <= height <= 8192) or width % 2 or height % 2:
+        raise argparse.ArgumentTypeError(f"{text}: width and height must be even and in "
+                                         "[16, 8192] pixels (H.264 needs even sizes)")
+    return width, height
+
+
+_DURATION = dict(lo=0.0, hi=1e6, lo_open=True, unit="s")  # limits.MAX_DURATION
 
 
 def _build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="lsan",
         description="Digital twin of a morphing conveyor surface (Large-Scale Actuator Network): "
         "the paper's point-mass model and a MuJoCo contact-physics twin, driven by the same "
@@ -75,9 +152,9 @@ def _build_parser() -> argparse.ArgumentParser:
                        "the trajectory under --out-dir.")
     p.add_argument("--out-dir", type=Path, default=Path("lsan-demo"),
                    help="folder for the results (default: %(default)s)")
-    p.add_argument("--duration", type=float, default=None,
+    p.add_argument("--duration", type=_number(**_DURATION), default=None,
                    help="simulated seconds (default: the scenario's, 600)")
-    p.add_argument("--video-duration", type=float, default=60.0,
+    p.add_argument("--video-duration", type=_number(0.0, 1e6, unit="s"), default=60.0,
                    help="simulated seconds of the MuJoCo twin filmed into demo.mp4, with the "
                    "analytic model as ghost markers (default: %(default)s; 0: no video)")
     _video_args(p, video_flag=False, fps=30.0)
@@ -92,7 +169,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    "physics twin (default: %(default)s)")
     p.add_argument("--controller", default=None,
                    help="override [controller] name: funnel, distributed, wave, single-cell")
-    p.add_argument("--duration", type=float, default=None, help="override [run] duration, s")
+    p.add_argument("--duration", type=_number(**_DURATION), default=None,
+                   help="override [run] duration, s")
     p.add_argument("--out", type=Path, default=None, help="write the result as JSON here")
     p.add_argument("--trajectory", type=Path, default=None,
                    help="write the time series here (.npz, format in lsan_mj/trajectory.py)")
@@ -134,8 +212,10 @@ def _build_parser() -> argparse.ArgumentParser:
                        "let the twin settle, and print the largest pitch/roll differences "
                        "from the paper's kinematics and the constraint residuals.")
     _scenario_arg(p)
-    p.add_argument("--configs", type=int, default=20, help="configurations (default: 20)")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
+    p.add_argument("--configs", type=_number(1, 1000, integer=True), default=20,
+                   help="configurations, 1 to 1000 (default: 20)")  # limits.MAX_CONFIGS
+    p.add_argument("--seed", type=_number(0, 2**63 - 1, integer=True), default=0,
+                   help="random seed, >= 0 (default: 0)")  # limits.MAX_SEED
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_check_kinematics)
     return parser
@@ -148,15 +228,16 @@ def _video_args(p: argparse.ArgumentParser, *, video_flag: bool, fps: float) -> 
                        "drawn as ghost markers on a MuJoCo run)")
     p.add_argument("--camera", choices=CAMERAS, default="three-quarter",
                    help="video camera (default: %(default)s)")
-    p.add_argument("--fps", type=float, default=fps, help="video frames per second "
-                   "(default: %(default)s)")
-    p.add_argument("--size", default="640x480", metavar="WxH",
-                   help="video size in pixels (default: %(default)s)")
-    p.add_argument("--speed", type=float, default=1.0,
+    p.add_argument("--fps", type=_number(0.0, 240.0, lo_open=True), default=fps,
+                   help="video frames per second, up to 240 (default: %(default)s)")
+    p.add_argument("--size", type=_size, default=(640, 480), metavar="WxH",
+                   help="video size in pixels, even, 16 to 8192 (default: 640x480)")
+    p.add_argument("--speed", type=_number(0.0, 1e6, lo_open=True), default=1.0,
                    help="simulated seconds per video second (default: %(default)s)")
-    p.add_argument("--object-scale", type=float, default=None,
-                   help="draw objects this many times their size (default: enlarged to "
-                   "a radius of 1.2%% of the surface's extent where they are smaller)")
+    p.add_argument("--object-scale", type=_number(1.0, 100.0), default=None,
+                   help="draw objects this many times their size, 1 to 100 (default: "
+                   "enlarged to a radius of 1.2%% of the surface's extent where they are "
+                   "smaller)")
 
 
 def _scenario_arg(p: argparse.ArgumentParser) -> None:
@@ -170,17 +251,26 @@ def _scenario_arg(p: argparse.ArgumentParser) -> None:
 
 
 def _cmd_demo(args) -> int:
+    from lsan_mj import io
     from lsan_mj import scenario as sc
-    from lsan_mj.errors import UserError
 
     scenario = sc.load("paper_s56")
     if args.duration is not None:
-        scenario = scenario.replace(duration=_positive("--duration", args.duration))
+        scenario = scenario.replace(duration=args.duration)
     out = args.out_dir
     video_s = args.video_duration
-    if video_s < 0:
-        raise UserError(f"--video-duration {video_s:g}: must be >= 0 (0: no video)")
-    config = _video_config(args, scenario) if video_s > 0 else None
+    # The twin needs physical actuators (paper_s56_twin: the same study with a 0.5 s
+    # actuator lag); the ghosts are the analytic model of that same scenario.
+    twin_sc = None
+    if video_s > 0:
+        twin_sc = sc.load("paper_s56_twin")
+        twin_sc = twin_sc.replace(duration=min(video_s, twin_sc.duration))
+    config = _video_config(args, twin_sc) if twin_sc is not None else None
+    _check_run(scenario, "analytic")
+    if twin_sc is not None:
+        _check_run(twin_sc, "mujoco", config)
+    io.check_output_dir(out, "--out-dir", ["analytic.json", "analytic.npz", "analytic.png"]
+                        + (["twin.json", "twin.npz", "demo.mp4"] if twin_sc else []))
     if config is not None:
         code = _start_gl(args)
         if code is not None:
@@ -195,14 +285,12 @@ def _cmd_demo(args) -> int:
     _plot(result.trajectory, scenario, out / "analytic.png")
     rows = [(result.summary, scenario)]
     if config is not None:
-        # The twin needs physical actuators (paper_s56_twin: the same study with a 0.5 s
-        # actuator lag); the ghosts are the analytic model of that same scenario.
-        twin_sc = sc.load("paper_s56_twin")
-        twin_sc = twin_sc.replace(duration=min(video_s, twin_sc.duration))
+        from lsan_mj.render.film import film
+
         print(f"lsan demo: filming {twin_sc.duration:g} s of the MuJoCo twin on "
               f"{twin_sc.name} at {config.width}x{config.height}, {config.fps:g} fps, the "
               f"analytic model of the same scenario as ghost markers -> {out / 'demo.mp4'}")
-        twin_result = _film(twin_sc, "mujoco", out / "demo.mp4", config, progress=True)
+        twin_result = film(twin_sc, "mujoco", out / "demo.mp4", config, progress=True)
         twin_result.trajectory.save(out / "twin.npz")
         _write_json(out / "twin.json", twin_result.summary)
         rows.append((twin_result.summary, twin_sc))
@@ -211,6 +299,7 @@ def _cmd_demo(args) -> int:
 
 
 def _cmd_run(args) -> int:
+    from lsan_mj import io
     from lsan_mj import scenario as sc
     from lsan_mj.errors import UserError
 
@@ -222,17 +311,21 @@ def _cmd_run(args) -> int:
         scenario = sc.parse(_override(scenario.text, "controller", "name", args.controller),
                             source=args.scenario, name=scenario.name)
     if args.duration is not None:
-        scenario = scenario.replace(duration=_positive("--duration", args.duration))
+        scenario = scenario.replace(duration=args.duration)
     progress = not (args.quiet or args.json)
-    if args.video is not None:
-        config = _video_config(args, scenario)
+    config = _video_config(args, scenario) if args.video is not None else None
+    _check_run(scenario, args.engine, config)
+    io.check_outputs([("--out", args.out, ()), ("--trajectory", args.trajectory, ()),
+                      ("--plot", args.plot, (".png",)), ("--video", args.video, (".mp4",))])
+    if config is not None:
         code = _start_gl(args)
         if code is not None:
             return code
         from lsan_mj.render import VideoConfig
+        from lsan_mj.render.film import film
 
-        result = _film(scenario, args.engine, args.video, VideoConfig(**config),
-                       progress=progress)
+        result = film(scenario, args.engine, args.video, VideoConfig(**config),
+                      progress=progress)
     else:
         result = _run_engine(scenario, args.engine, progress=progress)
     if args.trajectory is not None:
@@ -270,28 +363,31 @@ def _cmd_analyze(args) -> int:
 
 
 def _cmd_model(args) -> int:
+    from lsan_mj import io
     from lsan_mj import scenario as sc
+
+    scenario = sc.load(args.scenario)
+    _check_twin_size(scenario)
+    io.check_outputs([("-o", args.out, ())])
     from lsan_mj.twin import model
 
-    xml = model.to_xml(sc.load(args.scenario))
+    xml = model.to_xml(scenario)
     if args.out is None:
         sys.stdout.write(xml)
         return 0
-    tmp = args.out.with_name(args.out.name + ".tmp")
-    tmp.write_text(xml)
-    tmp.replace(args.out)
+    io.write_text(args.out, xml)
     print(f"wrote {args.out}")
     return 0
 
 
 def _cmd_check_kinematics(args) -> int:
     from lsan_mj import scenario as sc
-    from lsan_mj.errors import UserError
+
+    scenario = sc.load(args.scenario)
+    _check_twin_size(scenario)
     from lsan_mj.twin import checks
 
-    if args.configs < 1:
-        raise UserError(f"--configs {args.configs}: must be at least 1")
-    r = checks.check_kinematics(sc.load(args.scenario), configs=args.configs, seed=args.seed)
+    r = checks.check_kinematics(scenario, configs=args.configs, seed=args.seed)
     if args.json:
         print(json.dumps(r, indent=2))
         return 0
@@ -305,19 +401,25 @@ def _cmd_check_kinematics(args) -> int:
 
 
 def _cmd_plot(args) -> int:
+    from lsan_mj import io
     from lsan_mj import scenario as sc
     from lsan_mj.errors import UserError
     from lsan_mj.trajectory import Trajectory
 
+    out = args.out or args.trajectory.with_suffix(".png")
+    io.check_outputs([("-o", out, (".png",))])
     try:
         traj = Trajectory.load(args.trajectory)
     except (OSError, ValueError) as e:
         raise UserError(f"{args.trajectory}: cannot read a trajectory ({e})") from None
-    if "scenario" not in traj.meta:
+    if not isinstance(traj.meta.get("scenario"), str):
         raise UserError(f"{args.trajectory}: its meta has no 'scenario' (the TOML text the "
                         "run came from), so the surface is unknown")
-    scenario = sc.parse(traj.meta["scenario"], source=str(args.trajectory))
-    out = args.out or args.trajectory.with_suffix(".png")
+    scenario = sc.parse(traj.meta["scenario"], source=f"{args.trajectory} (its scenario)")
+    try:
+        traj.check_layout(scenario.layout)
+    except ValueError as e:
+        raise UserError(f"{args.trajectory}: {e}") from None
     _plot(traj, scenario, out)
     return 0
 
@@ -336,159 +438,58 @@ def _plot(traj, scenario, path: Path) -> None:
 
 
 
-def _video_config(args, scenario):
+def _video_config(args, scenario) -> dict:
     """`lsan_mj.render.VideoConfig` keywords from --size, --fps, --camera, --speed and
-    --object-scale, validated (one-line `UserError`s)."""
-    import re
-
-    from lsan_mj.errors import UserError
-
-    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", args.size)
-    if not m:
-        raise UserError(f"--size {args.size!r}: must be WIDTHxHEIGHT in pixels, e.g. 640x480")
-    width, height = int(m[1]), int(m[2])
-    if not (16 <= width <= 8192 and 16 <= height <= 8192) or width % 2 or height % 2:
-        raise UserError(f"--size {args.size}: width and height must be even and in "
-                        "[16, 8192] pixels (H.264 needs even sizes)")
-    if not 0 < args.fps <= 240:
-        raise UserError(f"--fps {args.fps:g}: must be in (0, 240]")
-    speed = _positive("--speed", args.speed)
+    --object-scale (each checked when the command line was read). A dict: the VideoConfig
+    is made once the GL backend is known to start (importing mujoco with a backend that
+    cannot load fails at import)."""
+    width, height = args.size
     scale = args.object_scale
     if scale is None:
-        # Legible objects: a radius of at least 1.2 % of the largest extent.
-        scale = max(1.0, 0.012 * max(scenario.layout.extent) / scenario.objects.size)
-    elif not scale >= 1:
-        raise UserError(f"--object-scale {scale:g}: must be >= 1")
-    # A VideoConfig, made once the GL backend is known to start (importing mujoco with a
-    # backend that cannot load fails at import).
+        # Legible objects: a radius of at least 1.2 % of the largest extent (at most 100x).
+        scale = min(100.0, max(1.0, 0.012 * max(scenario.layout.extent)
+                               / scenario.objects.size))
     return dict(width=width, height=height, fps=float(args.fps), camera=args.camera,
-                speed=speed, object_scale=round(scale, 2))
+                speed=args.speed, object_scale=round(scale, 2))
+
+
+def _check_run(scenario, engine: str, video: dict | None = None) -> None:
+    """The run's size against `lsan_mj.limits` (one `UserError`), before any work."""
+    from lsan_mj import limits
+    from lsan_mj.errors import UserError
+
+    try:
+        limits.check_run(scenario, engine, speed=video and video["speed"],
+                         fps=video["fps"] if video else 30.0)
+    except limits.OutOfBounds as e:
+        raise UserError(f"{scenario.name}: {e}") from None
+
+
+def _check_twin_size(scenario) -> None:
+    from lsan_mj import limits
+    from lsan_mj.errors import UserError
+
+    try:
+        limits.check_twin_size(scenario.layout)
+    except limits.OutOfBounds as e:
+        raise UserError(f"{scenario.name}: {e}") from None
 
 
 def _start_gl(args) -> int | None:
-    """Start an off-screen GL context and say which one it is.
+    from lsan_mj import offscreen
 
-    EGL that cannot start (and MUJOCO_GL not chosen by the user) falls back to OSMesa: the
-    command re-runs in a child process with ``MUJOCO_GL=osmesa`` (the GL backend is fixed
-    at import), and its exit status is returned. None: go on in this process.
-    """
-    import subprocess
-
-    from lsan_mj.errors import UserError
-
-    backend = os.environ.get("MUJOCO_GL", "")
-    try:
-        from lsan_mj import render
-
-        info = render.gl_info()
-    except Exception as e:  # noqa: BLE001 (any GL start-up failure)
-        reason = (str(e).strip().splitlines() or [type(e).__name__])[0]
-        if backend == "egl" and _GL_DEFAULTED and not os.environ.get("LSAN_GL_FALLBACK"):
-            print(f"lsan: EGL could not start ({reason}); falling back to OSMesa "
-                  "(MUJOCO_GL=osmesa, software rendering)", file=sys.stderr)
-            env = dict(os.environ, MUJOCO_GL="osmesa", PYOPENGL_PLATFORM="osmesa",
-                       LSAN_GL_FALLBACK="egl")
-            return subprocess.run([sys.executable, "-m", "lsan_mj.cli", *args.argv],
-                                  env=env, check=False).returncode
-        raise UserError(f"cannot start off-screen OpenGL with MUJOCO_GL={backend or '(unset)'}"
-                        f": {reason}") from None
-    print(f"lsan: rendering with {info.describe()}", file=sys.stderr)
-    if info.software:
-        print("lsan: software rendering: shadows and anti-aliasing off for speed",
-              file=sys.stderr)
-    return None
-
-
-def _film(scenario, engine: str, path: Path, config, *, progress: bool,
-          analytic_traj=None):
-    """Run ``engine`` on ``scenario`` and film it to ``path`` (RunResult back).
-
-    mujoco: the twin's state filmed as it runs, the analytic model's prediction (run
-    first, or ``analytic_traj``) as ghost markers. analytic: the run, then its trajectory
-    filmed through the visual-only scene (panels posed from the paper's kinematics).
-    Ctrl-C or an error midway leaves a playable video of the frames written.
-    """
-    from lsan_mj import analytic, render
-
-    frames = len(render.frame_times(scenario.duration, config))
-    lay = scenario.layout
-    where = (f"S({lay.n},{lay.m})" if lay.is_full else f"{len(lay.cells)} cells") + \
-        f", {scenario.controller.name} law"
-    done = [0]
-    with _progress_frames(frames, "   video", enabled=progress) as bar:
-        def on_frame(k: int, n: int, t: float) -> None:
-            done[0] = k
-            if bar is not None:
-                bar(k, n, t)
-
-        try:
-            if engine == "mujoco":
-                from lsan_mj import twin
-
-                if analytic_traj is None:
-                    analytic_traj = analytic.run(scenario).trajectory
-                video = render.TwinVideo(scenario, path, config=config,
-                                         ghosts=analytic_traj, on_frame=on_frame,
-                                         label=f"MuJoCo twin (contact physics) | {where}")
-                with video:
-                    result = twin.run(scenario, observer=video.observe)
-                info = video.summary()
-            else:
-                result = analytic.run(scenario)
-                info = render.render_trajectory(
-                    scenario, result.trajectory, path, config=config, on_frame=on_frame,
-                    label=f"analytic model (paper's kinematics) | {where}")
-        except BaseException:
-            if path.exists():
-                print(f"\nlsan: stopped; {path} holds the {done[0]} frames written "
-                      f"({done[0] / config.fps:.1f} s of video)", file=sys.stderr)
-            raise
-    print(f"wrote {path}: {info['frames']} frames, {info['duration']:.1f} s at "
-          f"{config.fps:g} fps, {config.width}x{config.height}, {config.camera} camera "
-          f"({engine} engine)", file=sys.stderr)
-    return result
-
-
-@contextlib.contextmanager
-def _progress_frames(total: int, label: str, *, enabled: bool) -> Iterator[Callable | None]:
-    if not enabled:
-        yield None
-        return
-    from tqdm import tqdm
-
-    with tqdm(total=total, desc=label, unit="frame", file=sys.stderr, leave=False,
-              bar_format="{desc}: {percentage:3.0f}%|{bar}| {n}/{total} frames, "
-              "sim {postfix} [{elapsed}<{remaining}, {rate_fmt}]") as bar:
-        def update(done: int, _total: int, t: float) -> None:
-            bar.set_postfix_str(f"{t:.1f} s", refresh=False)
-            bar.update(done - bar.n)
-
-        yield update
+    return offscreen.start(args.argv, may_fall_back=_GL_DEFAULTED)
 
 
 def _run_engine(scenario, engine: str, *, progress: bool):
+    from lsan_mj import progress as bars
+
     if engine == "analytic":
         from lsan_mj.analytic import run
     else:
         from lsan_mj.twin import run
-    with _progress_bar(scenario.duration, f"{engine:>8}", enabled=progress) as update:
+    with bars.seconds(scenario.duration, f"{engine:>8}", enabled=progress) as update:
         return run(scenario, progress=update)
-
-
-@contextlib.contextmanager
-def _progress_bar(total: float, label: str, *, enabled: bool) -> Iterator[Callable | None]:
-    if not enabled:
-        yield None
-        return
-    from tqdm import tqdm
-
-    with tqdm(total=round(total, 3), desc=label, unit="sim s", file=sys.stderr,
-              bar_format="{desc}: {percentage:3.0f}%|{bar}| {n:.0f}/{total:.0f} sim s "
-              "[{elapsed}<{remaining}]", leave=False) as bar:
-        def update(t: float) -> None:
-            bar.update(min(t, total) - bar.n)
-
-        yield update
 
 
 def _describe(scenario) -> str:
@@ -531,14 +532,6 @@ def _write_json(path: Path, obj) -> None:
     from lsan_mj.io import write_json
 
     write_json(path, obj)
-
-
-def _positive(flag: str, value: float) -> float:
-    from lsan_mj.errors import UserError
-
-    if not value > 0:
-        raise UserError(f"{flag} {value:g}: must be > 0")
-    return value
 
 
 def _override(text: str, section: str, key: str, value) -> str:

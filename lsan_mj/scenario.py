@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from lsan_mj import limits
 from lsan_mj.layout import Layout, LayoutError
 
 __all__ = [
@@ -198,16 +199,14 @@ class _Bad(Exception):
     pass
 
 
-def _num(lo=-math.inf, hi=math.inf, *, lo_open=False, integer=False):
+def _num(lo=-math.inf, hi=math.inf, *, lo_open=False, integer=False, unit="", why=""):
+    """A checker of one number against explicit bounds (`limits.check_number`)."""
     def check(v):
-        what = "an integer" if integer else "a number"
-        if isinstance(v, bool) or not isinstance(v, int | float) or (integer and
-                                                                      not isinstance(v, int)):
-            raise _Bad(what)
-        if not math.isfinite(v) or v < lo or v > hi or (lo_open and v == lo):
-            rng = f"{'>' if lo_open else '>='} {lo:g}" if hi == math.inf else f"in [{lo:g}, {hi:g}]"
-            raise _Bad(f"{what} {rng}")
-        return int(v) if integer else float(v)
+        try:
+            return limits.check_number(v, lo=lo, hi=hi, lo_open=lo_open, integer=integer,
+                                       unit=unit, why=why)
+        except limits.OutOfBounds as e:
+            raise _Bad(str(e)) from None
 
     return check
 
@@ -236,62 +235,88 @@ def _string(v):
     return v
 
 
-_POS = _num(0.0, lo_open=True)
-_NONNEG = _num(0.0)
+def _mask(v):
+    _string(v)
+    lines = [ln.strip() for ln in v.splitlines() if ln.strip()]
+    if len(lines) > limits.MAX_GRID or any(len(ln) > limits.MAX_GRID for ln in lines):
+        raise _Bad(f"a text of at most {limits.MAX_GRID} lines of at most {limits.MAX_GRID} "
+                   f"cells (at most {limits.MAX_CELLS:,} cells)")
+    return v
+
+
+# Bounds: physical numbers within a few decades of anything the paper, the prototype or
+# our studies use, so that no float overflows, underflows or loses its digits on the way
+# (cell = 1e-320 m gave NaN; gravity = 1e300 overflowed); run sizes in `lsan_mj.limits`.
+_LEN = _num(1e-3, 1e3, unit="m", why="1 mm to 1 km: the paper's cells are 2 m, the "
+            "prototype's 0.3 m")
+_COORD = _num(-1e6, 1e6, unit="m")
+_TIME = _num(0.0, 1e4, unit="s")
+_INT_SEED = _num(0, limits.MAX_SEED, integer=True)
+_GRID = _num(1, limits.MAX_GRID, integer=True, why=f"at most {limits.MAX_CELLS:,} cells")
 
 SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
     "scenario": {"name": ("scenario", _string)},
     "surface": {
-        "columns": (None, _num(1, integer=True)),
-        "rows": (None, _num(1, integer=True)),
-        "mask": (None, _string),
+        "columns": (None, _GRID),
+        "rows": (None, _GRID),
+        "mask": (None, _mask),
         "preset": (None, _choice(("prototype-t",))),
-        "cell": ([2.0, 2.0], _pair(_POS)),  # W, L m (paper: 200 cm x 200 cm)
-        "stroke": (1.0, _POS),  # l m (paper: 100 cm)
+        "cell": ([2.0, 2.0], _pair(_LEN)),  # W, L m (paper: 200 cm x 200 cm)
+        # l m (paper: 100 cm; the prototype's Firgelli L12-I: 0.1 m)
+        "stroke": (1.0, _num(1e-4, 1e3, unit="m", why="0.1 mm to 1 km")),
     },
-    "reference": {"cell": (_REQUIRED, _pair(_num(1, integer=True)))},
+    "reference": {"cell": (_REQUIRED, _pair(_num(1, limits.MAX_GRID, integer=True)))},
     "controller": {
         "name": ("wave", _choice(CONTROLLERS)),
         "a": (None, _num(0.0, 1.0)),
         "b": (None, _num(0.0, 1.0)),
-        "period": (0.05, _POS),
-        "target": (None, _pair(_num())),
-        "gain": (None, _pair(_NONNEG)),
-        "saturation": (None, _pair(_POS)),
+        # 0.1 ms (10 kHz) to 1000 s; the paper's prototype ran at 11 Hz.
+        "period": (0.05, _num(1e-4, 1e3, unit="s", why="10 kHz down to one step in 1000 s")),
+        "target": (None, _pair(_COORD)),
+        "gain": (None, _pair(_num(0.0, 1e6, unit="m/m"))),
+        "saturation": (None, _pair(_num(0.0, 1e6, lo_open=True, unit="m"))),
     },
     "objects": {
-        "positions": (None, None),  # checked in _objects
-        "count": (None, _num(1, integer=True)),
-        "seed": (0, _num(0, integer=True)),
-        "viscous_friction": (0.1, _NONNEG),  # b_f 1/s (paper)
-        "mass": (1.0, _POS),  # kg (paper)
+        "positions": (None, None),  # checked in _positions
+        "count": (None, _num(1, limits.MAX_OBJECTS, integer=True)),
+        "seed": (0, _INT_SEED),
+        # b_f 1/s (paper: 0.1); 1000/s stops an object within a millisecond.
+        "viscous_friction": (0.1, _num(0.0, 1e3, unit="1/s")),
+        "mass": (1.0, _num(1e-6, 1e6, unit="kg", why="1 mg to 1000 t")),  # kg (paper: 1)
         "shape": ("sphere", _choice(OBJECT_SHAPES)),
-        "size": (0.1, _POS),
-        "friction": (0.02, _NONNEG),
+        "size": (0.1, _num(1e-4, 1e2, unit="m", why="0.1 mm to 100 m")),
+        "friction": (0.02, _num(0.0, 10.0, why="Coulomb coefficients of real pairs are "
+                                "below about 1.5")),
     },
     "actuators": {
-        "time_constant": (0.0, _NONNEG),
-        "speed_limit": (0.0, _NONNEG),
-        "force_limit": (0.0, _NONNEG),
+        "time_constant": (0.0, _TIME),
+        "speed_limit": (0.0, _num(0.0, 1e3, unit="m/s")),  # Firgelli L12-I: 0.023
+        "force_limit": (0.0, _num(0.0, 1e9, unit="N")),  # Firgelli L12-I: 43
     },
-    "physics": {"gravity": (9.81, _NONNEG)},
-    "run": {"duration": (600.0, _POS), "max_step": (None, _POS)},
+    # 0 to 1000 m/s^2: Jupiter's surface gravity is 24.8 m/s^2.
+    "physics": {"gravity": (9.81, _num(0.0, 1e3, unit="m/s^2"))},
+    "run": {
+        # The run's steps and memory are bounded in `lsan_mj.limits`.
+        "duration": (600.0, _num(0.0, limits.MAX_DURATION, lo_open=True, unit="s")),
+        "max_step": (None, _num(1e-6, 1e3, unit="s")),
+    },
     "twin": {
         "contact": ("default", _choice(tuple(CONTACT_MODES))),
-        "timestep": (0.002, _POS),
+        # 1 us to 0.1 s; MuJoCo's default is 2 ms.
+        "timestep": (0.002, _num(1e-6, 0.1, unit="s")),
         # None: the value of the [twin] contact preset (CONTACT_MODES).
         "cone": (None, _choice(("pyramidal", "elliptic"))),
-        "impratio": (None, _num(1.0)),
-        "noslip_iterations": (None, _num(0, integer=True)),
-        "solref": (None, _pair(_POS)),
+        "impratio": (None, _num(1.0, 1e3)),
+        "noslip_iterations": (None, _num(0, 1000, integer=True)),
+        "solref": (None, _pair(_num(0.0, 1e3, lo_open=True))),
         "wall_restitution": (1.0, _num(0.0, 1.0)),
-        "wall_height": (0.0, _NONNEG),
+        "wall_height": (0.0, _num(0.0, 1e3, unit="m")),
     },
     "tracker": {
-        "rate": (0.0, _NONNEG),
-        "delay": (0.0, _NONNEG),
-        "noise": (0.0, _NONNEG),
-        "seed": (0, _num(0, integer=True)),
+        "rate": (0.0, _num(0.0, 1e6, unit="Hz")),
+        "delay": (0.0, _TIME),
+        "noise": (0.0, _num(0.0, 1e3, unit="m")),
+        "seed": (0, _INT_SEED),
     },
 }
 
@@ -307,22 +332,44 @@ def builtin_names() -> list[str]:
 
 def load(path: str | Path) -> Scenario:
     """Read and validate a scenario file, or a built-in scenario by name."""
+    import os
+    import stat
+
     path = Path(path)
     if not path.exists() and (BUILTIN / f"{path.name}.toml").exists():
         path = BUILTIN / f"{path.name}.toml"
     try:
-        text = path.read_text()
+        if not stat.S_ISREG(os.stat(path).st_mode):  # a FIFO or a device would block or flood
+            raise ScenarioError(f"{path}: not a regular file; a scenario is a TOML file or "
+                                "one of " + ", ".join(builtin_names()))
+        with open(path, "rb") as f:
+            data = f.read(limits.MAX_SCENARIO_BYTES + 1)
     except OSError as e:
-        raise ScenarioError(f"{path}: cannot read scenario file ({e.strerror})") from None
+        hint = "" if path.suffix else "; built-in scenarios: " + ", ".join(builtin_names())
+        raise ScenarioError(f"{path}: cannot read scenario file ({e.strerror}){hint}") from None
+    if len(data) > limits.MAX_SCENARIO_BYTES:
+        raise ScenarioError(f"{path}: larger than {limits.MAX_SCENARIO_BYTES // 2**20} MiB; a "
+                            "scenario is a TOML file of a few kB")
+    try:
+        text = data.decode("utf-8-sig")
+    except UnicodeDecodeError as e:
+        raise ScenarioError(f"{path}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset "
+                            f"{e.start}); TOML files are UTF-8") from None
     return parse(text, source=str(path), name=path.stem)
 
 
 def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Scenario:
     """Validate a scenario given as TOML text."""
+    if len(text) > limits.MAX_SCENARIO_BYTES:
+        raise ScenarioError(f"{source}: longer than {limits.MAX_SCENARIO_BYTES // 2**20} MiB; "
+                            "a scenario is a TOML text of a few kB")
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as e:
         raise ScenarioError(f"{source}: not valid TOML ({e})") from None
+    except RecursionError:
+        raise ScenarioError(f"{source}: not valid TOML (arrays or tables nested too deep "
+                            "to parse; no key takes more than two levels)") from None
     cfg = _validate(raw, source)
 
     def fail(key, value, allowed):
@@ -369,7 +416,7 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     if duration < controller.period:
         raise fail("[run] duration", duration, f"must be at least one control period "
                    f"({controller.period:g} s)")
-    return Scenario(
+    scenario = Scenario(
         layout=layout, reference=ref0, controller=controller, objects=objects,
         actuators=ActuatorConfig(**cfg["actuators"]),
         twin=_twin(cfg["twin"]),
@@ -377,6 +424,11 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
         gravity=cfg["physics"]["gravity"], duration=duration, max_step=cfg["run"]["max_step"],
         name=name or cfg["scenario"]["name"], text=text,
     )
+    try:
+        limits.check_run(scenario)
+    except limits.OutOfBounds as e:
+        raise ScenarioError(f"{source}: {e}") from None
+    return scenario
 
 
 def _twin(values: dict[str, Any]) -> TwinConfig:
@@ -444,12 +496,16 @@ def _positions(obj, layout, fail) -> np.ndarray:
         raise fail("[objects] positions and count", "both given", "give one of them")
     if obj["positions"] is not None:
         p = obj["positions"]
-        ok = (isinstance(p, list) and p and all(
-            isinstance(q, list) and len(q) == 2 and all(
-                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
-                for v in q) for q in p))
-        if not ok:
-            raise fail("[objects] positions", p, "must be a non-empty list of [x, y] in metres")
+        if not (isinstance(p, list) and 0 < len(p) <= limits.MAX_OBJECTS and all(
+                isinstance(q, list) and len(q) == 2 for q in p)):
+            raise fail("[objects] positions", p, f"must be a list of 1 to "
+                       f"{limits.MAX_OBJECTS:,} [x, y] pairs in metres")
+        for k, q in enumerate(p):
+            try:
+                [_COORD(v) for v in q]
+            except _Bad as e:
+                raise fail(f"[objects] positions[{k}]", q, f"must be [x, y] with x, y {e}") \
+                    from None
         pos = np.array(p, float)
         outside = ~layout.contains(pos)
         if outside.any():
@@ -469,6 +525,10 @@ def random_positions(layout: Layout, count: int, rng: np.random.Generator) -> np
 
 
 def _show(v) -> str:
-    if isinstance(v, str):
-        return repr(v) if "\n" not in v else repr(v[:40] + "...")
-    return str(v)
+    """A value as the error line shows it: one line, at most about 60 characters."""
+    try:
+        text = repr(v) if isinstance(v, str) else str(v)
+    except RecursionError:
+        text = "[[[..."
+    text = text.replace("\n", "\\n")
+    return text if len(text) <= 60 else text[:57] + "..."

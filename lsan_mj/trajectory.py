@@ -65,12 +65,86 @@ class Trajectory:
 
     @classmethod
     def load(cls, path: str | Path) -> Trajectory:
-        """Read a trajectory written by `save` (or by a hardware logger)."""
-        with np.load(path, allow_pickle=False) as z:
-            missing = [k for k in (*_ARRAYS, "meta") if k not in z.files]
-            if missing:
-                raise ValueError(f"{path}: not a trajectory file, missing {', '.join(missing)}")
-            return cls(**{k: z[k] for k in _ARRAYS}, meta=json.loads(str(z["meta"])))
+        """Read a trajectory written by `save` (or by a hardware logger).
+
+        Raises:
+          OSError: the file cannot be opened.
+          ValueError: one line saying why it is not a trajectory (not a zip of arrays, a
+            truncated or corrupted one, a missing key, arrays of the wrong shape or kind,
+            a meta that is not a JSON object).
+        """
+        import zipfile
+        import zlib
+
+        from lsan_mj.limits import MAX_TRAJECTORY_BYTES
+
+        path = Path(path)
+        if not path.is_file():
+            raise OSError("not a file" if path.exists() else "no such file")
+        if not zipfile.is_zipfile(path):
+            with open(path, "rb") as f:
+                npy = f.read(6) == b"\x93NUMPY"
+            raise ValueError("a single .npy array, not a trajectory .npz" if npy else
+                             "not a .npz file (numpy's zip of arrays)")
+        broken = (zipfile.BadZipFile, zlib.error, EOFError, KeyError, ValueError, OSError,
+                  MemoryError, RecursionError, UnicodeDecodeError)
+        try:
+            with zipfile.ZipFile(path) as zf:
+                size = sum(info.file_size for info in zf.infolist())
+            if size > 2 * MAX_TRAJECTORY_BYTES:
+                raise ValueError(f"holds {size / 2**30:.3g} GiB of arrays, more than "
+                                 f"{2 * MAX_TRAJECTORY_BYTES / 2**30:g} GiB")
+            with np.load(path, allow_pickle=False) as z:
+                missing = [k for k in (*_ARRAYS, "meta") if k not in z.files]
+                if missing:
+                    raise ValueError(f"not a trajectory file, missing {', '.join(missing)}")
+                arrays = {k: z[k] for k in _ARRAYS}
+                meta = z["meta"]
+        except broken as e:
+            if isinstance(e, ValueError) and not isinstance(e, UnicodeDecodeError):
+                raise
+            raise ValueError(f"truncated or corrupted ({type(e).__name__}: {e})") from None
+        if meta.shape != () or meta.dtype.kind != "U":
+            raise ValueError("its meta is not a JSON string")
+        try:
+            meta = json.loads(str(meta))
+        except (ValueError, RecursionError):
+            raise ValueError("its meta is not valid JSON") from None
+        if not isinstance(meta, dict):
+            raise ValueError("its meta is not a JSON object")
+        _check_shapes(arrays)
+        return cls(**arrays, meta=meta)
+
+    def check_layout(self, layout) -> None:
+        """`ValueError` unless the arrays fit ``layout`` (its actuator grid)."""
+        grid = (layout.n + 1, layout.m + 1)
+        if self.commands.shape[1:] != grid:
+            raise ValueError(f"its arrays are for an actuator grid of "
+                             f"{self.commands.shape[1:]}, its scenario's surface "
+                             f"S({layout.n},{layout.m}) has {grid}")
+
+
+def _check_shapes(a: dict[str, np.ndarray]) -> None:
+    """`ValueError` unless the arrays have the shapes and kinds of the module docstring."""
+    for key, v in a.items():
+        if v.dtype.kind not in "fiu":
+            raise ValueError(f"its {key} holds {v.dtype} values, not numbers")
+    t = a["time"]
+    if t.ndim != 1 or len(t) == 0:
+        raise ValueError(f"its time has shape {t.shape}, not (T,) with T >= 1")
+    if not np.isfinite(t).all() or (np.diff(t) < 0).any():
+        raise ValueError("its time is not finite and non-decreasing")
+    p = a["positions"]
+    if p.ndim != 3 or p.shape[0] != len(t) or p.shape[1] == 0 or p.shape[2] != 2:
+        raise ValueError(f"its positions have shape {p.shape}, not (T={len(t)}, N, 2)")
+    for key in ("velocities", "observed"):
+        if a[key].shape != p.shape:
+            raise ValueError(f"its {key} have shape {a[key].shape}, not {p.shape}")
+    c = a["commands"]
+    if c.ndim != 3 or c.shape[0] != len(t):
+        raise ValueError(f"its commands have shape {c.shape}, not (T={len(t)}, n+1, m+1)")
+    if a["heights"].shape != c.shape:
+        raise ValueError(f"its heights have shape {a['heights'].shape}, not {c.shape}")
 
 
 @dataclasses.dataclass

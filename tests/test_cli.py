@@ -79,9 +79,9 @@ def test_analyze_reports_dof_and_inputs(tmp_path, capsys):
     ("reference in a hole", lambda s: s.replace("columns = 3\nrows = 2", 'mask = "#.#\\n###"')
      .replace("cell = [2, 1]", "cell = [2, 2]"), "is a hole in the mask"),
     ("stroke not positive", lambda s: s.replace("stroke = 0.5", "stroke = -0.5"),
-     "[surface] stroke = -0.5: must be a number > 0"),
+     "[surface] stroke = -0.5: must be a number in [0.0001, 1000] m"),
     ("cell size not positive", lambda s: s.replace("cell = [1.0, 1.0]", "cell = [1.0, 0.0]"),
-     "[surface] cell = [1.0, 0.0]: must be a number > 0"),
+     "[surface] cell = [1.0, 0.0]: must be a number in [0.001, 1000] m"),
     ("a + b != 1", lambda s: s.replace("b = 0.5", "b = 0.3"), "[controller] a + b = 0.8"),
     ("object off the surface", lambda s: s.replace("[2.5, 0.5]]", "[3.5, 0.5]]"),
      "[objects] positions[1] = [3.5, 0.5]: lies off the surface"),

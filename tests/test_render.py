@@ -8,6 +8,7 @@ import os
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco is imported
 
+import ctypes.util  # noqa: E402
 import signal  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
@@ -214,27 +215,45 @@ def _cli(*args, env=None, **kw):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
 
 
-def test_ctrl_c_leaves_a_playable_video(tmp_path):
+def _wait_for_frames(p, deadline_s=120.0) -> str:
+    """Read the child's stderr until its progress bar shows a frame written (the child's
+    own signal that the video has begun); the text read back."""
+    import re
+
+    seen = ""
+    deadline = time.monotonic() + deadline_s
+    while not re.search(r"\| [1-9]\d*/\d+ frames", seen):
+        assert time.monotonic() < deadline, f"no frame written in {deadline_s} s: {seen}"
+        chunk = os.read(p.stderr.fileno(), 4096).decode(errors="replace")
+        assert chunk or p.poll() is None, f"the CLI ended before a frame: {seen}"
+        seen += chunk
+    return seen
+
+
+@pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)],
+                         ids=["SIGINT", "SIGTERM"])
+def test_a_signal_midway_leaves_a_playable_video(tmp_path, sig, code):
     toml = tmp_path / "s.toml"
     toml.write_text(SCENARIO.replace("duration = 2.0", "duration = 120.0"))
-    out = tmp_path / "cut.mp4"
-    # A new session: SIGINT to its process group is what a terminal's Ctrl-C sends, to the
-    # CLI and to its ffmpeg child alike.
-    p = _cli("run", str(toml), "--engine", "mujoco", "--video", str(out), "--fps", "10",
-             "--size", "160x120", start_new_session=True)
-    line = ""
-    deadline = time.monotonic() + 60
-    while "rendering with" not in line and time.monotonic() < deadline:
-        line = p.stderr.readline()
-        assert line or p.poll() is None, "the CLI ended before rendering"
-    time.sleep(2.0)
-    os.killpg(p.pid, signal.SIGINT)
-    _, err = p.communicate(timeout=60)
-    assert p.returncode == 130, err
-    assert "frames written" in err
+    out, result = tmp_path / "cut.mp4", tmp_path / "r.json"
+    result.write_text("previous result")
+    # A new session: a signal to its process group is what a terminal's Ctrl-C (or a
+    # supervisor's SIGTERM) sends, to the CLI and to its ffmpeg child alike.
+    p = subprocess.Popen([sys.executable, "-m", "lsan_mj.cli", "run", str(toml), "--engine",
+                          "mujoco", "--video", str(out), "--fps", "10", "--size", "160x120",
+                          "--out", str(result)], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, start_new_session=True)
+    seen = _wait_for_frames(p)
+    os.killpg(p.pid, sig)
+    _, rest = p.communicate(timeout=60)
+    err = seen + rest.decode(errors="replace")
+    assert p.returncode == code, err
+    assert "frames written" in err and "Traceback" not in err
     frames, _ = read_video(out)
     assert 0 < len(frames) < 1200
     assert frames.shape[1:] == (120, 160, 3)
+    assert result.read_text() == "previous result"  # nothing half-written
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["cut.mp4", "r.json", "s.toml"]
 
 
 def test_egl_failure_falls_back_to_osmesa(tmp_path):
@@ -246,8 +265,10 @@ def test_egl_failure_falls_back_to_osmesa(tmp_path):
              "160x120", "--quiet", env=env)
     _, err = p.communicate(timeout=120)
     assert "EGL could not start" in err and "OSMesa" in err
-    if p.returncode == 0:  # OSMesa installed: it rendered
+    # Which outcome is right depends on this machine, and is known before the run.
+    if ctypes.util.find_library("OSMesa"):  # OSMesa installed: it renders
+        assert p.returncode == 0, err
         assert "rendering with OSMESA" in err
-    else:  # no libOSMesa here: one line, exit 2
-        assert p.returncode == 2
+    else:  # no libOSMesa (the CI machine): one line, exit 2
+        assert p.returncode == 2, err
         assert err.strip().splitlines()[-1].startswith("lsan: error: cannot start off-screen")

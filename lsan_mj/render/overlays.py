@@ -175,6 +175,14 @@ class Renderer:
                                 np.array([p[0], p[1], zk + sc.rest * sc.object_scale]), eye, rgba)
 
 
+def _box(draw, xy, *, radius: int, fill) -> None:
+    """A rounded rectangle that stays well formed on the smallest frames (16x16)."""
+    x0, y0, x1, y1 = xy
+    x1, y1 = max(x0, x1), max(y0, y1)
+    radius = max(0, min(radius, (x1 - x0) // 2, (y1 - y0) // 2))
+    draw.rounded_rectangle((x0, y0, x1, y1), radius=radius, fill=fill)
+
+
 class _TextLayer:
     """Burns the sim time, the engine and a legend into frames (PIL, fonts of matplotlib)."""
 
@@ -200,7 +208,7 @@ class _TextLayer:
         if renderer.config.speed != 1:
             text += f"   (x{renderer.config.speed:g})"
         box = draw.textbbox((pad, pad), text, font=self.big)
-        draw.rounded_rectangle((box[0] - pad // 2, box[1] - pad // 2, box[2] + pad // 2,
+        _box(draw, (box[0] - pad // 2, box[1] - pad // 2, box[2] + pad // 2,
                                 box[3] + pad // 2), radius=pad // 2, fill=(255, 255, 255, 200))
         draw.text((pad, pad), text, font=self.big, fill=(20, 20, 30, 255))
         return np.asarray(img)
@@ -226,7 +234,7 @@ class _TextLayer:
         if renderer.label:
             lbox = draw.textbbox((0, 0), renderer.label, font=self.small)
             x = self.width - pad - (lbox[2] - lbox[0])
-            draw.rounded_rectangle((x - pad // 2, pad - pad // 2, self.width - pad // 2,
+            _box(draw, (x - pad // 2, pad - pad // 2, self.width - pad // 2,
                                     pad + (lbox[3] - lbox[1]) + pad), radius=pad // 2,
                                    fill=(255, 255, 255, 200))
             draw.text((x, pad), renderer.label, font=self.small, fill=(20, 20, 30, 255))
@@ -234,7 +242,7 @@ class _TextLayer:
         sw = round(12 * s)
         widths = [draw.textbbox((0, 0), label, font=self.small)[2] for _, label in items]
         total = sum(widths) + len(items) * (sw + round(18 * s))
-        draw.rounded_rectangle((x - pad // 2, y - pad // 2, x + total, y + round(16 * s)
+        _box(draw, (x - pad // 2, y - pad // 2, x + total, y + round(16 * s)
                                 + pad // 2 - 2), radius=pad // 2, fill=(255, 255, 255, 200))
         for (rgba, label), tw in zip(items, widths, strict=True):
             col = tuple(round(255 * c) for c in rgba[:3]) + (255,)

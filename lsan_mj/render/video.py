@@ -54,8 +54,8 @@ class VideoSink:
 
     Use as a context manager: the encoder is closed on every exit (an error, Ctrl-C), so
     the file holds a playable video of the frames written. The encoder is started with
-    SIGINT blocked, so a terminal's Ctrl-C reaches only this process, which then closes
-    the encoder itself instead of racing it.
+    SIGINT and SIGTERM blocked, so a terminal's Ctrl-C (or a SIGTERM to the process group)
+    reaches only this process, which then closes the encoder itself instead of racing it.
     """
 
     def __init__(self, path: str | Path, *, width: int, height: int, fps: float,
@@ -75,7 +75,7 @@ class VideoSink:
 
     def __enter__(self) -> VideoSink:
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        with _sigint_blocked():
+        with _signals_blocked():
             self._writer.__enter__()
         self._open = True
         return self
@@ -95,12 +95,13 @@ class VideoSink:
 
 
 @contextlib.contextmanager
-def _sigint_blocked() -> Iterator[None]:
-    """Block SIGINT in this thread while children are spawned (they inherit the mask)."""
+def _signals_blocked() -> Iterator[None]:
+    """Block SIGINT and SIGTERM in this thread while children are spawned (they inherit
+    the mask)."""
     if not hasattr(signal, "pthread_sigmask"):
         yield
         return
-    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
     try:
         yield
     finally:

@@ -1,0 +1,71 @@
+"""Filming a run: run an engine and write its video, with a progress bar of frames.
+
+`film` is what ``lsan run --video`` and ``lsan demo`` call: on the MuJoCo twin the state is
+filmed as it runs with the analytic model's prediction as ghost markers; on the analytic
+engine the run's trajectory is filmed through the visual-only scene afterwards. An
+interruption or an error midway leaves a playable video of the frames written.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from lsan_mj import progress as _progress
+from lsan_mj.render.config import VideoConfig
+from lsan_mj.render.video import TwinVideo, frame_times, render_trajectory
+
+__all__ = ["film"]
+
+
+def film(scenario, engine: str, path: str | Path, config: VideoConfig, *,
+         progress: bool = False, analytic_traj=None):
+    """Run ``engine`` (``"analytic"`` or ``"mujoco"``) on ``scenario``, film it to ``path``
+    and return the `RunResult`.
+
+    mujoco: the twin's state filmed as it runs, the analytic model's prediction (run
+    first, or ``analytic_traj``) as ghost markers. analytic: the run, then its trajectory
+    filmed through the visual-only scene (panels posed from the paper's kinematics).
+    ``progress``: a bar of frames on stderr. What was filmed is said on stderr, also when
+    the run stops midway (then the file holds a playable video of the frames written).
+    """
+    from lsan_mj import analytic
+
+    path = Path(path)
+    frames = len(frame_times(scenario.duration, config))
+    lay = scenario.layout
+    where = (f"S({lay.n},{lay.m})" if lay.is_full else f"{len(lay.cells)} cells") + \
+        f", {scenario.controller.name} law"
+    done = [0]
+    with _progress.frames(frames, "   video", enabled=progress) as bar:
+        def on_frame(k: int, n: int, t: float) -> None:
+            done[0] = k
+            if bar is not None:
+                bar(k, n, t)
+
+        try:
+            if engine == "mujoco":
+                from lsan_mj import twin
+
+                if analytic_traj is None:
+                    analytic_traj = analytic.run(scenario).trajectory
+                video = TwinVideo(scenario, path, config=config, ghosts=analytic_traj,
+                                  on_frame=on_frame,
+                                  label=f"MuJoCo twin (contact physics) | {where}")
+                with video:
+                    result = twin.run(scenario, observer=video.observe)
+                info = video.summary()
+            else:
+                result = analytic.run(scenario)
+                info = render_trajectory(
+                    scenario, result.trajectory, path, config=config, on_frame=on_frame,
+                    label=f"analytic model (paper's kinematics) | {where}")
+        except BaseException:
+            if path.exists():
+                print(f"\nlsan: stopped; {path} holds the {done[0]} frames written "
+                      f"({done[0] / config.fps:.1f} s of video)", file=sys.stderr)
+            raise
+    print(f"wrote {path}: {info['frames']} frames, {info['duration']:.1f} s at "
+          f"{config.fps:g} fps, {config.width}x{config.height}, {config.camera} camera "
+          f"({engine} engine)", file=sys.stderr)
+    return result
