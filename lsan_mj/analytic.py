@@ -280,8 +280,7 @@ class _Stepper:
         if rows is None:
             rows = np.arange(heights.shape[0])
         dz1, dz2 = kinematics.drops(heights[rows])
-        theta = kinematics.pitch(dz1, lay.width)
-        phi = kinematics.roll(dz2, lay.length, theta)
+        theta, phi = kinematics.tilt(dz1, dz2, lay.cell_size)
         cells = lay.n * lay.m
         accel = self.accel.reshape(-1, cells, 2)
         slope = self.slope.reshape(-1, cells, 2)

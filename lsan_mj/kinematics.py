@@ -16,7 +16,10 @@ __all__ = [
     "drops",
     "pitch",
     "roll",
+    "tilt",
+    "cell_angles",
     "rotation",
+    "rotation_angles",
     "normal",
     "eom",
     "height_at",
@@ -68,6 +71,36 @@ def roll(dz2: np.ndarray, length: float, theta: np.ndarray) -> np.ndarray:
     return np.arctan(-(np.asarray(dz2) / length) * np.cos(theta))
 
 
+def tilt(dz1: np.ndarray, dz2: np.ndarray, cell_size: tuple[float, float]
+         ) -> tuple[np.ndarray, np.ndarray]:
+    """Pitch and roll of cells from their drops, eqs. ``kinematic_1`` then ``kinematic_2``.
+
+    ``tan(theta) = DZ1 / W``, ``tan(phi) = -(DZ2 / L) cos(theta)`` (docs/paper.md,
+    "Cell kinematics"): the one place the chain drops -> pitch -> roll is written.
+
+    Args:
+      dz1, dz2: ``(...)`` drops ``Z1 - Z2`` and ``Z1 - Z4``, metres.
+      cell_size: ``(W, L)``, metres.
+    Returns:
+      ``(theta, phi)``, two ``(...)`` arrays, radians.
+    """
+    theta = pitch(dz1, cell_size[0])
+    return theta, roll(dz2, cell_size[1], theta)
+
+
+def cell_angles(heights: np.ndarray, cell_size: tuple[float, float]
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """Pitch and roll of every cell of a surface: `drops`, then `tilt`.
+
+    Args:
+      heights: ``(..., n+1, m+1)`` actuator heights, metres.
+      cell_size: ``(W, L)``, metres.
+    Returns:
+      ``(theta, phi)``, two ``(..., n, m)`` arrays, radians.
+    """
+    return tilt(*drops(heights), cell_size)
+
+
 def rotation(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
     """Cell-to-inertial rotation ``R = Ry(theta) Rx(phi)``, eq. ``rotation_matrix_euler``.
 
@@ -83,6 +116,17 @@ def rotation(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
         ],
         -2,
     )
+
+
+def rotation_angles(rot: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Pitch and roll of ``R = Ry(theta) Rx(phi)`` (the inverse of `rotation`), radians.
+
+    The bottom row of eq. ``rotation_matrix_euler`` is ``(-S_theta, C_theta S_phi,
+    C_theta C_phi)``. Args: ``rot (..., 3, 3)``. Returns two ``(...)`` arrays.
+    """
+    r = np.asarray(rot)
+    theta = -np.arcsin(np.clip(r[..., 2, 0], -1.0, 1.0))
+    return theta, np.arctan2(r[..., 2, 1], r[..., 2, 2])
 
 
 def normal(dz1: np.ndarray, dz2: np.ndarray, width: float, length: float) -> np.ndarray:

@@ -260,6 +260,18 @@ class Layout:
         ok[inside] = self.mask[ij[inside, 0], ij[inside, 1]]
         return np.where(ok[..., None], ij, -1)
 
+    def in_cell(self, xy: np.ndarray, cell: tuple[int, int]) -> np.ndarray:
+        """True where a point lies in cell ``(i, j)``, ``(...,)`` bool: the one inside test.
+
+        A point is in the cell `cell_of` gives it: the bounds are half-open,
+        ``[i W, (i+1) W) x [j L, (j+1) L)``, closed at the surface's east and north
+        margins, so a point on an edge shared with a neighbour is in exactly one of the
+        two cells. The engines (the analytic engine's cell bookkeeping starts from
+        `cell_of`), the arrival times (`lsan_mj.metrics`), the twin's reward and the plots
+        all ask this function "is this object inside the reference cell?".
+        """
+        return (self.cell_of(xy) == np.asarray(cell)).all(-1)
+
     def contains(self, xy: np.ndarray) -> np.ndarray:
         """True where a point lies on a cell of the surface, ``(...,)`` bool."""
         return (self.cell_of(xy) >= 0).all(-1)

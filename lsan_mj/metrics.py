@@ -2,7 +2,9 @@
 
 Definitions (used in every result file):
 
-* an object is *inside* while its (x, y) lies on the reference cell's footprint;
+* an object is *inside* while its (x, y) lies in the reference cell, as `Layout.in_cell`
+  decides (half-open bounds: on an edge shared with a neighbour it is in the cell to the
+  north-east; the surface's outer margins close the last cells);
 * ``arrival_times[k]``: the earliest time after which object ``k`` stays inside until the
   end of the run (the time of its last entry; 0 if it starts inside and never leaves;
   None if it ends outside);
@@ -31,17 +33,14 @@ class ArrivalTracker:
     """Per-object inside/outside state for a batch ``(B, N)`` of runs."""
 
     def __init__(self, layout: Layout, reference: tuple[int, int], shape: tuple[int, int]):
-        w, l_ = layout.cell_size
-        i, j = reference
-        self._lo = np.array([i * w, j * l_])
-        self._hi = self._lo + np.array([w, l_])
+        self._layout, self._reference = layout, tuple(reference)
         self.inside = np.zeros(shape, bool)
         self.last_entry = np.full(shape, np.nan)
         self.first_all_inside = np.full(shape[0], np.nan)
 
     def is_inside(self, positions: np.ndarray) -> np.ndarray:
-        """``(..., 2)`` positions to ``(...)`` bool: on the reference cell's footprint."""
-        return ((positions >= self._lo) & (positions <= self._hi)).all(-1)
+        """``(..., 2)`` positions to ``(...)`` bool: in the reference cell (`Layout.in_cell`)."""
+        return self._layout.in_cell(positions, self._reference)
 
     def update(self, t: float | np.ndarray, inside: np.ndarray,
                entered: np.ndarray | None = None) -> None:

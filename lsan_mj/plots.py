@@ -74,10 +74,8 @@ def surface(ax, layout: Layout, heights: np.ndarray, positions: np.ndarray, refe
 
 def active_time(traj: Trajectory, layout: Layout, reference) -> float:
     """The last sample time at which some object is outside the reference cell (or the
-    first sample's time if none ever is)."""
-    lo = np.array(reference) * np.array(layout.cell_size)
-    hi = lo + np.array(layout.cell_size)
-    outside = ~((traj.positions >= lo) & (traj.positions <= hi)).all(-1).all(-1)
+    first sample's time if none ever is); inside as `Layout.in_cell` decides."""
+    outside = ~layout.in_cell(traj.positions, reference).all(-1)
     return float(traj.time[np.flatnonzero(outside)[-1]]) if outside.any() else 0.0
 
 

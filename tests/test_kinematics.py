@@ -32,9 +32,12 @@ def test_pitch_roll_rotation_normal_agree_with_the_cell_plane():
     w, l_ = 2.0, 1.5
     z = rng.uniform(0, 1, (50, 3))  # Z1, Z2, Z4; Z3 from planarity
     dz1, dz2 = z[:, 0] - z[:, 1], z[:, 0] - z[:, 2]
-    th = k.pitch(dz1, w)
-    ph = k.roll(dz2, l_, th)
+    th, ph = k.tilt(dz1, dz2, (w, l_))
+    np.testing.assert_array_equal(th, k.pitch(dz1, w))
+    np.testing.assert_array_equal(ph, k.roll(dz2, l_, th))
     r = k.rotation(th, ph)
+    # rotation_angles inverts rotation.
+    np.testing.assert_allclose(np.stack(k.rotation_angles(r)), np.stack([th, ph]), atol=1e-12)
     np.testing.assert_allclose(r @ np.swapaxes(r, -1, -2), np.broadcast_to(np.eye(3), r.shape),
                                atol=1e-12)
     # The cell's edges P1->P2 and P1->P4 are perpendicular to the frame's k axis (eq. kappa).
@@ -47,6 +50,18 @@ def test_pitch_roll_rotation_normal_agree_with_the_cell_plane():
     # The frame's i axis lies along P1->P2 (paper: i_C = iota / |iota|).
     np.testing.assert_allclose(r[..., 0], p12 / np.linalg.norm(p12, axis=-1, keepdims=True),
                                atol=1e-12)
+
+
+def test_cell_angles_are_the_tilt_of_every_cells_drops():
+    h = np.random.default_rng(3).uniform(0, 1, (2, 4, 3))
+    th, ph = k.cell_angles(h, (2.0, 1.5))
+    assert th.shape == ph.shape == (2, 3, 2)
+    for b, i, j in np.ndindex(2, 3, 2):
+        z1, z2, z4 = h[b, i, j], h[b, i + 1, j], h[b, i, j + 1]
+        t = np.arctan((z1 - z2) / 2.0)  # eq. kinematic_1
+        np.testing.assert_allclose(th[b, i, j], t, rtol=1e-14)
+        np.testing.assert_allclose(np.tan(ph[b, i, j]), -(z1 - z4) / 1.5 * np.cos(t),
+                                   rtol=1e-12, atol=1e-15)  # eq. kinematic_2
 
 
 def test_eom_is_gravity_projected_on_the_plane():

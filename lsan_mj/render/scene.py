@@ -112,10 +112,8 @@ class Scene:
         w, l_ = self.cell_size
         h = np.asarray(heights, float)
         q[self._tip_q] = h[self._acts[:, 0], self._acts[:, 1]]
-        dz1, dz2 = kinematics.drops(h)
         ci, cj = self._cells[:, 0], self._cells[:, 1]
-        theta = kinematics.pitch(dz1[ci, cj], w)
-        phi = kinematics.roll(dz2[ci, cj], l_, theta)
+        theta, phi = (a[ci, cj] for a in kinematics.cell_angles(h, self.cell_size))
         q[self._pitch_q] = theta
         q[self._roll_q] = phi
         rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world

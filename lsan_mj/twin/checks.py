@@ -47,10 +47,7 @@ def panel_angles(model: mujoco.MjModel, data: mujoco.MjData,
     """Pitch and roll ``(C,)`` of the panels ``cell_{i}_{j}`` from their world rotation,
     ``R = Ry(theta) Rx(phi)`` (eq. ``rotation_matrix_euler``), radians."""
     ids = [model.body(f"cell_{i}_{j}").id for i, j in cells]
-    r = data.xmat[ids].reshape(-1, 3, 3)
-    theta = -np.arcsin(np.clip(r[:, 2, 0], -1.0, 1.0))
-    phi = np.arctan2(r[:, 2, 1], r[:, 2, 2])
-    return theta, phi
+    return kinematics.rotation_angles(data.xmat[ids].reshape(-1, 3, 3))
 
 
 def equality_residuals(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
@@ -103,10 +100,7 @@ def check_kinematics(scenario: Scenario, *, configs: int = 20, seed: int = 0) ->
         data.ctrl[act_ids] = h[tuple(layout.actuators.T)]
         for _ in range(steps):
             mujoco.mj_step(model, data)
-        dz1, dz2 = kinematics.drops(h)
-        dz1, dz2 = dz1[tuple(cells.T)], dz2[tuple(cells.T)]
-        theta = kinematics.pitch(dz1, layout.width)
-        phi = kinematics.roll(dz2, layout.length, theta)
+        theta, phi = (a[tuple(cells.T)] for a in kinematics.cell_angles(h, layout.cell_size))
         t_twin, p_twin = panel_angles(model, data, cells)
         err = np.abs(np.stack([t_twin - theta, p_twin - phi], -1))
         worst = np.maximum(worst, err)

@@ -206,8 +206,8 @@ class ConveyorTask(control.Task):
         return outside | (xyz[:, 2] < self._z0 - size)
 
     def inside_reference(self, xy: np.ndarray) -> np.ndarray:
-        """``(N,)`` bool, points inside the reference cell."""
-        return (self.layout.cell_of(xy) == self.reference).all(-1)
+        """``(N,)`` bool, points inside the reference cell (`Layout.in_cell`)."""
+        return self.layout.in_cell(xy, self.scenario.reference)
 
     # -- dm_control Task ------------------------------------------------------------------
 

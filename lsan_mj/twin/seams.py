@@ -138,7 +138,7 @@ def paper_crossing(axis: str, heights: np.ndarray, start: float, v0: float, end:
     and follows its own closed form ``c(t) = c0 + v E1 + a E2`` in each cell."""
     k = 0 if axis == "x" else 1
     size = cell_size[k]
-    acc = kinematics.eom(*_angles(heights, cell_size), gravity=9.81)  # (n, m, 2)
+    acc = kinematics.eom(*kinematics.cell_angles(heights, cell_size), gravity=9.81)  # (n, m, 2)
     cells = acc.reshape(2, 2)  # the two cells of the track, in order
     b = viscous_friction
     pos, v, t = start, v0, 0.0
@@ -156,12 +156,6 @@ def paper_crossing(axis: str, heights: np.ndarray, start: float, v0: float, end:
         c, vc = c + vc * e1 + ac * e2, vc * math.exp(-b * dt) + ac * e1
         pos, t = stop, t + dt
     return Crossing(v, t)
-
-
-def _angles(heights, cell_size):
-    dz1, dz2 = kinematics.drops(heights)
-    theta = kinematics.pitch(dz1, cell_size[0])
-    return theta, kinematics.roll(dz2, cell_size[1], theta)
 
 
 def rigid_crossing(line, start: float, v0: float, end: float, *, size: float = 2.0,
@@ -233,7 +227,7 @@ def twin_crossing(axis: str, line, start: float, v0: float, end: float, *,
         mujoco.mj_step(m, d)
     rest, _ = mdl.object_geometry(shape, size)
     w, l_ = lay.cell_size
-    theta, phi = _angles(heights, lay.cell_size)
+    theta, phi = kinematics.cell_angles(heights, lay.cell_size)
     ij = lay.cell_of(np.array(xy0))
     th, ph = float(theta[tuple(ij)]), float(phi[tuple(ij)])
     rot = kinematics.rotation(th, ph)

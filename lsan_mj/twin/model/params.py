@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from lsan_mj import kinematics
 from lsan_mj.layout import Layout, boundary_edges
 from lsan_mj.scenario import Scenario
 
@@ -183,11 +184,7 @@ def panel_params(layout: Layout, *, seam: str = DEFAULT_SEAM) -> PanelParams:
     # The footprint's corners in the panel frame over every drop pair the stroke allows.
     d = np.linspace(-layout.stroke, layout.stroke, 41)
     dz1, dz2 = np.meshgrid(d, d, indexing="ij")
-    theta = np.arctan(dz1 / w)
-    phi = np.arctan(-(dz2 / l_) * np.cos(theta))
-    ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
-    rot = np.stack([np.stack([ct, st * sp, cp * st], -1), np.stack([0 * ct, cp, -sp], -1),
-                    np.stack([-st, ct * sp, ct * cp], -1)], -2)
+    rot = kinematics.rotation(*kinematics.tilt(dz1, dz2, (w, l_)))
     corners = []
     for cx, cy in ((0, 0), (w, 0), (w, l_), (0, l_)):
         # Point of the cell's plane above (cx, cy): z = -DZ1 x / W - DZ2 y / L.
