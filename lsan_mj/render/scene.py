@@ -10,6 +10,7 @@ import numpy as np
 from lsan_mj import kinematics
 from lsan_mj.layout import CORNERS
 from lsan_mj.scenario import Scenario
+from lsan_mj.twin.names import Addresses
 
 # Overlay colours (RGBA, 0..1). Chosen apart from each other and from the panels' greys,
 # so a test can find each by its hue.
@@ -53,33 +54,25 @@ class Scene:
         self.data = mujoco.MjData(m)
         key = m.key("home").id
         mujoco.mj_resetDataKeyframe(m, self.data, key)
-        _shade_panels(m, lay)
         w, l_ = lay.cell_size
         self.cell_size = (w, l_)
-        jnt = lambda name: m.joint(name)  # noqa: E731
-        acts = lay.actuators
-        self._tip_q = np.array([m.jnt_qposadr[jnt(f"slide_{ia}_{ja}").id] for ia, ja in acts])
-        self._tip_body = np.array([m.body(f"tip_{ia}_{ja}").id for ia, ja in acts])
-        self._acts = acts
-        cells = lay.cells
-        self._cells = cells
-        self._pitch_q = np.array([m.jnt_qposadr[jnt(f"pitch_{i}_{j}").id] for i, j in cells])
-        self._roll_q = np.array([m.jnt_qposadr[jnt(f"roll_{i}_{j}").id] for i, j in cells])
-        self._shoe_q = np.array([[m.jnt_qposadr[jnt(f"shoe_{i}_{j}_{c}_x").id]
-                                  for c in (1, 2, 3)] for i, j in cells])
+        # Named access, resolved once (lsan_mj.twin.names): the twin's map of this model.
         n = scenario.n_objects
-        self._obj_q = np.array([m.jnt_qposadr[jnt(f"obj_{k}").id] for k in range(n)])
-        self._spin_q = np.array([m.jnt_qposadr[jnt(f"obj_{k}_spin").id] for k in range(n)])
-        ir, jr = scenario.reference
-        self.reference_body = m.body(f"cell_{ir}_{jr}").id
+        self.addresses = adr = Addresses(m, lay, n)
+        self._acts = lay.actuators
+        self._cells = lay.cells
+        self._tip_q, self._tip_body = adr.slide_qpos, adr.tip_bodies
+        self._pitch_q, self._roll_q, self._shoe_q = adr.pitch_qpos, adr.roll_qpos, adr.shoe_qpos
+        self._obj_q, self._spin_q = adr.object_qpos, adr.object_spin_qpos
+        self.reference_body = adr.reference_body(scenario.reference)
+        _shade_panels(m, adr)
         self.rest = model_builder.object_geometry(scenario.objects.shape,
                                                   scenario.objects.size)[0]
         self._joint_names = [m.joint(k).name for k in range(m.njnt)]
         # Objects drawn object_scale times their size, lifted to rest on the surface.
         self.object_scale = object_scale
         self._lift = (object_scale - 1.0) * self.rest
-        for k in range(n):
-            g = m.geom(f"obj_{k}").id
+        for g in adr.object_geoms:
             m.geom_size[g] *= object_scale
             m.geom_pos[g] *= object_scale
         self._update()
@@ -184,23 +177,16 @@ def _decorate(spec: mujoco.MjSpec, scenario: Scenario) -> None:
                      rgb2=[0.62, 0.70, 0.80], width=64, height=384)
 
 
-def _shade_panels(m: mujoco.MjModel, layout) -> None:
-    """Checkerboard the panels' visual plates so the cells read apart."""
-    for i, j in layout.cells:
-        b = m.body(f"cell_{i}_{j}").id
-        shade = PANEL_SHADES[(i + j) % 2]
-        for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
-            if m.geom_group[g] == 2:
-                m.geom_rgba[g] = (*shade, 1.0)
-                m.geom_matid[g] = -1
-    # Shoes (corner plates of the "corner" seam) carry their cell's shade too.
-    for b in range(m.nbody):
-        name = m.body(b).name
-        if name.startswith("shoe_"):
-            i, j = (int(s) for s in name.split("_")[1:3])
+def _shade_panels(m: mujoco.MjModel, adr: Addresses) -> None:
+    """Checkerboard the panels' visual plates (and their shoes': the corner plates of the
+    "corner" seam) so the cells read apart."""
+    for (i, j), panel, shoes in zip(adr.layout.cells, adr.panel_bodies, adr.shoe_bodies,
+                                    strict=True):
+        shade = (*PANEL_SHADES[(i + j) % 2], 1.0)
+        for b in (panel, *shoes):
             for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
                 if m.geom_group[g] == 2:
-                    m.geom_rgba[g] = (*PANEL_SHADES[(i + j) % 2], 1.0)
+                    m.geom_rgba[g] = shade
                     m.geom_matid[g] = -1
 
 

@@ -16,6 +16,7 @@ import numpy as np
 from lsan_mj import kinematics
 from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model import actuator_params, build_model
+from lsan_mj.twin.names import Addresses
 
 __all__ = ["random_legal_heights", "panel_angles", "equality_residuals", "settle_time",
            "check_kinematics"]
@@ -42,12 +43,10 @@ def random_legal_heights(scenario: Scenario, rng: np.random.Generator) -> np.nda
     return h
 
 
-def panel_angles(model: mujoco.MjModel, data: mujoco.MjData,
-                 cells: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Pitch and roll ``(C,)`` of the panels ``cell_{i}_{j}`` from their world rotation,
-    ``R = Ry(theta) Rx(phi)`` (eq. ``rotation_matrix_euler``), radians."""
-    ids = [model.body(f"cell_{i}_{j}").id for i, j in cells]
-    return kinematics.rotation_angles(data.xmat[ids].reshape(-1, 3, 3))
+def panel_angles(data: mujoco.MjData, addresses: Addresses) -> tuple[np.ndarray, np.ndarray]:
+    """Pitch and roll ``(C,)`` of the panels (``layout.cells`` order) from their world
+    rotation, ``R = Ry(theta) Rx(phi)`` (eq. ``rotation_matrix_euler``), radians."""
+    return kinematics.rotation_angles(data.xmat[addresses.panel_bodies].reshape(-1, 3, 3))
 
 
 def equality_residuals(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
@@ -88,9 +87,8 @@ def check_kinematics(scenario: Scenario, *, configs: int = 20, seed: int = 0) ->
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     rng = np.random.default_rng(seed)
-    act_ids = np.array([model.actuator(f"act_{ia}_{ja}").id for ia, ja in layout.actuators])
-    tip_adr = np.array([model.jnt_qposadr[model.joint(f"slide_{ia}_{ja}").id]
-                        for ia, ja in layout.actuators])
+    adr = Addresses(model, layout)
+    act_ids, tip_adr = adr.actuators, adr.slide_qpos
     steps = max(1, math.ceil(settle_time(scenario) / model.opt.timestep))
     cells = layout.cells
     worst = np.zeros((len(cells), 2))
@@ -101,7 +99,7 @@ def check_kinematics(scenario: Scenario, *, configs: int = 20, seed: int = 0) ->
         for _ in range(steps):
             mujoco.mj_step(model, data)
         theta, phi = (a[tuple(cells.T)] for a in kinematics.cell_angles(h, layout.cell_size))
-        t_twin, p_twin = panel_angles(model, data, cells)
+        t_twin, p_twin = panel_angles(data, adr)
         err = np.abs(np.stack([t_twin - theta, p_twin - phi], -1))
         worst = np.maximum(worst, err)
         residuals.append(equality_residuals(model, data))

@@ -40,6 +40,7 @@ from dm_env import specs
 
 from lsan_mj.errors import TwinDivergence
 from lsan_mj.scenario import Scenario, ScenarioError, TrackerConfig
+from lsan_mj.twin.names import Addresses
 
 __all__ = [
     "TwinDivergence",
@@ -147,25 +148,20 @@ class ConveyorTask(control.Task):
         self.scenario = scenario
         self.layout = layout = scenario.layout
         m = physics.model
-        names = [f"{ia}_{ja}" for ia, ja in layout.actuators]
-        # Named access, resolved once to index arrays.
-        act, jnt = mujoco.mjtObj.mjOBJ_ACTUATOR, mujoco.mjtObj.mjOBJ_JOINT
-        self._act_ids = np.array([_id(m, act, f"act_{s}") for s in names])
-        slide_ids = [_id(m, jnt, f"slide_{s}") for s in names]
-        self._slide_qadr = m.jnt_qposadr[slide_ids].copy()
-        obj_joints = [_id(m, jnt, f"obj_{k}") for k in range(scenario.n_objects)]
-        qadr, vadr = m.jnt_qposadr[obj_joints], m.jnt_dofadr[obj_joints]
-        # A free joint's qpos is (x, y, z, quaternion); its qvel starts with the linear
-        # velocity in the world frame (MuJoCo docs, "Floating objects").
-        self._obj_q = qadr[:, None] + np.arange(3)
-        self._obj_v = vadr[:, None] + np.arange(2)
+        # Named access, resolved once to index arrays (lsan_mj.twin.names).
+        self.addresses = adr = Addresses(m, layout, scenario.n_objects)
+        self._act_ids = adr.actuators
+        self._slide_qadr = adr.slide_qpos
+        self._obj_q = adr.object_xyz
+        self._obj_v = adr.object_qvel[:, None] + np.arange(2)
+        count = len(layout.actuators)
         if m.nu and m.actuator_ctrllimited[self._act_ids].all():
             lo, hi = m.actuator_ctrlrange[self._act_ids].T
         else:
-            lo = np.zeros(len(names))
-            hi = np.full(len(names), layout.stroke)
+            lo = np.zeros(count)
+            hi = np.full(count, layout.stroke)
         self._action_spec = specs.BoundedArray(
-            (len(names),), np.float64, lo.copy(), hi.copy(), name="heights")
+            (count,), np.float64, lo.copy(), hi.copy(), name="heights")
         self.tracker = Tracker(scenario.tracker, period=scenario.controller.period)
         self.reference = np.array(scenario.reference)
         self.on_substep: Callable[[float, np.ndarray], None] | None = None
@@ -264,14 +260,6 @@ class ConveyorTask(control.Task):
 
     def get_termination(self, physics) -> float | None:
         return 0.0 if self.lost_ever.all() else None
-
-
-def _id(model, kind: mujoco.mjtObj, name: str) -> int:
-    i = mujoco.mj_name2id(model.ptr, kind, name)
-    if i < 0:
-        raise ValueError(f"the twin's model has no {kind.name[6:].lower()} named {name!r} "
-                         "(lsan_mj.twin.model.build names them slide_/act_{ia}_{ja}, obj_{k})")
-    return i
 
 
 def make_physics(scenario: Scenario) -> TwinPhysics:

@@ -28,12 +28,11 @@ import numpy as np
 from lsan_mj import kinematics
 from lsan_mj import scenario as sc
 from lsan_mj.twin import model as mdl
+from lsan_mj.twin.names import Addresses
 
 __all__ = ["Crossing", "track_scenario", "track_heights", "paper_crossing",
-           "rigid_crossing", "twin_crossing", "PLATE_PREFIXES"]
+           "rigid_crossing", "twin_crossing"]
 
-PLATE_PREFIXES = ("cell_", "shoe_")
-"""Collision geoms of the panels (all seam designs)."""
 LAUNCH_MARGIN = 0.003
 """m. An object is *launched* when it leaves the plates by more than the rigid point mass's
 free flight off the same fold plus this margin."""
@@ -194,10 +193,6 @@ def rigid_crossing(line, start: float, v0: float, end: float, *, size: float = 2
     return Crossing(abs(vx), t, flight=flight)
 
 
-def _plates(m: mujoco.MjModel) -> list[int]:
-    return [g for g in range(m.ngeom) if m.geom(g).name.startswith(PLATE_PREFIXES)]
-
-
 def twin_crossing(axis: str, line, start: float, v0: float, end: float, *,
                   cross_heights=(0.0, 0.0), cross: float = 1.0, seam: str = mdl.DEFAULT_SEAM,
                   shape: str = "box", size: float = 0.1, viscous_friction: float = 0.1,
@@ -215,11 +210,10 @@ def twin_crossing(axis: str, line, start: float, v0: float, end: float, *,
     m = mdl.build_model(s, seam=seam)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
-    jnt = m.joint("obj_0").id
-    qa, va = m.jnt_qposadr[jnt], m.jnt_dofadr[jnt]
     lay = s.layout
-    for ia, ja in lay.actuators:
-        d.ctrl[m.actuator(f"act_{ia}_{ja}").id] = heights[ia, ja]
+    adr = Addresses(m, lay, 1)
+    qa, va = adr.object_qpos[0], adr.object_qvel[0]
+    d.ctrl[adr.actuators] = heights[tuple(lay.actuators.T)]
     # Hold the object above the surface while the surface moves into place.
     for _ in range(300):
         d.qpos[qa : qa + 3] = [xy0[0], xy0[1], 5.0]
@@ -237,7 +231,7 @@ def twin_crossing(axis: str, line, start: float, v0: float, end: float, *,
     quat = np.zeros(4)
     mujoco.mju_mat2Quat(quat, rot.reshape(-1))
     d.qpos[qa + 3 : qa + 7] = quat
-    sp = m.jnt_qposadr[m.joint("obj_0_spin").id]
+    sp = adr.object_spin_qpos[0]
     d.qpos[sp : sp + 4] = [1, 0, 0, 0]
     d.qvel[:] = 0.0
     dz1, dz2 = kinematics.drops(heights)
@@ -247,7 +241,7 @@ def twin_crossing(axis: str, line, start: float, v0: float, end: float, *,
     d.qvel[va : va + 3] = vel
     mujoco.mj_forward(m, d)
     t0 = d.time
-    plates, obj = _plates(m), m.geom("obj_0").id
+    plates, obj = adr.plate_geoms.tolist(), int(adr.object_geoms[0])
     dt = m.opt.timestep
     flight, prev_p, prev_v = 0.0, d.qpos[qa + k], d.qvel[va : va + 2].copy()
     while d.time < t0 + t_max:
