@@ -230,3 +230,13 @@ def test_panel_plate_covers_the_footprint_at_every_tilt():
     assert pp.seam == "corner"
     assert np.allclose(pp.lo, 0.0)
     assert (np.array(pp.hi) >= reach / 2).all()
+
+
+def test_the_objects_colour_is_one_constant_in_model_and_video_legend():
+    from lsan_mj import render
+    from lsan_mj.twin.model.params import OBJECT_RGBA
+
+    m = mdl.build_model(sc.load("prototype_t"))
+    np.testing.assert_allclose(m.mat("object").rgba, OBJECT_RGBA, rtol=1e-6)
+    assert render.OBJECT_RGBA is OBJECT_RGBA
+    assert all(m.geom_matid[m.geom(f"obj_{k}").id] == m.mat("object").id for k in range(2))

@@ -10,13 +10,13 @@ import numpy as np
 from lsan_mj import kinematics
 from lsan_mj.layout import CORNERS
 from lsan_mj.scenario import Scenario
+from lsan_mj.twin.model.params import OBJECT_RGBA  # noqa: F401  (re-exported: one colour)
 from lsan_mj.twin.names import Addresses
 
 # Overlay colours (RGBA, 0..1). Chosen apart from each other and from the panels' greys,
 # so a test can find each by its hue.
 REFERENCE_RGBA = (0.05, 0.85, 0.25, 0.55)  # green patch
 GHOST_RGBA = (0.15, 0.45, 1.0, 0.45)  # translucent blue spheres
-OBJECT_RGBA = (0.95, 0.35, 0.05, 1.0)  # the objects (orange), as in lsan_mj.model
 TRAIL_RGBA = (0.75, 0.15, 0.55, 0.9)  # magenta polylines
 PANEL_SHADES = ((0.86, 0.86, 0.82), (0.76, 0.78, 0.80))  # checkerboard of the cells
 GHOST_SCALE = 1.25  # ghost radius / object radius: a blue halo where both coincide

@@ -36,6 +36,7 @@ from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model.objects import _objects
 from lsan_mj.twin.model.params import (
     DEFAULT_SEAM,
+    OBJECT_RGBA,
     bevel_chamfer,
     object_geometry,
     panel_params,
@@ -119,7 +120,7 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     spec.add_material(name="panel", rgba=[0.85, 0.85, 0.8, 1.0])
     spec.add_material(name="rod", rgba=[0.3, 0.3, 0.35, 1.0])
     spec.add_material(name="wall", rgba=[0.6, 0.4, 0.3, 0.3])
-    spec.add_material(name="object", rgba=[0.9, 0.3, 0.1, 1.0])
+    spec.add_material(name="object", rgba=list(OBJECT_RGBA))
     world = spec.worldbody
     world.add_light(name="sun", pos=[layout.extent[0] / 2, layout.extent[1] / 2,
                                      3 * max(layout.extent)], dir=[0, 0, -1],

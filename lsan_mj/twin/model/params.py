@@ -15,6 +15,10 @@ from lsan_mj.scenario import Scenario
 
 CORNER_NAMES = ("SW", "SE", "NE", "NW")
 
+# Colours (RGBA, 0..1), not physics. The objects' orange is one constant: the model's
+# "object" material and the video legend's swatch (lsan_mj.render.scene) both use it.
+OBJECT_RGBA = (0.9, 0.3, 0.1, 1.0)
+
 # -- physical constants (unit, source) ------------------------------------------------------
 
 # Panel areal density, kg/m^2: 4 mm corrugated polypropylene sheet ("Coroplast"), about
