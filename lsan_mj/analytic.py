@@ -35,9 +35,11 @@ import controllers
 from lsan_mj import kinematics
 from lsan_mj.layout import Layout
 from lsan_mj.metrics import ArrivalTracker
+from lsan_mj.scenario import START_STATES, TrackerConfig
+from lsan_mj.tracker import TIME_EPS, Tracker
 from lsan_mj.trajectory import RunResult, Trajectory
 
-__all__ = ["RunResult", "BatchRollout", "simulate", "run", "REST_SPEED"]
+__all__ = ["RunResult", "BatchRollout", "control_steps", "simulate", "run", "REST_SPEED"]
 
 REST_SPEED = 1e-4
 """m/s. Below this normal speed a wall hit ends in resting contact (see module doc)."""
@@ -54,6 +56,7 @@ class BatchRollout:
     time: np.ndarray  # (T,) s
     positions: np.ndarray | None  # (B, T, N, 2) m; None when not recorded
     velocities: np.ndarray | None  # (B, T, N, 2) m/s
+    observed: np.ndarray | None  # (B, T, N, 2) m, what the law saw (the tracker's frames)
     commands: np.ndarray | None  # (B, T, n+1, m+1) m
     heights: np.ndarray | None  # (B, T, n+1, m+1) m
     final_positions: np.ndarray  # (B, N, 2) m
@@ -73,9 +76,22 @@ class BatchRollout:
             raise ValueError("this rollout was simulated with record=False")
         return Trajectory(
             time=self.time, positions=self.positions[b], velocities=self.velocities[b],
-            observed=self.positions[b], commands=self.commands[b], heights=self.heights[b],
+            observed=self.observed[b], commands=self.commands[b], heights=self.heights[b],
             meta=meta or {},
         )
+
+
+def control_steps(duration: float, period: float) -> tuple[int, float]:
+    """``(steps, end)``: control periods a run of ``duration`` takes and the time it ends.
+
+    Every period is whole but the last, which ends at ``duration`` (shorter) unless
+    ``duration`` is a whole number of periods to a relative 1e-9 (then ``end`` is
+    ``steps * period`` exactly). Both engines cut their runs this way.
+    """
+    ratio = duration / period
+    steps = max(1, math.ceil(ratio * (1 - 1e-9)))
+    full = abs(steps * period - duration) <= 1e-9 * duration
+    return steps, steps * period if full else duration
 
 
 def simulate(
@@ -91,6 +107,8 @@ def simulate(
     time_constant: float = 0.0,
     speed_limit: float = 0.0,
     max_step: float | None = None,
+    start: str = "level",
+    tracker: TrackerConfig | None = None,
     record: bool = True,
     progress: Callable[[float], None] | None = None,
 ) -> BatchRollout:
@@ -101,13 +119,19 @@ def simulate(
       law: positions ``(B, N, 2)`` to a `controllers.Command`, called once per period.
       positions: ``(B, N, 2)`` initial positions, metres; objects start at rest.
       reference: ``(ir, jr)``, 0-based reference cell (for the arrival bookkeeping).
-      duration: simulated time, s (rounded to whole periods).
+      duration: simulated time, s; the last control period ends at ``duration``
+        (`control_steps`).
       period: control period, s, zero-order hold.
       gravity: ``g``, m/s^2.
       viscous_friction: ``b``, 1/s, scalar or ``(B,)``.
       time_constant: first-order actuator lag, s; 0 = ideal actuators (the paper).
       speed_limit: actuator tip speed limit, m/s; 0 = none.
       max_step: longest integration piece, s; default the period (exact without lag).
+      start: lagging actuators' state at t = 0: ``"level"`` (every tip at 0, the twin's
+        start) or ``"settled"`` (at the first command); ideal actuators are always at it.
+      tracker: what the law sees (`lsan_mj.tracker.Tracker`); None or the default config:
+        the true positions at every control instant. Frames are captured at the exact
+        sample instants (the integration is cut there, which changes no trajectory).
       record: keep the sampled time series.
       progress: called with the simulated time now and then.
     """
@@ -116,8 +140,10 @@ def simulate(
         raise ValueError(f"positions must be (B, N, 2), got {x0.shape}")
     if not layout.contains(x0).all():
         raise ValueError("every initial position must lie on a cell of the surface")
+    if start not in START_STATES:
+        raise ValueError(f"start must be one of {START_STATES}, got {start!r}")
     bsz, nobj, _ = x0.shape
-    steps = max(1, round(duration / period))
+    steps, t_final = control_steps(duration, period)
     pieces = max(1, math.ceil(period / max_step - 1e-9)) if max_step else 1
     lagging = time_constant > 0 or speed_limit > 0
     if lagging and max_step is None:
@@ -128,23 +154,53 @@ def simulate(
     x, v = stepper.x.reshape(bsz, nobj, 2), stepper.v.reshape(bsz, nobj, 2)  # views
     arrivals = ArrivalTracker(layout, reference, (bsz, nobj))
     arrivals.observe(0.0, x)
+    camera = Tracker(tracker or TrackerConfig(), period=period)
+    seeing = camera.active
+    camera.reset(0.0, x)
 
     grid = (layout.n + 1, layout.m + 1)
     shape_t = (bsz, steps + 1)
     rec_p = np.empty(shape_t + (nobj, 2)) if record else None
     rec_v = np.empty(shape_t + (nobj, 2)) if record else None
+    rec_o = np.empty(shape_t + (nobj, 2)) if record and seeing else rec_p
     rec_c = np.empty(shape_t + grid) if record else None
     rec_h = np.empty(shape_t + grid) if record else None
 
-    # Lagging actuators start settled at the first command.
-    heights = np.array(np.broadcast_to(law(x).heights, (bsz,) + grid)) if lagging else None
+    heights = None
+    if lagging:
+        heights = (np.zeros((bsz,) + grid) if start == "level" else
+                   np.array(np.broadcast_to(law(camera.observe(0.0)).heights, (bsz,) + grid)))
     # Laws that see only which cells are occupied (`cell_based`) are re-evaluated only
-    # after some object changed cell: same command, a fraction of the cost.
-    cell_based = getattr(law, "cell_based", False)
+    # after some object changed cell: same command, a fraction of the cost. A tracker's
+    # view changes on its own clock, so then the law runs every period.
+    cell_based = getattr(law, "cell_based", False) and not seeing
     command = np.zeros((bsz,) + grid)
     rows_none, unchanged = np.zeros(0, int), np.zeros(bsz, bool)
+
+    def advance(ta: float, tb: float, t_end: float) -> None:
+        # Cut at the tracker's sample instants (closed forms: the cut changes nothing).
+        while seeing and camera.next_capture < tb - TIME_EPS:
+            tc = max(camera.next_capture, ta)
+            advance_to(ta, tc, t_end)
+            camera.capture(tc, x)
+            ta = tc
+        advance_to(ta, tb, t_end)
+
+    def advance_to(ta: float, tb: float, t_end: float) -> None:
+        if tb <= ta:
+            return
+        entered, inside = stepper.advance(ta, tb, t_end)
+        if entered is not None:
+            arrivals.update(stepper.t_entry.reshape(bsz, nobj), inside.reshape(bsz, nobj),
+                            entered=entered.reshape(bsz, nobj))
+
     for k in range(steps + 1):
-        t0 = k * period
+        t0 = k * period if k < steps else t_final
+        if seeing:
+            camera.capture(t0, x)
+            seen = camera.observe(t0)
+        else:
+            seen = x
         if not cell_based:
             rows = np.arange(bsz)
         elif _any(stepper.crossed):
@@ -152,11 +208,11 @@ def simulate(
         else:
             rows = rows_none
         if rows.size == bsz:
-            new = law(x).heights
+            new = law(seen).heights
             changed = (new != command).any((1, 2)) if k else np.ones(bsz, bool)
             command[:] = new
         elif rows.size:
-            new = law(x[rows]).heights
+            new = law(seen[rows]).heights
             changed = np.zeros(bsz, bool)
             changed[rows] = (new != command[rows]).any((1, 2))
             command[rows] = new
@@ -167,27 +223,35 @@ def simulate(
             heights = command
         if record:
             rec_p[:, k], rec_v[:, k], rec_c[:, k], rec_h[:, k] = x, v, command, heights
+            if seeing:
+                rec_o[:, k] = seen
         if k == steps:
             break
+        # Control instants are k * period exactly, however the period is cut; the last
+        # period ends at t_final (shorter when the duration is not whole periods).
+        t_stop = (k + 1) * period if k < steps - 1 else t_final
         for p in range(pieces):
+            ts = t0 + p * dt
+            if ts >= t_stop - TIME_EPS:
+                break
+            nominal = (k + 1) * period if p == pieces - 1 else t0 + (p + 1) * dt
+            t1 = min(nominal, t_stop)
+            h = dt if t1 == nominal else t1 - ts  # a piece cut short by the end of the run
             if lagging:
-                mid = _actuate(heights, command, dt / 2, time_constant, speed_limit)
+                mid = _actuate(heights, command, h / 2, time_constant, speed_limit)
                 stepper.set_surface(mid)  # every run, every piece: the surface moves
-                heights = _actuate(heights, command, dt, time_constant, speed_limit)
+                heights = _actuate(heights, command, h, time_constant, speed_limit)
             elif p == 0 and _any(changed):
                 stepper.set_surface(heights, np.flatnonzero(changed))
-            # Control instants are k * period exactly, however the period is cut.
-            t1 = (k + 1) * period if p == pieces - 1 else t0 + (p + 1) * dt
-            entered, inside = stepper.advance(t0 + p * dt, t1, ((k + 1) * period))
-            if entered is not None:
-                arrivals.update(stepper.t_entry.reshape(bsz, nobj), inside.reshape(bsz, nobj),
-                                entered=entered.reshape(bsz, nobj))
+            advance(ts, t1, (k + 1) * period)
         if progress is not None and k % 200 == 0:
             progress(t0 + period)
     if progress is not None:
-        progress(steps * period)
+        progress(t_final)
+    time = np.arange(steps + 1) * period
+    time[-1] = t_final
     return BatchRollout(
-        time=np.arange(steps + 1) * period, positions=rec_p, velocities=rec_v,
+        time=time, positions=rec_p, velocities=rec_v, observed=rec_o,
         commands=rec_c, heights=rec_h, final_positions=x.copy(), final_velocities=v.copy(),
         arrivals=arrivals, events=stepper.events, event_overflows=stepper.overflows,
         steps=steps,
@@ -203,11 +267,13 @@ def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResu
         reference=scenario.reference, duration=scenario.duration, period=c.period,
         gravity=scenario.gravity, viscous_friction=scenario.objects.viscous_friction,
         time_constant=act.time_constant, speed_limit=act.speed_limit,
-        max_step=scenario.max_step, progress=progress,
+        max_step=scenario.max_step, start=act.start, tracker=scenario.tracker,
+        progress=progress,
     )
     wall = _time.perf_counter() - start
     summary = {
         "engine": "analytic",
+        "scenario": scenario.name,
         "controller": c.name,
         **out.arrivals.summary(0),
         "final_positions": out.final_positions[0].tolist(),
@@ -216,8 +282,9 @@ def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResu
         "events": out.events,
         "event_overflows": out.event_overflows,
     }
-    return RunResult(out.trajectory(0, meta={"engine": "analytic", "scenario": scenario.text}),
-                     summary)
+    meta = {"engine": "analytic", "name": scenario.name, "scenario": scenario.to_toml(),
+            "summary": summary}
+    return RunResult(out.trajectory(0, meta=meta), summary)
 
 
 def _actuate(h, command, dt, tau, vmax):
@@ -246,7 +313,6 @@ class _Stepper:
         bsz, nobj, _ = x.shape
         self.nobj = nobj
         self.b = np.repeat(b, nobj)  # (K,) per object, 1/s
-        self.b_positive = bool((self.b > 0).all())
         self.size = np.array(layout.cell_size)
         self.x = x.reshape(-1, 2).copy()  # (K, 2) state at the current time
         self.v = np.zeros_like(self.x)
@@ -337,13 +403,8 @@ class _Stepper:
             if changed.any():
                 self._reanchor(idx[changed], t0)
             self.stale[:] = False
-        if self.b_positive:  # _kernels without its b -> 0 branch (the common case)
-            bt = self.b * (t1 - self.ta)
-            decay = np.exp(-bt)[:, None]
-            e1 = (-np.expm1(-bt) / self.b)[:, None]
-            e2 = ((t1 - self.ta)[:, None] - e1) / self.b[:, None]
-        else:
-            e1, e2, decay = (k[:, None] for k in _kernels(self.b, t1 - self.ta))
+        # One kernel for every path: accurate for every b >= 0 (series below BT_SERIES).
+        e1, e2, decay = (k[:, None] for k in _kernels(self.b, t1 - self.ta))
         xn = self.xa + self.va * e1 + self.aa * e2
         vn = self.va * decay + self.aa * e1
         suspect = ((xn < self.lo) | (xn > self.hi) | (self.v * vn < 0)).any(-1)
@@ -414,17 +475,32 @@ class _Stepper:
 _any = np.logical_or.reduce  # ndarray.any without its Python-level wrapper (hot loop)
 
 
+BT_SERIES = 1e-4
+"""Below this ``b t`` the kernels use their Taylor series (the closed forms divide by b
+and cancel; above it they lose at most ~1e-11 relatively, the series less, tests)."""
+
+
 def _kernels(b, t):
-    """``E1 = (1 - e^{-bt}) / b``, ``E2 = (t - E1) / b`` and ``e^{-bt}``; their b -> 0 limits."""
+    """``E1 = (1 - e^{-bt}) / b``, ``E2 = (t - E1) / b`` and ``e^{-bt}``, accurate for every
+    ``b >= 0`` (their ``b -> 0`` limits are ``t`` and ``t^2 / 2``).
+
+    For ``b t >= BT_SERIES``: ``E1`` from ``expm1`` and ``E2 = (t - E1) / b``, whose
+    cancellation costs a relative ``~2 eps / (b t)`` (<= 5e-12). Below: the series
+    ``E1 = t (1 - x/2 + x^2/6 - x^3/24)``, ``E2 = t^2 (1/2 - x/6 + x^2/24 - x^3/120)``
+    (``x = b t``, truncation <= x^4 / 60 < 2e-17 relative), which also holds for ``b = 0``
+    and subnormal ``b``, where ``b t`` underflows.
+    """
     bt = b * t
     decay = np.exp(-bt)
-    small = bt < 1e-4
+    small = bt < BT_SERIES
     if not small.any():
         e1 = -np.expm1(-bt) / b
         return e1, (t - e1) / b, decay
     safe_b = np.where(small, 1.0, b)
-    e1 = np.where(small, t * (1 - bt / 2 + bt * bt / 6), -np.expm1(-bt) / safe_b)
-    e2 = np.where(small, t * t * (0.5 - bt / 6 + bt * bt / 24), (t - e1) / safe_b)
+    e1 = np.where(small, t * (1 - bt * (1 / 2 - bt * (1 / 6 - bt / 24))),
+                  -np.expm1(-bt) / safe_b)
+    e2 = np.where(small, t * t * (1 / 2 - bt * (1 / 6 - bt * (1 / 24 - bt / 120))),
+                  (t - e1) / safe_b)
     return e1, e2, decay
 
 

@@ -17,6 +17,7 @@ from pathlib import Path
 
 EXIT_USAGE = 2
 EXIT_DIVERGED = 3
+EXIT_DIFFERS = 1  # lsan rerun: the new run's summary differs from the saved one
 
 ENGINES = ("analytic", "mujoco")
 CAMERAS = ("top", "three-quarter", "side")  # lsan_mj.render.CAMERAS (not imported: mujoco)
@@ -181,6 +182,21 @@ def _build_parser() -> argparse.ArgumentParser:
     _video_args(p, video_flag=True, fps=30.0)
     p.set_defaults(func=_cmd_run)
 
+    p = sub.add_parser("rerun", help="run a saved run again and compare",
+                       description="Run the scenario a trajectory file holds (the one that "
+                       "ran, every setting) on the engine that ran it, print the summary and "
+                       "compare it with the saved one: exit 0 when every key but wall_time is "
+                       "identical, 1 when some differ (listed on stderr).")
+    p.add_argument("saved", type=Path, metavar="T.npz",
+                   help="trajectory written by lsan run --trajectory")
+    p.add_argument("--out", type=Path, default=None, help="write the new result as JSON here")
+    p.add_argument("--trajectory", type=Path, default=None,
+                   help="write the new time series here (not the file read)")
+    p.add_argument("--plot", type=Path, default=None, help="write a PNG of the new run")
+    p.add_argument("--json", action="store_true", help="print the result JSON, not a table")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_rerun)
+
     p = sub.add_parser("plot", help="plot a saved trajectory (.npz)",
                        description="Draw object x and y against time (reference cell shaded) "
                        "and snapshots of the surface from a trajectory written by "
@@ -299,24 +315,57 @@ def _cmd_demo(args) -> int:
 
 
 def _cmd_run(args) -> int:
-    from lsan_mj import io
     from lsan_mj import scenario as sc
     from lsan_mj.errors import UserError
 
     scenario = sc.load(args.scenario)
+    changes = {}
     if args.controller is not None:
         if args.controller not in sc.CONTROLLERS:
             raise UserError(f"--controller {args.controller!r}: must be one of "
                             + ", ".join(sc.CONTROLLERS))
-        scenario = sc.parse(_override(scenario.text, "controller", "name", args.controller),
-                            source=args.scenario, name=scenario.name)
+        changes["controller"] = {"name": args.controller}
     if args.duration is not None:
-        scenario = scenario.replace(duration=args.duration)
+        changes["run"] = {"duration": args.duration}
+    if changes:
+        scenario = sc.override(scenario, changes, source=f"{args.scenario} with --controller/"
+                               "--duration")
+    return _run_and_report(scenario, args.engine, args)
+
+
+def _cmd_rerun(args) -> int:
+    from lsan_mj import replay
+    from lsan_mj.errors import UserError
+
+    if args.trajectory is not None and args.trajectory.resolve() == args.saved.resolve():
+        raise UserError(f"--trajectory {args.trajectory}: is the file being rerun; write the "
+                        "new run elsewhere")
+    saved = replay.load(args.saved)
+    print(f"lsan rerun: {saved.engine} engine, {_describe(saved.scenario)}, "
+          f"{saved.scenario.duration:g} s, from {args.saved}", file=sys.stderr)
+    code = _run_and_report(saved.scenario, saved.engine, args)
+    if saved.summary is None:
+        print("lsan rerun: the file holds no summary to compare with", file=sys.stderr)
+        return code
+    diff = replay.differences(saved.summary, args.result.summary)
+    if diff:
+        print("lsan rerun: differs from the saved run: " + "; ".join(diff), file=sys.stderr)
+        return EXIT_DIFFERS
+    print("lsan rerun: identical to the saved run (every summary key but wall_time)",
+          file=sys.stderr)
+    return code
+
+
+def _run_and_report(scenario, engine: str, args) -> int:
+    """Check, run, write --trajectory/--out/--plot/--video, print the table or the JSON."""
+    from lsan_mj import io
+
     progress = not (args.quiet or args.json)
-    config = _video_config(args, scenario) if args.video is not None else None
-    _check_run(scenario, args.engine, config)
+    video = getattr(args, "video", None)
+    config = _video_config(args, scenario) if video is not None else None
+    _check_run(scenario, engine, config)
     io.check_outputs([("--out", args.out, ()), ("--trajectory", args.trajectory, ()),
-                      ("--plot", args.plot, (".png",)), ("--video", args.video, (".mp4",))])
+                      ("--plot", args.plot, (".png",)), ("--video", video, (".mp4",))])
     if config is not None:
         code = _start_gl(args)
         if code is not None:
@@ -324,10 +373,9 @@ def _cmd_run(args) -> int:
         from lsan_mj.render import VideoConfig
         from lsan_mj.render.film import film
 
-        result = film(scenario, args.engine, args.video, VideoConfig(**config),
-                      progress=progress)
+        result = film(scenario, engine, video, VideoConfig(**config), progress=progress)
     else:
-        result = _run_engine(scenario, args.engine, progress=progress)
+        result = _run_engine(scenario, engine, progress=progress)
     if args.trajectory is not None:
         result.trajectory.save(args.trajectory)
     if args.out is not None:
@@ -338,6 +386,7 @@ def _cmd_run(args) -> int:
         print(json.dumps(result.summary, indent=2))
     else:
         print(_summary_table([(result.summary, scenario)]))
+    args.result = result
     return 0
 
 
@@ -534,23 +583,6 @@ def _write_json(path: Path, obj) -> None:
     write_json(path, obj)
 
 
-def _override(text: str, section: str, key: str, value) -> str:
-    """The TOML text with ``[section] key`` set to ``value`` (re-validated by the caller)."""
-    import tomllib
-
-    raw = tomllib.loads(text)
-    raw.setdefault(section, {})[key] = value
-    return _dump_toml(raw)
-
-
-def _dump_toml(raw: dict) -> str:
-    out = []
-    for section, table in raw.items():
-        out.append(f"[{section}]")
-        for k, v in table.items():
-            out.append(f"{k} = {json.dumps(v)}")
-        out.append("")
-    return "\n".join(out)
 
 
 if __name__ == "__main__":

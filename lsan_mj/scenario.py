@@ -29,8 +29,10 @@ __all__ = [
     "TrackerConfig",
     "CONTROLLERS",
     "OBJECT_SHAPES",
+    "START_STATES",
     "load",
     "parse",
+    "override",
 ]
 
 CONTROLLERS = ("funnel", "distributed", "wave", "single-cell")
@@ -48,6 +50,7 @@ CONTACT_MODES: dict[str, dict[str, Any]] = {
 """Named contact presets of ``[twin] contact``: the values of cone, impratio,
 noslip_iterations and solref it stands for."""
 OBJECT_SHAPES = ("sphere", "box", "cylinder", "half-sphere")
+START_STATES = ("level", "settled")
 _REQUIRED = object()
 
 
@@ -107,6 +110,10 @@ class ActuatorConfig:
     """Largest tip speed, m/s; 0: none. Firgelli L12-I: 0.023 m/s (paper, "Prototype")."""
     force_limit: float = 0.0
     """Twin only: largest actuator force, N; 0: none. Firgelli L12-I: 43 N."""
+    start: str = "level"
+    """The surface at t = 0, the same for both engines (one of `START_STATES`): ``level``,
+    every tip at height 0 (a surface switched on under objects placed on it), or
+    ``settled``, lagging actuators already at the first command (analytic engine only)."""
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -151,9 +158,10 @@ class TrackerConfig:
     """Seed of the noise."""
 
 
-@dataclasses.dataclass(frozen=True, kw_only=True)
+@dataclasses.dataclass(frozen=True, kw_only=True, eq=False)
 class Scenario:
-    """One validated run description. Build with `load` or `parse`."""
+    """One validated run description. Build with `load` or `parse`; `to_toml` writes it
+    back (``parse(s.to_toml()) == s``: every setting that runs, defaults spelled out)."""
 
     layout: Layout
     reference: tuple[int, int]
@@ -171,8 +179,10 @@ class Scenario:
     """Analytic engine: longest integration piece, seconds; default the control period
     (exact without actuator lag)."""
     name: str = "scenario"
-    text: str = ""
-    """The TOML source this scenario was parsed from (saved with every result)."""
+    """Label in outputs: ``[scenario] name``, else the file's name."""
+    text: str = dataclasses.field(default="", compare=False)
+    """The TOML source this scenario was parsed from, as read (provenance only: what runs
+    is `to_toml`, which results save)."""
 
     @property
     def n_objects(self) -> int:
@@ -189,6 +199,56 @@ class Scenario:
     def with_objects(self, **changes: Any) -> Scenario:
         """A copy with some object settings replaced."""
         return self.replace(objects=dataclasses.replace(self.objects, **changes))
+
+    def __eq__(self, other: object) -> bool:
+        """Same settings (the layout and positions compared by value; `text` ignored)."""
+        if not isinstance(other, Scenario):
+            return NotImplemented
+        return self.to_dict() == other.to_dict()
+
+    __hash__ = None  # mutable-by-value arrays inside: not hashable
+
+    def to_dict(self) -> dict[str, dict[str, Any]]:
+        """The scenario as TOML tables (plain lists, floats and strings), every key given:
+        the positions that run (not ``count``/``seed``), the surface as columns and rows or
+        as a mask. `parse` of it rebuilds an equal scenario."""
+        lay = self.layout
+        surface: dict[str, Any] = ({"columns": lay.n, "rows": lay.m} if lay.is_full
+                                   else {"mask": lay.to_text()})
+        surface.update(cell=list(lay.cell_size), stroke=lay.stroke)
+
+        def table(cfg) -> dict[str, Any]:
+            out = {}
+            for f in dataclasses.fields(cfg):
+                v = getattr(cfg, f.name)
+                if v is None:
+                    continue
+                out[f.name] = list(v) if isinstance(v, tuple) else v
+            return out
+
+        objects = table(self.objects)
+        objects["positions"] = np.asarray(self.objects.positions, float).tolist()
+        run: dict[str, Any] = {"duration": self.duration}
+        if self.max_step is not None:
+            run["max_step"] = self.max_step
+        return {
+            "scenario": {"name": self.name},
+            "surface": surface,
+            "reference": {"cell": [self.reference[0] + 1, self.reference[1] + 1]},
+            "controller": table(self.controller),
+            "objects": objects,
+            "actuators": table(self.actuators),
+            "physics": {"gravity": self.gravity},
+            "run": run,
+            "twin": table(self.twin),
+            "tracker": table(self.tracker),
+        }
+
+    def to_toml(self) -> str:
+        """The scenario as TOML text (`to_dict`; written with tomli-w)."""
+        import tomli_w
+
+        return tomli_w.dumps(self.to_dict(), multiline_strings=True)
 
 
 # ---------------------------------------------------------------------------------------
@@ -292,6 +352,7 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "time_constant": (0.0, _TIME),
         "speed_limit": (0.0, _num(0.0, 1e3, unit="m/s")),  # Firgelli L12-I: 0.023
         "force_limit": (0.0, _num(0.0, 1e9, unit="N")),  # Firgelli L12-I: 43
+        "start": ("level", _choice(START_STATES)),
     },
     # 0 to 1000 m/s^2: Jupiter's surface gravity is 24.8 m/s^2.
     "physics": {"gravity": (9.81, _num(0.0, 1e3, unit="m/s^2"))},
@@ -358,6 +419,18 @@ def load(path: str | Path) -> Scenario:
     return parse(text, source=str(path), name=path.stem)
 
 
+def override(scenario: Scenario, changes: dict[str, dict[str, Any]], *,
+             source: str = "<override>") -> Scenario:
+    """The scenario with some keys set (``{"controller": {"name": "funnel"}}``), validated
+    again as a whole by `parse` (a law that does not fit the surface is refused)."""
+    import tomli_w
+
+    raw = scenario.to_dict()
+    for section, keys in changes.items():
+        raw.setdefault(section, {}).update(keys)
+    return parse(tomli_w.dumps(raw, multiline_strings=True), source=source)
+
+
 def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Scenario:
     """Validate a scenario given as TOML text."""
     if len(text) > limits.MAX_SCENARIO_BYTES:
@@ -412,17 +485,18 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
         positions=positions, viscous_friction=obj["viscous_friction"], mass=obj["mass"],
         shape=obj["shape"], size=obj["size"], friction=obj["friction"],
     )
+    # A duration that is not whole control periods ends with a shorter last period
+    # (`lsan_mj.analytic.control_steps`, the same in both engines).
     duration = cfg["run"]["duration"]
-    if duration < controller.period:
-        raise fail("[run] duration", duration, f"must be at least one control period "
-                   f"({controller.period:g} s)")
     scenario = Scenario(
         layout=layout, reference=ref0, controller=controller, objects=objects,
         actuators=ActuatorConfig(**cfg["actuators"]),
         twin=_twin(cfg["twin"]),
         tracker=TrackerConfig(**cfg["tracker"]),
         gravity=cfg["physics"]["gravity"], duration=duration, max_step=cfg["run"]["max_step"],
-        name=name or cfg["scenario"]["name"], text=text,
+        name=cfg["scenario"]["name"] if "name" in raw.get("scenario", {}) else (name or
+                                                                               "scenario"),
+        text=text,
     )
     try:
         limits.check_run(scenario)

@@ -195,6 +195,6 @@ class _StepAfter(Held):
 
     def __call__(self, positions):
         self.calls += 1
-        scale = 0.0 if self.calls <= 2 else 1.0  # calls 1-2: the settle and t = 0
+        scale = 0.0 if self.calls <= 1 else 1.0  # call 1: t = 0 (a level start)
         return controllers.Command(None, None, np.broadcast_to(
             self.heights * scale, (positions.shape[0], 2, 2)))

@@ -8,7 +8,7 @@ Built on dm_control (`dm_control.mujoco.Physics`, `dm_control.rl.control.Environ
   itself is accepted too, its non-actuator points ignored). They go to
   the position servos ``act_{ia}_{ja}`` through ``data.ctrl``, held for one control step.
 * **observation**: ``positions`` ``(N, 2)``, the objects' horizontal positions (metres) as
-  the tracker sees them (`Tracker`: sample rate, delay and Gaussian noise of
+  the tracker sees them (`lsan_mj.tracker.Tracker`: sample rate, delay and Gaussian noise of
   ``scenario.tracker``), and ``heights`` ``(A,)``, the measured slide positions (metres).
 * **control timestep**: ``scenario.controller.period``; the physics runs
   ``period / scenario.twin.timestep`` steps per action (an integer, or `ScenarioError`).
@@ -39,7 +39,8 @@ from dm_control.rl import control
 from dm_env import specs
 
 from lsan_mj.errors import TwinDivergence
-from lsan_mj.scenario import Scenario, ScenarioError, TrackerConfig
+from lsan_mj.scenario import Scenario, ScenarioError
+from lsan_mj.tracker import Tracker
 from lsan_mj.twin.names import Addresses
 
 __all__ = [
@@ -54,9 +55,6 @@ __all__ = [
 
 # Tolerance on "is an integer multiple", relative; dm_control's compute_n_steps uses 1e-8.
 _MULTIPLE_RTOL = 1e-8
-# Time comparisons between sums of timesteps and sample instants, seconds (far below any
-# timestep we use, far above the rounding of a sum of 1e6 steps of 1 ms: ~1e-10 s).
-_TIME_EPS = 1e-9
 
 
 def n_sub_steps(scenario: Scenario) -> int:
@@ -71,57 +69,6 @@ def n_sub_steps(scenario: Scenario) -> int:
     return int(k)
 
 
-class Tracker:
-    """What an overhead camera reports: samples at ``rate``, late by ``delay``, with noise.
-
-    A frame is captured at every physics step that reaches the next sample instant
-    ``k / rate`` (``rate = 0``: at every control instant ``k * period``), with independent
-    Gaussian noise of standard deviation ``noise`` per axis drawn from its own generator
-    (``seed``). At time ``t`` the controller sees the newest frame captured at or before
-    ``t - delay``; until the first frame is that old it sees the frame captured at the
-    start (the initial positions, which a real system knows when it places the objects).
-    Pure numpy.
-    """
-
-    def __init__(self, config: TrackerConfig, *, period: float):
-        self.config = config
-        self.interval = 1.0 / config.rate if config.rate > 0 else period
-        self._rng = np.random.default_rng(config.seed)
-        self._frames: collections.deque[tuple[float, np.ndarray]] = collections.deque()
-        self._k = 0
-
-    def reset(self, t: float, positions: np.ndarray) -> None:
-        """Start over at time ``t`` with a frame of ``positions`` ``(N, 2)``."""
-        self._rng = np.random.default_rng(self.config.seed)
-        self._frames.clear()
-        self._k = 0
-        self._t0 = t
-        self.capture(t, positions)
-
-    @property
-    def next_capture(self) -> float:
-        """The next sample instant, seconds."""
-        return self._t0 + self._k * self.interval
-
-    def capture(self, t: float, positions: np.ndarray) -> None:
-        """Take a frame now if a sample instant has been reached (call at every step)."""
-        if t < self.next_capture - _TIME_EPS:
-            return
-        frame = np.array(positions, float)
-        if self.config.noise > 0:
-            frame += self._rng.normal(0.0, self.config.noise, frame.shape)
-        self._frames.append((t, frame))
-        # The next instant after t (a step longer than the interval skips instants).
-        self._k = int(np.floor((t - self._t0 + _TIME_EPS) / self.interval)) + 1
-
-    def observe(self, t: float) -> np.ndarray:
-        """The frame the controller has at time ``t``, ``(N, 2)`` metres."""
-        frames, delay = self._frames, self.config.delay
-        while len(frames) > 1 and frames[1][0] + delay <= t + _TIME_EPS:
-            frames.popleft()
-        return frames[0][1].copy()
-
-
 class TwinPhysics(dm_mujoco.Physics):
     """`dm_control.mujoco.Physics` that calls ``substep_hook()`` after every ``mj_step``.
 
@@ -130,10 +77,15 @@ class TwinPhysics(dm_mujoco.Physics):
     """
 
     substep_hook: Callable[[], None] | None = None
+    end_time: float = np.inf
+    """No step goes past this time, s (a run's last control step may be shorter)."""
 
     def step(self, nstep: int = 1) -> None:
         m, d = self.model.ptr, self.data.ptr
         hook = self.substep_hook
+        if np.isfinite(self.end_time):
+            left = round((self.end_time - d.time) / m.opt.timestep)
+            nstep = max(0, min(nstep, left))
         with self.check_invalid_state():
             for _ in range(nstep):
                 mujoco.mj_step(m, d)
@@ -282,8 +234,14 @@ def make_environment(scenario: Scenario, *, physics: TwinPhysics | None = None
     physics = make_physics(scenario) if physics is None else physics
     physics.model.opt.timestep = scenario.twin.timestep
     task = ConveyorTask(scenario, physics)
-    return control.Environment(physics, task, time_limit=scenario.duration, n_sub_steps=k,
-                               legacy_step=False)
+    # The run ends at the scenario's duration, to a whole timestep: a duration that is not
+    # whole control periods ends with a shorter last step (as the analytic engine's).
+    dt = scenario.twin.timestep
+    physics.end_time = dt * max(1, round(scenario.duration / dt))
+    # Half a timestep short, so that dm_control's step count (time_limit / control step)
+    # ends on the step that reaches end_time, however the quotient rounds.
+    return control.Environment(physics, task, time_limit=physics.end_time - dt / 2,
+                               n_sub_steps=k, legacy_step=False)
 
 
 class _Monitor:
@@ -399,10 +357,11 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
             time=np.array(rec["time"]), positions=np.array(rec["positions"]),
             velocities=np.array(rec["velocities"]), observed=np.array(rec["observed"]),
             commands=np.array(rec["commands"]), heights=np.array(rec["heights"]),
-            meta={"engine": "mujoco", "scenario": scenario.text, "name": scenario.name},
+            meta={"engine": "mujoco", "scenario": scenario.to_toml(), "name": scenario.name},
         )
         final = traj.positions[-1] if len(traj.time) else scenario.objects.positions
-        summary: dict[str, Any] = {"engine": "mujoco", "controller": scenario.controller.name}
+        summary: dict[str, Any] = {"engine": "mujoco", "scenario": scenario.name,
+                                   "controller": scenario.controller.name}
         summary.update(monitor.arrivals.summary(0) if monitor else {})
         warn = physics.data.warning.number
         lost = getattr(task, "lost_at", {})
@@ -430,6 +389,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         )
         if error is not None:
             summary["diverged"] = error
+        traj.meta["summary"] = summary  # what `lsan rerun` compares against
         return traj, summary
 
     ts = env.reset()
