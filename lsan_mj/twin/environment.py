@@ -231,6 +231,10 @@ def make_environment(scenario: Scenario, *, physics: TwinPhysics | None = None
     ``physics`` defaults to `make_physics` (pass one to run a hand-made model).
     """
     k = n_sub_steps(scenario)
+    if scenario.actuators.start != "level":
+        raise ScenarioError(f"[actuators] start = {scenario.actuators.start!r}: the twin starts "
+                            "level (its objects rest on the flat surface); use \"level\" to "
+                            "compare the engines")
     physics = make_physics(scenario) if physics is None else physics
     physics.model.opt.timestep = scenario.twin.timestep
     task = ConveyorTask(scenario, physics)
