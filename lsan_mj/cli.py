@@ -135,6 +135,14 @@ def _size(text: str) -> tuple[int, int]:
     return width, height
 
 
+def _output(text: str) -> Path:
+    """An output file name (the rest is checked by `lsan_mj.io.check_outputs`); a name
+    ending in a folder separator is refused here, before `Path` drops the separator."""
+    if text == "" or text.endswith(("/", os.sep)):
+        raise argparse.ArgumentTypeError(f"{text!r}: names a folder; give a file name")
+    return Path(text)
+
+
 _DURATION = dict(lo=0.0, hi=1e6, lo_open=True, unit="s")  # limits.MAX_DURATION
 
 
@@ -172,10 +180,10 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="override [controller] name: funnel, distributed, wave, single-cell")
     p.add_argument("--duration", type=_number(**_DURATION), default=None,
                    help="override [run] duration, s")
-    p.add_argument("--out", type=Path, default=None, help="write the result as JSON here")
-    p.add_argument("--trajectory", type=Path, default=None,
+    p.add_argument("--out", type=_output, default=None, help="write the result as JSON here")
+    p.add_argument("--trajectory", type=_output, default=None,
                    help="write the time series here (.npz, format in lsan_mj/trajectory.py)")
-    p.add_argument("--plot", type=Path, default=None,
+    p.add_argument("--plot", type=_output, default=None,
                    help="write a PNG: object x and y against time, surface snapshots")
     p.add_argument("--json", action="store_true", help="print the result JSON, not a table")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
@@ -202,7 +210,7 @@ def _build_parser() -> argparse.ArgumentParser:
                        "and snapshots of the surface from a trajectory written by "
                        "`lsan run --trajectory` (or a hardware log in the same format).")
     p.add_argument("trajectory", type=Path, help="trajectory .npz")
-    p.add_argument("-o", "--out", type=Path, default=None,
+    p.add_argument("-o", "--out", type=_output, default=None,
                    help="PNG to write (default: the trajectory's name with .png)")
     p.set_defaults(func=_cmd_plot)
 
@@ -218,7 +226,7 @@ def _build_parser() -> argparse.ArgumentParser:
                        description="Generate the twin's MJCF with mujoco.MjSpec and write it "
                        "(models/README.md: lsan model NAME -o models/NAME.xml).")
     _scenario_arg(p)
-    p.add_argument("-o", "--out", type=Path, default=None,
+    p.add_argument("-o", "--out", type=_output, default=None,
                    help="write the XML here (default: print it)")
     p.set_defaults(func=_cmd_model)
 
@@ -239,7 +247,7 @@ def _build_parser() -> argparse.ArgumentParser:
 
 def _video_args(p: argparse.ArgumentParser, *, video_flag: bool, fps: float) -> None:
     if video_flag:
-        p.add_argument("--video", type=Path, default=None, metavar="OUT.mp4",
+        p.add_argument("--video", type=_output, default=None, metavar="OUT.mp4",
                        help="film the run (off-screen; the analytic model's prediction "
                        "drawn as ghost markers on a MuJoCo run)")
     p.add_argument("--camera", choices=CAMERAS, default="three-quarter",

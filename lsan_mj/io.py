@@ -119,7 +119,7 @@ def check_outputs(outputs: Iterable[tuple[str, str | Path | None, tuple[str, ...
                             + " (the file format written)")
         try:
             mode = os.stat(target).st_mode
-        except FileNotFoundError:
+        except (FileNotFoundError, NotADirectoryError):  # the folders are checked below
             mode = None
         except OSError as e:
             raise UserError(f"{flag} {shown}: cannot use this path ({e.strerror})") from None

@@ -1,0 +1,217 @@
+"""Fuzz: a few hundred malformed scenarios and command lines, generated from a fixed seed,
+run in-process through `lsan_mj.cli.main`.
+
+Every case must end either in a correct run (exit 0, no error line) or in exactly one
+stderr line ``lsan: error: ...`` with exit 2: never an exception, a traceback, a numpy
+warning or a hang. The run-size limits are made small here (`lsan_mj.limits`), so that
+whatever is accepted runs in milliseconds and the whole test stays within seconds.
+"""
+
+import os
+import random
+import time
+import warnings
+
+import pytest
+
+from lsan_mj import limits
+from lsan_mj import scenario as sc
+from lsan_mj.cli import main
+
+SEED = 20261216
+SCENARIOS = 400
+COMMAND_LINES = 200
+
+BASE = {
+    "surface": {"columns": 3, "rows": 2, "cell": [1.0, 1.0], "stroke": 0.5},
+    "reference": {"cell": [2, 1]},
+    "controller": {"name": "wave", "period": 0.05},
+    "objects": {"positions": [[0.5, 1.5], [2.5, 0.5]], "viscous_friction": 0.5},
+    "run": {"duration": 0.5},
+}
+
+HUGE = int("1" + "0" * 400)
+NASTY = [HUGE, -HUGE, 0, -1, 1, 2, 10**9, 10**18, 0.0, -0.0, 1e-320, 5e-324, 1e-9, 1e300,
+         -1e300, 1.7e308, float("inf"), float("-inf"), float("nan"), True, False, "", "x",
+         "wave", "#.#\n###", "\U0001f600", "\x00", [], [1], [1, 2], [1, 2, 3], [[1, 2]],
+         [[0.5, 0.5]], ["a", "b"], [1e300, 1e300], [0, 0], [-1, 5], {"a": 1}, 0.3, 2.5, 1e3,
+         1e-4, 1e6]
+
+
+def _toml_value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        if v != v:
+            return "nan"
+        if v in (float("inf"), float("-inf")):
+            return "inf" if v > 0 else "-inf"
+        return repr(v)
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, str):
+        return '"' + v.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") \
+            .replace("\x00", "\\u0000") + '"'
+    if isinstance(v, list):
+        return "[" + ", ".join(_toml_value(x) for x in v) + "]"
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k} = {_toml_value(x)}" for k, x in v.items()) + "}"
+    raise TypeError(v)
+
+
+def _toml(raw: dict) -> str:
+    out = []
+    for section, table in raw.items():
+        out.append(f"[{section}]")
+        out += [f"{k} = {_toml_value(v)}" for k, v in table.items()]
+    return "\n".join(out) + "\n"
+
+
+def _scenario_case(rng: random.Random) -> bytes:
+    raw = {s: dict(t) for s, t in BASE.items()}
+    for _ in range(rng.randint(1, 3)):
+        kind = rng.random()
+        if kind < 0.75:  # a schema key set to a nasty or random value
+            section = rng.choice(list(sc.SCHEMA))
+            key = rng.choice(list(sc.SCHEMA[section]))
+            value = rng.choice(NASTY) if rng.random() < 0.7 else 10 ** rng.uniform(-12, 12)
+            raw.setdefault(section, {})[key] = value
+            if key in ("mask", "preset", "count"):  # one of the alternatives only
+                raw["surface" if key != "count" else "objects"].pop(
+                    "columns" if key != "count" else "positions", None)
+                if key != "count":
+                    raw["surface"].pop("rows", None)
+        elif kind < 0.85:  # an unknown key or section
+            raw.setdefault(rng.choice(["surface", "objects", "twin", "nosuch"]), {})["zz"] = 1
+        elif kind < 0.95:  # a key removed
+            section = rng.choice(list(raw))
+            if raw[section]:
+                raw[section].pop(rng.choice(list(raw[section])))
+        else:  # deep nesting
+            raw["objects"]["positions"] = [[[[[[0.5]]]]]]
+    data = _toml(raw).encode()
+    kind = rng.random()
+    if kind < 0.05:
+        data = data[: rng.randrange(len(data))]  # truncated
+    elif kind < 0.08:
+        data = data.decode().encode("utf-16")
+    elif kind < 0.11:
+        k = rng.randrange(len(data))
+        data = data[:k] + bytes([rng.randrange(256)]) + data[k + 1:]  # one byte changed
+    elif kind < 0.12:
+        data = b"mask = " + b"[" * 5000 + b"]" * 5000
+    return data
+
+
+FLAG_VALUES = {  # flag: (good values, bad values)
+    "--duration": (["1", "0.2", "1e-3"], ["0", "-1", "1e9", "inf", "nan", "x", "1e-300"]),
+    "--engine": (["analytic"], ["bullet", ""]),
+    "--controller": (["funnel", "distributed", "wave"], ["single-cell", "zigzag", ""]),
+    "--speed": (["1", "1e6"], ["1e-6", "inf", "0", "-2", "nan"]),
+    "--fps": (["5", "240"], ["0", "241", "inf", "nan", "-1"]),
+    "--size": (["16x16", "32x24"], ["15x16", "0x0", "640by480", "99999x2", "x", ""]),
+    "--object-scale": (["1", "100"], ["0.5", "inf", "101", "nan"]),
+    "--camera": (["top", "side"], ["fish-eye"]),
+}
+OUT_FLAGS = ["--out", "--trajectory", "--plot", "--video"]
+
+
+def _command_case(rng: random.Random, tmp) -> list[str]:
+    command = rng.choice(["run"] * 6 + ["check-kinematics", "model", "plot", "demo",
+                          "analyze", "nosuch"])
+    scenario = rng.choice([str(tmp / "good.toml")] * 3 + ["track10", "nosuch.toml", str(tmp),
+                                                        str(tmp / "pipe")])
+    args = [command]
+    if command in ("run", "check-kinematics", "model", "analyze"):
+        args.append(scenario)
+    if command == "plot":
+        args.append(rng.choice([str(tmp / "good.toml"), str(tmp / "none.npz"), str(tmp)]))
+    if command == "check-kinematics":
+        args += rng.choice([["--configs", "1e9"], ["--configs", "0"], ["--seed", "-1"],
+                            ["--configs", "x"], ["--seed", str(HUGE)]])
+    if command == "model":
+        args += ["-o", rng.choice([str(tmp), str(tmp / "pipe"), "/proc/m.xml", "/dev/null",
+                                   str(tmp / "d") + "/"])]
+    if command == "demo":
+        args += rng.choice([["--out-dir", str(tmp / "pipe")], ["--video-duration", "-1"],
+                            ["--duration", "inf"], ["--out-dir", "/proc/x"]])
+    if command == "run":
+        for flag in rng.sample(list(FLAG_VALUES), rng.randint(1, 4)):
+            good, bad = FLAG_VALUES[flag]
+            args += [flag, rng.choice(good if rng.random() < 0.8 else bad)]
+        if "--duration" not in args:
+            args += ["--duration", "0.2"]
+        for flag in rng.sample(OUT_FLAGS, rng.choice([0, 0, 1, 2])):
+            args += [flag, rng.choice([str(tmp), str(tmp / "pipe"), "/dev/null",
+                                       "/proc/r.out", str(tmp / "x.txt"), str(tmp / "o.png"),
+                                       str(tmp / "o.mp4"), str(tmp) + "/"])]
+        if "--video" in args and "--engine" in args and "mujoco" in args:
+            args.remove("mujoco")  # the twin is not fuzzed here (seconds per case)
+        args.append("--quiet")
+    return args
+
+
+def _check(args, code, err, elapsed):
+    lines = err.splitlines()
+    if code == 0:
+        assert not any(ln.startswith("lsan: error") for ln in lines), (args, err)
+    else:
+        assert code == 2, (args, code, err)
+        errors = [ln for ln in lines if ln.strip()]
+        assert len(errors) == 1 and errors[0].startswith("lsan: error: "), (args, err)
+    assert "Traceback" not in err, (args, err)
+    assert elapsed < 5.0, (args, elapsed)  # a hang shows as a slow case
+
+
+@pytest.fixture
+def small_limits(monkeypatch):
+    """Limits small enough that any accepted run takes milliseconds."""
+    for name, value in (("MAX_CONTROL_STEPS", 400), ("MAX_PIECES", 4000),
+                        ("MAX_TRAJECTORY_BYTES", 4 * 2**20), ("MAX_TWIN_CELLS", 0),
+                        ("MAX_TWIN_STEPS", 0), ("MAX_VIDEO_FRAMES", 0)):
+        monkeypatch.setattr(limits, name, value)
+
+
+def test_fuzzed_scenarios_end_in_one_line_or_a_run(tmp_path, capsys, small_limits):
+    rng = random.Random(SEED)
+    outcomes = {0: 0, 2: 0}
+    path = tmp_path / "f.toml"
+    for _ in range(SCENARIOS):
+        data = _scenario_case(rng)
+        path.write_bytes(data)
+        args = ["run", str(path), "--quiet"]
+        t0 = time.monotonic()
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")  # a numpy warning fails the case
+            try:
+                code = main(args)
+            except BaseException as e:  # noqa: BLE001
+                pytest.fail(f"{type(e).__name__}: {e} on\n{data[:2000]!r}")
+        out = capsys.readouterr()
+        _check(data[:2000], code, out.err, time.monotonic() - t0)
+        outcomes[code] += 1
+    # The generator makes both kinds (a fuzz that only ever errs tests little).
+    assert outcomes[0] >= 20 and outcomes[2] >= 150, outcomes
+
+
+def test_fuzzed_command_lines_end_in_one_line_or_a_run(tmp_path, capsys, small_limits,
+                                                       monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "good.toml").write_text(_toml(BASE))
+    os.mkfifo(tmp_path / "pipe")
+    rng = random.Random(SEED + 1)
+    outcomes = {0: 0, 2: 0}
+    for _ in range(COMMAND_LINES):
+        args = _command_case(rng, tmp_path)
+        t0 = time.monotonic()
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            try:
+                code = main(args)
+            except BaseException as e:  # noqa: BLE001
+                pytest.fail(f"{type(e).__name__}: {e} on {args}")
+        out = capsys.readouterr()
+        _check(args, code, out.err, time.monotonic() - t0)
+        outcomes[code] += 1
+    assert outcomes[0] >= 10 and outcomes[2] >= 100, outcomes
+    assert (tmp_path / "pipe").exists() and not (tmp_path / "pipe").is_file()
