@@ -197,10 +197,10 @@ def _build_parser() -> argparse.ArgumentParser:
                        "identical, 1 when some differ (listed on stderr).")
     p.add_argument("saved", type=Path, metavar="T.npz",
                    help="trajectory written by lsan run --trajectory")
-    p.add_argument("--out", type=Path, default=None, help="write the new result as JSON here")
-    p.add_argument("--trajectory", type=Path, default=None,
+    p.add_argument("--out", type=_output, default=None, help="write the new result as JSON here")
+    p.add_argument("--trajectory", type=_output, default=None,
                    help="write the new time series here (not the file read)")
-    p.add_argument("--plot", type=Path, default=None, help="write a PNG of the new run")
+    p.add_argument("--plot", type=_output, default=None, help="write a PNG of the new run")
     p.add_argument("--json", action="store_true", help="print the result JSON, not a table")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=_cmd_rerun)
