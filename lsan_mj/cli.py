@@ -55,6 +55,13 @@ def main(argv: list[str] | None = None) -> int:
             if traj_path is not None and e.trajectory is not None:
                 e.trajectory.save(traj_path)
                 saved.append(str(traj_path))
+            log_path = getattr(args, "log", None)
+            if log_path is not None and e.trajectory is not None:
+                from lsan_mj import scenario as sc
+
+                _write_log(log_path, e.trajectory,
+                           sc.parse(e.trajectory.meta["scenario"]).layout)
+                saved.append(str(log_path))
             if out_path is not None and e.summary is not None:
                 _write_json(out_path, e.summary)
                 saved.append(str(out_path))
@@ -183,6 +190,10 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=_output, default=None, help="write the result as JSON here")
     p.add_argument("--trajectory", type=_output, default=None,
                    help="write the time series here (.npz, format in lsan_mj/trajectory.py)")
+    p.add_argument("--log", type=_output, default=None, metavar="FILE.csv",
+                   help="write the run log here (CSV, one row per control step: commands, "
+                   "measured heights, tracked positions; format in lsan_mj/runlog.py), the "
+                   "input of `lsan identify`")
     p.add_argument("--plot", type=_output, default=None,
                    help="write a PNG: object x and y against time, surface snapshots")
     p.add_argument("--json", action="store_true", help="print the result JSON, not a table")
@@ -242,6 +253,19 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="random seed, >= 0 (default: 0)")  # limits.MAX_SEED
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_check_kinematics)
+
+    p = sub.add_parser("identify", help="estimate friction, viscous term and actuator lag "
+                       "from a run log (mujoco.sysid)",
+                       description="Replay a run log (lsan run --log, or the hardware "
+                       "bridge's) through the twin's model of SCENARIO and fit the objects' "
+                       "Coulomb friction, the viscous term b_f and the actuators' time "
+                       "constant with mujoco.sysid; prints each estimate with its 95%% "
+                       "confidence interval. Needs the mujoco[sysid] extra.")
+    p.add_argument("log", type=Path, help="run log, CSV (format in lsan_mj/runlog.py)")
+    _scenario_arg(p)
+    p.add_argument("--out", type=_output, default=None, help="write the estimates as JSON here")
+    p.add_argument("--json", action="store_true", help="print JSON, not a table")
+    p.set_defaults(func=_cmd_identify)
     return parser
 
 
@@ -370,9 +394,11 @@ def _run_and_report(scenario, engine: str, args) -> int:
 
     progress = not (args.quiet or args.json)
     video = getattr(args, "video", None)
+    log = getattr(args, "log", None)
     config = _video_config(args, scenario) if video is not None else None
     _check_run(scenario, engine, config)
     io.check_outputs([("--out", args.out, ()), ("--trajectory", args.trajectory, ()),
+                      ("--log", log, (".csv",)),
                       ("--plot", args.plot, (".png",)), ("--video", video, (".mp4",))])
     if config is not None:
         code = _start_gl(args)
@@ -386,6 +412,8 @@ def _run_and_report(scenario, engine: str, args) -> int:
         result = _run_engine(scenario, engine, progress=progress)
     if args.trajectory is not None:
         result.trajectory.save(args.trajectory)
+    if log is not None:
+        _write_log(log, result.trajectory, scenario.layout)
     if args.out is not None:
         _write_json(args.out, result.summary)
     if args.plot is not None:
@@ -454,6 +482,32 @@ def _cmd_check_kinematics(args) -> int:
     print(f"corner residual  rms {r['residual_rms_mm']:.3f} mm, max {r['residual_max_mm']:.3f} mm")
     print(f"height error     max {r['height_error_max_mm']:.3f} mm")
     print(f"MuJoCo warnings  {r['warnings']}")
+    return 0
+
+
+def _cmd_identify(args) -> int:
+    from lsan_mj import io
+    from lsan_mj import scenario as sc
+    from lsan_mj.validate import identify
+
+    scenario = sc.load(args.scenario)
+    identify.require_sysid()
+    io.check_outputs([("--out", args.out, ())])
+    log = identify.read_log(args.log, scenario)
+    result = identify.identify(scenario, log)
+    out = {"log": str(args.log), "scenario": scenario.text, **result.to_dict()}
+    if args.out is not None:
+        _write_json(args.out, out)
+    if args.json:
+        print(json.dumps(out, indent=2))
+        return 0
+    print(f"{'parameter':<18}{'start':>10}{'estimate':>12}{'95% interval':>16}  unit")
+    for e in result.estimates.values():
+        ci = f"+/- {e.interval:.2g}"
+        print(f"{e.name:<18}{e.start:>10.4g}{e.value:>12.5g}{ci:>16}  {e.unit or '-'}")
+    print(f"{result.rows} log rows over {result.duration:.2f} s, {result.rollouts} rollouts; "
+          f"residual rms: heights {1e3 * result.rms_height:.3f} mm, positions "
+          f"{1e3 * result.rms_position:.3f} mm")
     return 0
 
 
@@ -583,6 +637,12 @@ def _summary_table(rows: list[tuple[dict, object]]) -> str:
                              "run stopped there")
     lines.append("inside: objects inside the reference cell at the end")
     return "\n".join(lines)
+
+
+def _write_log(path: Path, traj, layout) -> None:
+    from lsan_mj import runlog
+
+    runlog.write_trajectory(path, traj, layout)
 
 
 def _write_json(path: Path, obj) -> None:

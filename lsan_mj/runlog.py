@@ -30,7 +30,7 @@ import numpy as np
 
 from lsan_mj.layout import Layout
 
-__all__ = ["RunLog", "columns", "read"]
+__all__ = ["RunLog", "columns", "read", "write_trajectory"]
 
 
 def columns(layout: Layout, n_objects: int) -> list[str]:
@@ -77,6 +77,23 @@ class RunLog:
 
     def __exit__(self, *exc) -> None:
         self.close()
+
+
+def write_trajectory(path: str | Path, traj, layout: Layout) -> None:
+    """Write a run's `lsan_mj.trajectory.Trajectory` as a log (``lsan run --log``): one
+    ``step`` row per control instant with the commands, the measured heights and the
+    positions the controller was given (``observed``: the tracker's, noise and delay
+    included). Written to a temporary file and renamed, so a failed write loses nothing."""
+    path = Path(path)
+    part = path.with_name(f".{path.name}.part")
+    try:
+        with RunLog(part, layout, traj.observed.shape[1]) as log:
+            for k, t in enumerate(traj.time):
+                log.row(float(t), "step", commands=traj.commands[k], heights=traj.heights[k],
+                        positions=traj.observed[k])
+        part.replace(path)
+    finally:
+        part.unlink(missing_ok=True)
 
 
 def _fields(values: Iterable[float] | None, count: int) -> list[str]:

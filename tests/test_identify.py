@@ -1,0 +1,118 @@
+"""Run logs from both engines (`lsan run --log`) and identification from them (`lsan
+identify`, mujoco.sysid): known parameters recovered from a twin log with tracker noise."""
+
+import dataclasses
+
+import mujoco.sysid
+import numpy as np
+import pytest
+
+from lsan_mj import runlog
+from lsan_mj import scenario as sc
+from lsan_mj.cli import main
+from lsan_mj.twin import run as twin_run
+from lsan_mj.validate import identify
+
+# A box sliding down one long cell (funnel law on S(2,1)): tan 0.1 > mu 0.05, so it slides
+# all the way, from rest, behind actuators with a 0.3 s lag, tracked with 1 mm of noise.
+# No seam is crossed within the log (a box on a fold makes the cost rugged; README).
+SLIDE = """
+[scenario]
+name = "ident_slide"
+[surface]
+columns = 2
+rows = 1
+cell = [1.0, 0.3]
+stroke = 0.1
+[reference]
+cell = [1, 1]
+[controller]
+name = "funnel"
+a = 1.0
+period = 0.05
+[objects]
+positions = [[1.85, 0.15]]
+shape = "box"
+size = 0.03
+mass = 0.2
+friction = 0.05
+viscous_friction = 1.0
+[actuators]
+time_constant = 0.3
+[tracker]
+noise = 0.001
+[twin]
+timestep = 0.005
+[run]
+duration = 1.5
+"""
+TRUE = {"friction": 0.05, "viscous_friction": 1.0, "time_constant": 0.3}
+
+
+@pytest.fixture(scope="module")
+def slide_log(tmp_path_factory):
+    scenario = sc.parse(SLIDE)
+    path = tmp_path_factory.mktemp("ident") / "slide.csv"
+    result = twin_run(scenario)
+    runlog.write_trajectory(path, result.trajectory, scenario.layout)
+    return scenario, path, result.trajectory
+
+
+@pytest.mark.parametrize("engine", ["analytic", "mujoco"])
+def test_run_log_holds_every_control_step_of_either_engine(tmp_path, engine):
+    path = tmp_path / "run.csv"
+    traj_path = tmp_path / "run.npz"
+    assert main(["run", "prototype_t", "--engine", engine, "--duration", "0.5", "--quiet",
+                 "--log", str(path), "--trajectory", str(traj_path)]) == 0
+    from lsan_mj.trajectory import Trajectory
+
+    traj = Trajectory.load(traj_path)
+    scenario = sc.load("prototype_t")
+    header, events, values = runlog.read(path)
+    assert header == runlog.columns(scenario.layout, 2)
+    assert events == ["step"] * len(traj)
+    mask = scenario.layout.actuator_mask
+    a = int(mask.sum())
+    np.testing.assert_array_equal(values[:, 0], traj.time)
+    np.testing.assert_array_equal(values[:, 1:1 + a], traj.commands[:, mask])
+    np.testing.assert_array_equal(values[:, 1 + a:1 + 2 * a], traj.heights[:, mask])
+    np.testing.assert_array_equal(values[:, 1 + 2 * a:], traj.observed.reshape(len(traj), -1))
+
+
+def test_identify_recovers_friction_viscous_term_and_lag_within_5_percent(slide_log):
+    scenario, path, traj = slide_log
+    # The log's positions carry the tracker's noise (1 mm), the commands are the loop's.
+    noise = traj.observed - traj.positions
+    assert 0.7e-3 < noise[1:].std() < 1.3e-3
+    # Start 40 % off in friction and viscous term, 33 % in the lag.
+    start = scenario.with_objects(friction=0.07, viscous_friction=0.6)
+    start = start.replace(actuators=dataclasses.replace(start.actuators, time_constant=0.2))
+    result = identify.identify(start, identify.read_log(path, start))
+    for name, true in TRUE.items():
+        e = result.estimates[name]
+        assert abs(e.value - true) <= 0.05 * true, (name, e)
+        # sysid's 95 % interval: finite, informative, and it holds the truth.
+        assert 0 < e.interval < 0.1 * true, (name, e)
+        assert abs(e.value - true) <= e.interval, (name, e)
+    # The fit explains the positions down to the tracker's noise.
+    assert result.rms_position < 1.2e-3
+
+
+def test_identify_cli_prints_estimates_and_rejects_a_log_of_another_surface(
+        slide_log, capsys):
+    _, path, _ = slide_log
+    assert main(["identify", str(path), "-"]) == 2  # no such scenario
+    capsys.readouterr()
+    assert main(["identify", str(path), "prototype_t"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert "columns do not match prototype_t" in err and "10 actuators" in err
+
+
+def test_identify_says_when_the_sysid_extra_is_missing(slide_log, monkeypatch, capsys):
+    _, path, _ = slide_log
+    # Without the extra, `import mujoco.sysid` succeeds and the module is empty.
+    monkeypatch.delattr(mujoco.sysid, "optimize")
+    assert main(["identify", str(path), "prototype_t"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and 'pip install "mujoco[sysid]"' in err
