@@ -15,7 +15,7 @@ class Distributed(MultiCellLaw):
 
     ``DZ1[I] = a l / |C_l|`` for occupied ``I < Ir``, ``-a l / |C_r|`` for occupied
     ``I > Ir``, else 0; rows likewise with ``b`` and ``|R_d|``, ``|R_u|`` (the paper's
-    ``R_l``, ``R_r`` are typos, see paper-notes.md).
+    ``R_l``, ``R_r`` are typos, docs/paper.md, correction 3).
     """
 
     def drops(self, positions):

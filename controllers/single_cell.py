@@ -18,7 +18,8 @@ class SingleCell:
     ``DZ1 = -K_x sat_Mx(e_x)``, ``DZ2 = -K_y sat_My(e_y)`` with ``e = p - p_ref`` and
     ``|DZ| <= l/2``. The paper writes ``+K sat(e)``; with its own sign conventions
     (``DZ1 > 0`` drives the object towards +x) that pushes the object away, so the sign
-    is flipped (paper-notes.md; shown by simulation in tests/test_controllers.py).
+    is flipped (docs/paper.md, correction 1; shown by simulation in
+    tests/test_controllers.py).
 
     Attributes:
       stroke: ``l``, metres.

@@ -15,7 +15,7 @@ class Wave(MultiCellLaw):
 
     ``DZ1[I] = a l`` at ``I = min(C_l)``, ``-a l`` at ``I = max(C_r)``, else 0; rows
     ``b l`` at ``min(R_d)``, ``-b l`` at ``max(R_u)`` (the paper's ``min(R_r)`` is a
-    typo, see paper-notes.md).
+    typo, docs/paper.md, correction 4).
     """
 
     def drops(self, positions):

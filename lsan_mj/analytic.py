@@ -96,7 +96,7 @@ def control_steps(duration: float, period: float) -> tuple[int, float]:
 
 def simulate(
     layout: Layout,
-    law: Callable[[np.ndarray], controllers.Command],
+    law: controllers.Controller,
     positions: np.ndarray,
     *,
     reference: tuple[int, int],

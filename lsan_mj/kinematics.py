@@ -3,7 +3,7 @@
 Every function broadcasts over leading batch axes. Heights are actuator tip heights on
 the full ``(n+1, m+1)`` actuator grid (see `lsan_mj.layout` for the index conventions);
 equation labels are those of the paper's LaTeX source, corrected as
-``shared/docs/paper-notes.md`` says.
+``docs/paper.md`` says.
 """
 
 from __future__ import annotations
@@ -187,7 +187,8 @@ def height_at(
 def length_update(
     dz1: np.ndarray, dz2: np.ndarray, reference: tuple[int, int]
 ) -> np.ndarray:
-    """Actuator heights from per-column and per-row drops, eqs. ``Z_IA_A`` and ``Z_JA_A``.
+    """Actuator heights from per-column and per-row drops, eqs. ``Z_IA_A`` and ``Z_JA_A``
+    (the sums' limits as docs/paper.md, correction 5, reads them).
 
     ``z[ia, ja] = zc[ia] + zr[ja]`` with ``zc[ia] = sum_{k=ia}^{ir-1} DZ1[k]`` for
     ``ia <= ir`` and ``zc[ia] = -sum_{k=ir+1}^{ia-1} DZ1[k]`` for ``ia >= ir+1`` (0-based);
@@ -216,7 +217,7 @@ def _edge_heights(drop: np.ndarray, r: int) -> np.ndarray:
 
 def single_cell_heights(dz1: np.ndarray, dz2: np.ndarray, stroke: float) -> np.ndarray:
     """Corner heights that tilt one cell about its mid-axes (Section "Elementary Reference
-    Point Control"; the paper's ``Z4`` line corrected as paper-notes.md says).
+    Point Control"; the paper's ``Z4`` line corrected, docs/paper.md, correction 2).
 
     ``Z1 = l/2 + DZ1/2 + DZ2/2``, ``Z2 = l/2 - DZ1/2 + DZ2/2``, ``Z4 = l/2 + DZ1/2 - DZ2/2``,
     ``Z3 = Z2 + Z4 - Z1``.

@@ -2,7 +2,7 @@
 
 A layout is a set of rectangular cells on an ``n x m`` grid (``n`` columns along x, ``m``
 rows along y) carried by the tips of an ``(n+1) x (m+1)`` grid of vertical actuators
-(paper, Section "System Description"; conventions in ``shared/docs/paper-notes.md``).
+(paper, Section "System Description"; conventions in ``docs/paper.md``).
 
 Index conventions used everywhere in this package (0-based in code, 1-based in the paper
 and in scenario files):

@@ -68,7 +68,7 @@ LAW_COLORS = {"funnel": "tab:gray", "distributed": "tab:blue", "wave": "tab:red"
 # the distributed algorithm 130 sec, and the baseline funnel takes 200 sec to converge."
 PAPER = {"wave": 70.0, "distributed": 130.0, "funnel": 200.0}
 
-# Paper, Section "Numerical Simulations" (S(5,6)) and paper-notes.md.
+# Paper, Section "Numerical Simulations" (S(5,6)) and docs/paper.md.
 B_F = 0.1  # 1/s, viscous friction b_f
 G_SI = 9.81  # m/s^2
 CM = 100.0  # length units per metre in the cm reading

@@ -88,3 +88,22 @@ def test_single_cell_pushes_towards_the_target_and_saturates():
 def test_bad_split_is_refused():
     with pytest.raises(ValueError, match="a \\+ b = 1"):
         controllers.Wave(layout=Layout.grid(2, 2), reference=(0, 0), a=0.5, b=0.6)
+
+
+@pytest.mark.parametrize("name", sorted(controllers.LAWS))
+def test_every_law_is_a_controller_with_the_protocols_shapes(name):
+    from lsan_mj.scenario import parse
+
+    surface = "columns = 1\nrows = 1" if name == "single-cell" else "columns = 4\nrows = 3"
+    count = 1 if name == "single-cell" else 5
+    sc = parse(f'[surface]\n{surface}\n[reference]\ncell = [1, 1]\n[controller]\nname = '
+               f'"{name}"\n[objects]\ncount = {count}\n')
+    law = controllers.make(sc)
+    assert isinstance(law, controllers.Controller)
+    n, m = sc.layout.n, sc.layout.m
+    pos = np.stack([sc.objects.positions, sc.objects.positions[::-1]])  # a batch of 2
+    cmd = law(pos)
+    assert isinstance(cmd, controllers.Command)
+    assert cmd.dz1.shape == (2, n) and cmd.dz2.shape == (2, m)
+    assert cmd.heights.shape == (2, n + 1, m + 1)
+    assert isinstance(getattr(law, "cell_based", False), bool)

@@ -87,8 +87,8 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
       scenario: the run description; its layout, actuators, objects, gravity and twin
         settings are used.
       open_chain: build each panel on its own slide and two hinges, driven directly.
-      seam: panel plate design, ``"overlap"`` (default), ``"bevel"``, ``"corner"`` or
-        ``"exact"`` (`panel_params`, docs/seams.md).
+      seam: panel plate design, ``"corner"`` (the default, `DEFAULT_SEAM`), ``"overlap"``,
+        ``"bevel"`` or ``"exact"`` (`panel_params`, docs/seams.md).
       with_objects: add the scenario's objects (False: the bare surface, for checks).
     """
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
