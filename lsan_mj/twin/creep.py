@@ -49,6 +49,7 @@ def rest_test(shape: str, size: float, mass: float, mu: float, tan_theta: float,
     surface, not a drift of the held panel). Positive downhill.
     """
     from lsan_mj.twin.model import build_model, object_geometry
+    from lsan_mj.twin.names import Addresses
 
     twin = sc.TwinConfig() if twin is None else twin
     side = max(40.0 * size, 1.0)
@@ -81,8 +82,9 @@ solref = [{solref}]
     m = build_model(s)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
-    for name, z in (("act_0_0", h), ("act_0_1", h), ("act_1_0", 0.0), ("act_1_1", 0.0)):
-        d.ctrl[m.actuator(name).id] = z
+    names = Addresses(m, s.layout, 1)
+    west = s.layout.actuators[:, 0] == 0
+    d.ctrl[names.actuators] = np.where(west, h, 0.0)  # the west edge up: tilted along x
     mujoco.mj_step(m, d, round(_TILT_TIME / m.opt.timestep))
     theta = np.arctan(tan_theta)
     rest, _ = object_geometry(shape, size)
@@ -90,17 +92,17 @@ solref = [{solref}]
     downhill = np.array([np.cos(theta), 0.0, -np.sin(theta)])
     # A quarter side downhill of the high west edge, a quarter side north of the south edge.
     start = np.array([0.0, 0.25 * side, h]) + 0.25 * side * downhill + rest * normal
-    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    adr = names.object_qpos[0]
     d.qpos[adr : adr + 3] = start
     quat = np.zeros(4)
     mujoco.mju_axisAngle2Quat(quat, [0.0, 1.0, 0.0], theta)
     d.qpos[adr + 3 : adr + 7] = quat
-    sp = m.jnt_qposadr[m.joint("obj_0_spin").id]
+    sp = names.object_spin_qpos[0]
     d.qpos[sp : sp + 4] = [1, 0, 0, 0]
-    d.qvel[m.jnt_dofadr[m.joint("obj_0").id] :] = 0.0
+    d.qvel[names.object_qvel[0] :] = 0.0
     mujoco.mj_forward(m, d)
     mujoco.mj_step(m, d, round(settle / m.opt.timestep))
-    cell = m.body("cell_0_0").id
+    cell = names.panel_bodies[0]
 
     def along_panel() -> float:  # the object's downhill coordinate in the panel's frame
         mujoco.mj_kinematics(m, d)
