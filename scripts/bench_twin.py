@@ -315,8 +315,10 @@ def main() -> None:
     parts = []
     if rtf:
         bare, loop = rtf["as built"]
+        newton = rtf["Newton solver"][1]
+        # The CG-against-Newton speed-up that README, models/README.md and build.py quote.
         parts.append(f"RTF S(5,6) {loop:.1f} closed loop ({bare:.1f} bare mj_step), Newton "
-                     f"{rtf['Newton solver'][1]:.1f}")
+                     f"{newton:.1f}: CG {loop / newton:.2f}x faster closed loop")
     if scal:
         cells, times = scal
         parts.append("step us " + ", ".join(

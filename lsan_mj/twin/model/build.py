@@ -106,9 +106,11 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     # any damping); MuJoCo docs, "Numerical integration".
     opt.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     # CG instead of MuJoCo's default Newton: the constraint solve is 93 % of mj_step and
-    # Newton's Hessian factorization grows ~ cells^2 (scripts/bench_twin.py: exponent
-    # 1.99 Newton, 1.1 CG; S(5,6) at 5 ms: 771 vs 491 us/step); same tolerance, same
-    # solution (tests unchanged).
+    # Newton's Hessian factorization grows faster with the cells. One run of
+    # scripts/bench_twin.py (README, Benchmarks): 1.9x faster closed loop on S(5,6) (60 s
+    # of the wave law, 14.0 s against 26.1 s wall), step time ~ cells^1.14 against
+    # Newton's ^1.70. Same tolerance; on the chaotic S(5,6) the two solvers' trajectories
+    # part (wave converged_at 15.6 s CG, 19.9 s Newton, in that run).
     opt.solver = mujoco.mjtSolver.mjSOL_CG
     opt.cone = (mujoco.mjtCone.mjCONE_ELLIPTIC if twin.cone == "elliptic"
                 else mujoco.mjtCone.mjCONE_PYRAMIDAL)
