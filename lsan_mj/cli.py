@@ -266,6 +266,7 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", type=_output, default=None, help="write the estimates as JSON here")
     p.add_argument("--json", action="store_true", help="print JSON, not a table")
     p.set_defaults(func=_cmd_identify)
+    _sweep_commands(sub)
     return parser
 
 
@@ -651,6 +652,91 @@ def _write_json(path: Path, obj) -> None:
     write_json(path, obj)
 
 
+
+
+
+
+# -- sweep commands (lsan_mj/validate/) --------------------------------------------------
+
+
+def _sweep_commands(sub) -> None:
+    p = sub.add_parser(
+        "friction-sweep", help="break-away map: which slopes start objects sliding (twin)",
+        description="Run many twins at once (mujoco.batch: per-simulation friction and "
+        "gravity tilt) over friction coefficient x object shape x split a/b x slope; write "
+        "points.csv, boundary.csv (the break-away boundary against tan(theta) = mu), "
+        "break_away.png, recommendation.md (which laws and splits break static friction on "
+        "every cell, smallest stroke, largest cell) and results.jsonl into --out.")
+    _scenario_arg(p)
+    p.add_argument("--mu", type=float, nargs="+", default=None,
+                   help="friction coefficients (default: the scenario's)")
+    p.add_argument("--shapes", nargs="+", default=None,
+                   help="object shapes: sphere, box, cylinder, half-sphere (default: the "
+                   "scenario's)")
+    p.add_argument("--splits", type=float, nargs="+", default=None,
+                   help="shares a of the drop along x, b = 1 - a (default: 1 0.75 0.5)")
+    p.add_argument("--slopes", type=float, nargs="+", default=None,
+                   help="tan(theta) values (default: 0.5-1.5 x each mu, dense near mu)")
+    p.add_argument("--laws", nargs="+", default=["funnel", "distributed", "wave"],
+                   help="laws the recommendation covers (default: all three)")
+    p.add_argument("--contact", default="friction",
+                   help="[twin] contact mode of the sweep (default: %(default)s)")
+    _runner_args(p)
+    p.set_defaults(func=_cmd_friction_sweep)
+
+
+def _runner_args(p) -> None:
+    p.add_argument("--out", type=Path, required=True, metavar="DIR",
+                   help="folder for results.jsonl, tables and plots")
+    p.add_argument("--resume", action="store_true",
+                   help="continue the sweep in --out (finished points are not redone)")
+    p.add_argument("--threads", type=int, default=1,
+                   help="mujoco.batch threads inside one task (default: %(default)s)")
+    p.add_argument("--jobs", type=int, default=1,
+                   help="joblib processes across tasks, -1: every core (default: %(default)s)")
+    p.add_argument("--batch", type=int, default=32,
+                   help="simulations per task (default: %(default)s)")
+    p.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
+                   help="run the tasks on this Dask cluster instead of joblib")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
+def _runner_kwargs(args) -> dict:
+    from lsan_mj.errors import UserError
+
+    for flag, v in (("--threads", args.threads), ("--batch", args.batch)):
+        if v < 1:
+            raise UserError(f"{flag} {v}: must be >= 1")
+    if args.jobs == 0 or args.jobs < -1:
+        raise UserError(f"--jobs {args.jobs}: must be >= 1, or -1 for every core")
+    return dict(nthread=args.threads, n_jobs=args.jobs, batch=args.batch,
+                scheduler=args.scheduler, resume=args.resume, progress=not args.quiet)
+
+
+def _cmd_friction_sweep(args) -> int:
+    from lsan_mj import scenario as sc
+    from lsan_mj.validate import friction_sweep
+    from lsan_mj.validate.sweep import SweepInterrupted
+
+    scenario = sc.load(args.scenario)
+    try:
+        summary = friction_sweep.run_command(
+            scenario, args.out, mus=args.mu, shapes=args.shapes, splits=args.splits,
+            slopes=args.slopes, laws=args.laws, contact=args.contact, **_runner_kwargs(args))
+    except SweepInterrupted as e:
+        print(f"lsan: {e}", file=sys.stderr)
+        return 130
+    print((args.out / "recommendation.md").read_text(), end="")
+    err, creep = summary["worst_fit_rel_error"], summary["max_creep"]
+    print(f"\n{summary['points']} points ({summary['diverged']} diverged), contact "
+          f"{summary['contact']!r}. Break-away boundary against tan(theta) = mu: analytic "
+          f"value inside the grid's bracket everywhere: {summary['all_bracketed']}; worst "
+          "relative error of the boundary fitted from the slides: "
+          + ("n/a" if err is None else f"{err * 100:.2f} %")
+          + "; largest creep below it: " + ("n/a" if creep is None else f"{creep:.3g} m/s"))
+    print(f"wrote {args.out}/ (results.jsonl, points.csv, boundary.csv, break_away.png, "
+          "recommendation.md)")
+    return 0
 
 
 if __name__ == "__main__":

@@ -250,6 +250,15 @@ class Scenario:
 
         return tomli_w.dumps(self.to_dict(), multiline_strings=True)
 
+    def with_contact(self, mode: str) -> Scenario:
+        """A copy whose twin runs the contact preset ``mode`` (`CONTACT_MODES`), all four
+        of its settings (explicit keys of the file are replaced too)."""
+        if mode not in CONTACT_MODES:
+            raise ScenarioError(f"contact mode {mode!r}: must be one of "
+                                + ", ".join(repr(m) for m in CONTACT_MODES))
+        return self.replace(twin=dataclasses.replace(self.twin, contact=mode,
+                                                     **CONTACT_MODES[mode]))
+
 
 # ---------------------------------------------------------------------------------------
 # Schema: section -> key -> (default, checker). Checkers raise _Bad(allowed) on a bad value.

@@ -13,18 +13,13 @@ from lsan_mj import scenario as sc
 from lsan_mj import twin
 
 
-def _with_contact(s: sc.Scenario, contact: str) -> sc.Scenario:
-    fields = {**s.twin.__dict__, "contact": contact, **sc.CONTACT_MODES[contact]}
-    return s.replace(twin=sc.TwinConfig(**fields))
-
-
 def friction_mode_cost() -> None:
     print("friction mode against default, closed-loop twin run (one thread):")
     for name, duration in (("prototype_t", 20.0), ("paper_s56_cm_twin", 5.0)):
         base = sc.load(name).replace(duration=duration)
         walls = {}
         for contact in ("default", "friction"):
-            s = _with_contact(base, contact)
+            s = base.with_contact(contact)
             twin.run(s.replace(duration=s.controller.period * 2))  # warm caches, creep floor
             t0 = time.perf_counter()
             twin.run(s)
@@ -34,7 +29,34 @@ def friction_mode_cost() -> None:
               f"friction {f:.2f} s wall -> {f / d:.2f} x")
 
 
+def batch_speedup(nsim: int = 64) -> None:
+    """One break-away batch (prototype_t's half-sphere, mu 0.3, 1 s each, friction mode) at
+    1 and 2 mujoco.batch threads; model build included in neither (built per call: same)."""
+    from lsan_mj.validate import friction_sweep as fs
+
+    s = sc.load("prototype_t")
+    ratios = [0.5 + k / nsim for k in range(nsim)]
+    points = [{"shape": "half-sphere", "mu": 0.3, "a": 1.0, "slope": 0.3 * r} for r in ratios]
+    fs.break_away_task(s.to_toml(), "friction", points[:2], 1)  # warm-up
+    rates = {}
+    for contact in ("friction", "default"):
+        for nthread in (1, 2):
+            t0 = time.perf_counter()
+            recs = fs.break_away_task(s.to_toml(), contact, points, nthread)
+            rates[contact, nthread] = nsim / (time.perf_counter() - t0)
+            assert all(r["status"] == "ok" for r in recs)
+    print(f"break-away batch, {nsim} simulations of {fs.duration(s):g} s "
+          f"({round(fs.duration(s) / s.twin.timestep)} steps) each:")
+    for contact in ("friction", "default"):
+        r1, r2 = rates[contact, 1], rates[contact, 2]
+        print(f"  {contact:<8}: {r1:6.1f} simulations/s at 1 thread, {r2:6.1f} at 2 threads "
+              f"-> speed-up {r2 / r1:.2f} (goal >= 1.8)")
+    print(f"  friction mode cost in the batch: {rates['default', 1] / rates['friction', 1]:.2f} x "
+          "at 1 thread")
+
+
 def main() -> None:
+    batch_speedup()
     friction_mode_cost()
 
 

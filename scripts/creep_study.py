@@ -56,8 +56,7 @@ def main() -> None:
     for name in ("paper_s56_twin", "paper_s56_cm_twin", "prototype_t"):
         s = sc.load(name)
         for contact in sc.CONTACT_MODES:
-            t = s.replace(twin=sc.TwinConfig(**{**s.twin.__dict__, "contact": contact,
-                                                **sc.CONTACT_MODES[contact]}))
+            t = s.with_contact(contact)
             f = creep_floor(t)
             print(f"  creep floor {name} ({s.objects.shape}, mu {s.objects.friction}, "
                   f"g {s.gravity}) {contact}: {f * 1e3:.4f} mm/s")

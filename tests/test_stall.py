@@ -60,8 +60,7 @@ def test_prototype_t_in_the_friction_mode_stalls_at_the_reference_cells_edges():
     from lsan_mj.validate.stall import stalls_of
 
     s = sc.load("prototype_t").replace(duration=20.0)
-    s = s.replace(twin=sc.TwinConfig(**{**s.twin.__dict__, "contact": "friction",
-                                        **sc.CONTACT_MODES["friction"]}))
+    s = s.with_contact("friction")
     result = twin.run(s)
     assert result.summary["converged_at"] is None
     stalls = stalls_of(result, s, stall_time=5.0)

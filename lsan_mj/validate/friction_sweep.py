@@ -1,0 +1,477 @@
+"""Break-away sweep: which slopes start an object sliding from rest, measured on the twin.
+
+One rig model per object shape (`rig_scenario`): a single level panel of the twin
+(the scenario's contact settings, timestep and object), one object at rest on the
+panel's own plate. Every simulation of a `mujoco.batch.Batch` gets its own
+
+* friction coefficient: ``geom_friction`` of the object (per-simulation model field);
+* inclination: the gravity vector tilted by theta towards the downhill direction
+  ``u ~ (a / W, b / L)`` (per-simulation ``opt.gravity``): on a level panel this is
+  exactly an incline of slope ``tan theta`` whose per-axis slopes are
+  ``tan theta * u`` (per-axis drops across the cell ``tan theta * u_x W``, ``u_y L``),
+  the split ``a``/``b`` of a law setting the direction.
+
+Tilting gravity rather than the panel keeps one compiled model, the object exactly at
+rest on the plate at the start and no tilt transient; for a rigid, held panel the two
+are the same mechanics. The rig has no viscous friction (b_f = 0: break-away is Coulomb's).
+
+Each simulation runs `duration` seconds (1 s at g = 9.81, scaled by sqrt(9.81 / g)) and
+records the downhill displacement s(t). It *moves* when it slides away: its mean speed
+over the last half is above `MOVE_SPEED` (1 mm/s at g = 9.81, scaled by sqrt(g / 9.81)
+like the speeds a slide reaches in the scaled duration) and above 1.5 times its mean
+speed over the quarter before (a uniformly accelerated slide gives 2, a steady creep 1).
+A slide 2 % above its friction angle has a mean speed of about 0.75 s x 0.02 g mu there
+(3 mm/s at mu = 0.02, 44 mm/s at mu = 0.3); the default contacts creep up to 0.9 mm/s
+(README "Contact modes"), so their creep is not taken for a slide.
+Recorded: ``moves``, the final-half ``speed`` (the creep speed of a resting object),
+the fitted acceleration and, for flat shapes, the effective friction coefficient
+``mu_eff = tan theta - a / (g cos theta)``. An object leaving the plate's safe radius
+before the end moves (its speed is then measured up to there).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from lsan_mj import scenario as sc
+
+__all__ = ["DEFAULT_RATIOS", "DEFAULT_SPLITS", "grid", "rig_scenario", "break_away_task",
+           "boundaries", "law_slopes", "recommend", "G_REF", "T_REF"]
+
+DEFAULT_RATIOS = (0.5, 0.8, 0.9, 0.95, 0.98, 1.02, 1.05, 1.1, 1.25, 1.5)
+"""Default slopes as multiples of each mu: dense within 5 % of tan theta = mu."""
+DEFAULT_SPLITS = (1.0, 0.75, 0.5)
+"""Default shares a of the drop along x (b = 1 - a): along x, and two diagonals."""
+G_REF = 9.81
+T_REF = 1.0
+"""s, simulated per point at g = G_REF (scaled by sqrt(G_REF / g))."""
+_SAMPLE_STEPS = 10  # physics steps between recorded samples
+MOVE_SPEED = 1e-3
+"""m/s at g = G_REF: slower than this over the last half of a point is rest (creep)."""
+_ACCEL_RATIO = 1.5  # final-half mean speed / previous-quarter mean speed above this: moving
+_SAFE_FRACTION = 0.3  # of the rig's side: travel allowed on the plate
+
+
+def grid(mus: Sequence[float], shapes: Sequence[str], splits: Sequence[float],
+         slopes: Sequence[float] | None = None) -> list[dict]:
+    """The sweep's points: every mu x shape x split x slope (``slopes`` absolute tan theta;
+    default `DEFAULT_RATIOS` times each mu)."""
+    points = []
+    for shape in shapes:
+        for mu in mus:
+            tans = slopes if slopes is not None else [round(r * mu, 12) for r in DEFAULT_RATIOS]
+            for a in splits:
+                for t in tans:
+                    points.append({"shape": shape, "mu": float(mu), "a": float(a),
+                                   "slope": float(t)})
+    return points
+
+
+def rig_side(scenario: sc.Scenario) -> float:
+    """Side of the rig's square panel, m: 40 object sizes, at least 1 m."""
+    return max(40.0 * scenario.objects.size, 1.0)
+
+
+def duration(scenario: sc.Scenario) -> float:
+    """Simulated seconds per point."""
+    return T_REF * math.sqrt(G_REF / scenario.gravity)
+
+
+def rig_scenario(scenario: sc.Scenario, shape: str) -> sc.Scenario:
+    """The one-cell rig: the scenario's object (as ``shape``), twin settings and gravity,
+    no viscous friction, the object a tenth of the side from the SW corner."""
+    side = rig_side(scenario)
+    o, t = scenario.objects, scenario.twin
+    solref = ", ".join(repr(v) for v in t.solref)
+    return sc.parse(f"""
+[scenario]
+name = "break_away_rig"
+[surface]
+columns = 1
+rows = 1
+cell = [{side!r}, {side!r}]
+stroke = {0.1 * side!r}
+[reference]
+cell = [1, 1]
+[objects]
+positions = [[{0.1 * side!r}, {0.1 * side!r}]]
+shape = "{shape}"
+size = {o.size!r}
+mass = {o.mass!r}
+friction = {o.friction!r}
+viscous_friction = 0.0
+[physics]
+gravity = {scenario.gravity!r}
+[twin]
+contact = "{t.contact}"
+timestep = {t.timestep!r}
+cone = "{t.cone}"
+impratio = {t.impratio!r}
+noslip_iterations = {t.noslip_iterations}
+solref = [{solref}]
+""")
+
+
+def _direction(a: float, w: float, l_: float) -> np.ndarray:
+    v = np.array([a / w, (1.0 - a) / l_])
+    return v / np.linalg.norm(v)
+
+
+def break_away_task(scenario_text: str, contact: str, points: list[dict], nthread: int
+                    ) -> list[dict]:
+    """Run points of one shape as one `mujoco.batch.Batch` (the sweep runner's task), the
+    scenario (TOML text) with the contact preset ``contact``."""
+    import mujoco.batch
+
+    from lsan_mj.twin.model import build_model
+
+    scenario = sc.parse(scenario_text).with_contact(contact)
+    shapes = {p["shape"] for p in points}
+    if len(shapes) != 1:
+        raise ValueError(f"a task runs one shape, got {sorted(shapes)}")
+    rig = rig_scenario(scenario, shapes.pop())
+    model = build_model(rig)
+    w, l_ = scenario.layout.cell_size
+    g = scenario.gravity
+    n = len(points)
+    batch = mujoco.batch.Batch(model, nsim=n, nthread=nthread)
+    friction = batch.expand("geom_friction")
+    gid = model.geom("obj_0").id
+    grav = batch.expand("opt.gravity")
+    u = np.array([_direction(p["a"], w, l_) for p in points])
+    theta = np.arctan([p["slope"] for p in points])
+    for k, p in enumerate(points):
+        friction[k, gid] = [p["mu"], 0.0, 0.0]
+    grav[:] = np.column_stack([g * np.sin(theta) * u[:, 0], g * np.sin(theta) * u[:, 1],
+                               -g * np.cos(theta)])
+    batch.set_const()
+    batch.reset(keyframe=np.zeros(n, int))
+    qpos, time_ = batch.bind("qpos"), batch.bind("time")
+    adr = model.jnt_qposadr[model.joint("obj_0").id]
+    p0 = qpos[:, adr : adr + 2].copy()
+    dt = model.opt.timestep
+    T = duration(scenario)
+    n_samples = max(8, round(T / (dt * _SAMPLE_STEPS)))
+    safe = _SAFE_FRACTION * rig_side(scenario)
+    s = np.full((n, n_samples + 1), np.nan)
+    s[:, 0] = 0.0
+    t = np.arange(n_samples + 1) * dt * _SAMPLE_STEPS
+    exit_at = np.full(n, n_samples, int)
+    alive = np.ones(n, bool)
+    status = ["ok"] * n
+    for i in range(1, n_samples + 1):
+        running = alive & (exit_at == n_samples)
+        ids = np.flatnonzero(running)
+        if not len(ids):
+            break
+        try:
+            batch.step(ids=None if running.all() else ids, nstep=_SAMPLE_STEPS)
+        except mujoco.batch.SimulationError as e:
+            for k in e.ids:
+                alive[k] = False
+                status[k] = f"diverged: {batch.error(int(k))}".strip()
+            ids = ids[alive[ids]]
+        d = qpos[ids, adr : adr + 2] - p0[ids]
+        bad = ~np.isfinite(d).all(-1) | (np.abs(time_[ids] - t[i]) > 0.5 * dt)
+        for k in ids[bad]:
+            alive[k] = False
+            status[k] = (f"diverged: non-finite state or a MuJoCo reset at "
+                         f"t = {t[i]:.3f} s")
+        ids, d = ids[~bad], d[~bad]
+        s[ids, i] = (d * u[ids]).sum(-1)
+        far = np.linalg.norm(d, axis=-1) > safe
+        exit_at[ids[far]] = i
+    move_speed = MOVE_SPEED * math.sqrt(g / G_REF)
+    records = []
+    for k, p in enumerate(points):
+        if not alive[k]:
+            records.append({"status": "diverged", "error": status[k][len("diverged: "):]})
+            continue
+        e = exit_at[k]
+        half, quarter = e // 2, e // 4
+        v_end = (s[k, e] - s[k, half]) / (t[e] - t[half])
+        v_mid = (s[k, half] - s[k, quarter]) / (t[half] - t[quarter])
+        exited = bool(e < n_samples)
+        moves = exited or bool(v_end > move_speed and v_end > _ACCEL_RATIO * v_mid)
+        late = slice(max(1, e // 5), e + 1)
+        accel = float(2.0 * np.polyfit(t[late], s[k, late], 2)[0])
+        th = float(theta[k])
+        flat = p["shape"] != "sphere"
+        records.append({
+            "status": "ok", "moves": moves, "speed": float(v_end),
+            "creep": None if moves else float(v_end), "accel": accel,
+            "mu_eff": float(math.tan(th) - accel / (g * math.cos(th))) if moves and flat
+            else None,
+            "distance": float(s[k, e]), "left_plate": exited,
+            "slope_x": float(p["slope"] * u[k, 0]), "slope_y": float(p["slope"] * u[k, 1]),
+            "drop_x": float(p["slope"] * u[k, 0] * w), "drop_y": float(p["slope"] * u[k, 1] * l_),
+            "threshold": p["mu"] if flat else 0.0,
+        })
+    return records
+
+
+def task_for(scenario: sc.Scenario, contact: str):
+    """The picklable task function of a scenario's sweep in contact mode ``contact``."""
+    return functools.partial(break_away_task, scenario.to_toml(), contact)
+
+
+# -- analysis ------------------------------------------------------------------------------
+
+
+def boundaries(records: Sequence[dict]) -> list[dict]:
+    """Per shape x mu x split: the break-away boundary against tan theta = mu.
+
+    ``resting_max`` (largest slope that stayed), ``moving_min`` (smallest that moved:
+    the grid's break-away boundary), ``analytic`` (mu; 0 for a sphere, which rolls),
+    ``bracketed`` (resting_max < analytic <= moving_min within the grid), ``fit`` (median
+    mu_eff of the moving points up to 1.5 mu: the boundary from the slides'
+    accelerations), their relative errors, and the largest ``creep`` speed below it.
+    """
+    groups: dict[tuple, list[dict]] = {}
+    for r in records:
+        groups.setdefault((r["shape"], r["mu"], r["a"]), []).append(r)
+    out = []
+    for (shape, mu, a), rs in sorted(groups.items()):
+        ok = [r for r in rs if r["status"] == "ok"]
+        rest = [r["slope"] for r in ok if not r["moves"]]
+        move = [r["slope"] for r in ok if r["moves"]]
+        analytic = mu if shape != "sphere" else 0.0
+        fits = [r["mu_eff"] for r in ok if r["moves"] and r["mu_eff"] is not None
+                and r["slope"] <= 1.5 * mu + 1e-12]
+        fit = float(np.median(fits)) if fits else None
+        rest_max, move_min = (max(rest) if rest else None), (min(move) if move else None)
+        creep = [abs(r["creep"]) for r in ok if not r["moves"]]
+        out.append({
+            "shape": shape, "mu": mu, "a": a, "analytic": analytic,
+            "resting_max": rest_max, "moving_min": move_min,
+            "bracketed": (rest_max is None or rest_max < analytic) and (
+                move_min is not None and move_min >= analytic - 1e-12),
+            "grid_rel_error": None if move_min is None or analytic == 0 else
+            move_min / analytic - 1.0,
+            "fit": fit, "fit_rel_error": None if fit is None or analytic == 0 else
+            fit / analytic - 1.0,
+            "max_creep": max(creep) if creep else None,
+            "diverged": sum(r["status"] == "diverged" for r in rs),
+        })
+    return out
+
+
+def law_slopes(scenario: sc.Scenario, law: str, a: float) -> dict[tuple[int, int], float]:
+    """tan theta of every non-reference cell under ``law`` with split ``a``, when one
+    object lies at that cell's centre (0-based cells)."""
+    import controllers
+
+    layout = scenario.layout
+    w, l_ = layout.cell_size
+    ctl = controllers.LAWS[law](layout=layout, reference=scenario.reference, a=a, b=1.0 - a)
+    out = {}
+    for i, j in layout.cells:
+        if (i, j) == tuple(scenario.reference):
+            continue
+        c = ctl(np.array([[[(i + 0.5) * w, (j + 0.5) * l_]]]))
+        out[(int(i), int(j))] = float(np.hypot(c.dz1[0, i] / w, c.dz2[0, j] / l_))
+    return out
+
+
+def recommend(scenario: sc.Scenario, bounds: Sequence[dict], *, laws: Sequence[str],
+              splits: Sequence[float]) -> dict:
+    """For the scenario's shape and friction: which laws and splits break static friction
+    on every cell, and the smallest stroke / largest cell that still does.
+
+    The boundary used is the largest grid break-away slope measured over the split
+    directions for the scenario's shape and mu (the conservative one); slopes scale with
+    ``stroke / cell``, so the smallest stroke is ``stroke * boundary / min slope`` and the
+    largest (square-scaled) cell ``cell * min slope / boundary``.
+    """
+    o = scenario.objects
+    mine = [b for b in bounds if b["shape"] == o.shape and abs(b["mu"] - o.friction) < 1e-12]
+    if not mine or any(b["moving_min"] is None for b in mine):
+        return {"shape": o.shape, "mu": o.friction, "boundary": None, "rows": [],
+                "note": "the sweep has no moving point for the scenario's shape and mu: "
+                        "add steeper --slopes" if mine else
+                        "the sweep does not include the scenario's shape and mu"}
+    boundary = max(b["moving_min"] for b in mine)
+    rows = []
+    for law in laws:
+        for a in splits:
+            slopes = law_slopes(scenario, law, a)
+            stuck = sorted(c for c, v in slopes.items() if v < boundary - 1e-12)
+            smin = min(slopes.values()) if slopes else 0.0
+            rows.append({
+                "law": law, "a": a, "b": 1.0 - a, "min_slope": smin,
+                "max_slope": max(slopes.values()) if slopes else 0.0,
+                "everywhere": not stuck,
+                "stuck_cells": [[i + 1, j + 1] for i, j in stuck],
+                "min_stroke": scenario.layout.stroke * boundary / smin if smin > 0 else None,
+                "max_cell": "x".join(f"{v * smin / boundary:.4g}"
+                                     for v in scenario.layout.cell_size) if smin > 0 else None,
+            })
+    # The paper's prototype switched the full stroke between the axes (a, b in {0, 1}):
+    # a cell is moved when a = 1 or a = 0 moves it.
+    switching = {}
+    for law in laws:
+        stuck = [set(map(tuple, r["stuck_cells"])) for r in rows
+                 if r["law"] == law and r["a"] in (0.0, 1.0)]
+        both = sorted(set.intersection(*stuck)) if len(stuck) == 2 else None
+        best = {c: max(law_slopes(scenario, law, 1.0)[c], law_slopes(scenario, law, 0.0)[c])
+                for c in law_slopes(scenario, law, 1.0)}
+        smin = min(best.values()) if best else 0.0
+        switching[law] = {
+            "stuck_cells": None if both is None else [list(c) for c in both],
+            "everywhere": both is not None and not both, "min_slope": smin,
+            "min_stroke": scenario.layout.stroke * boundary / smin if smin > 0 else None,
+            "max_cell": "x".join(f"{v * smin / boundary:.4g}" for v in scenario.layout.cell_size)
+            if smin > 0 else None}
+    return {"shape": o.shape, "mu": o.friction, "boundary": boundary, "rows": rows,
+            "fixed_split_works": [(r["law"], r["a"]) for r in rows if r["everywhere"]],
+            "switching": switching}
+
+
+# -- the command -------------------------------------------------------------------------
+
+POINT_COLUMNS = ("shape", "mu", "a", "slope", "status", "moves", "speed", "creep", "accel",
+                 "mu_eff", "threshold", "slope_x", "slope_y", "drop_x", "drop_y",
+                 "distance", "left_plate", "error")
+BOUNDARY_COLUMNS = ("shape", "mu", "a", "analytic", "resting_max", "moving_min", "bracketed",
+                    "grid_rel_error", "fit", "fit_rel_error", "max_creep", "diverged")
+
+
+def heat_map(path, records: Sequence[dict], bounds: Sequence[dict]) -> None:
+    """PNG: per shape, the downhill speed over (mu, tan theta / mu), moving points ringed,
+    the measured boundary (smallest moving slope) beside the analytic tan theta = mu."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import LogNorm
+
+    from lsan_mj.plots import save
+
+    ok = [r for r in records if r["status"] == "ok"]
+    shapes = sorted({r["shape"] for r in records})
+    splits = sorted({r["a"] for r in records}, reverse=True)
+    fig, axes = plt.subplots(len(splits), len(shapes), squeeze=False, sharey=True,
+                             figsize=(3.6 * len(shapes) + 1.2, 2.9 * len(splits) + 0.4),
+                             layout="constrained")
+    speeds = [abs(r["speed"]) for r in ok if abs(r["speed"]) > 0]
+    norm = LogNorm(vmin=max(min(speeds, default=1e-9), 1e-9), vmax=max(speeds, default=1.0))
+    mus = sorted({r["mu"] for r in records})
+    sc_ = None
+    for row, a in enumerate(splits):
+        for col, shape in enumerate(shapes):
+            ax = axes[row, col]
+            rs = [r for r in ok if r["shape"] == shape and r["a"] == a]
+            x = [mus.index(r["mu"]) for r in rs]
+            y = [r["slope"] / r["mu"] for r in rs]
+            c = [max(abs(r["speed"]), norm.vmin) for r in rs]
+            sc_ = ax.scatter(x, y, c=c, norm=norm, cmap="viridis", marker="s", s=90)
+            mv = [r for r in rs if r["moves"]]
+            ax.scatter([mus.index(r["mu"]) for r in mv], [r["slope"] / r["mu"] for r in mv],
+                       facecolors="none", edgecolors="red", marker="s", s=130, lw=0.8,
+                       label="moves")
+            bs = [b for b in bounds if b["shape"] == shape and b["a"] == a]
+            thr = 0.0 if shape == "sphere" else 1.0
+            ax.axhline(thr, color="k", lw=1, ls="--", label="tan θ = μ" if thr else "rolls: 0")
+            bx = [mus.index(b["mu"]) for b in bs if b["moving_min"] is not None]
+            by = [b["moving_min"] / b["mu"] for b in bs if b["moving_min"] is not None]
+            ax.plot(bx, by, "r_", ms=22, mew=2, label="measured break-away")
+            ax.set_xticks(range(len(mus)), [f"{m:g}" for m in mus])
+            ax.set_title(f"{shape}, a = {a:g}", fontsize=9)
+            if row == len(splits) - 1:
+                ax.set_xlabel("μ")
+            if col == 0:
+                ax.set_ylabel("tan θ / μ")
+            ax.grid(alpha=0.3)
+    axes[0, -1].legend(fontsize=7, loc="upper left")
+    if sc_ is not None:
+        fig.colorbar(sc_, ax=axes, label="downhill speed over the last half (m/s)")
+    save(fig, path)
+
+
+def run_command(scenario: sc.Scenario, out, *, mus: Sequence[float] | None = None,
+                shapes: Sequence[str] | None = None, splits: Sequence[float] | None = None,
+                slopes: Sequence[float] | None = None, laws: Sequence[str] = (
+                    "funnel", "distributed", "wave"), contact: str = "friction",
+                **runner) -> dict:
+    """``lsan friction-sweep``: run the grid through `lsan_mj.validate.sweep.run_sweep`,
+    write ``points.csv``, ``boundary.csv``, ``recommendation.{md,json}`` and
+    ``break_away.png`` into ``out``; return the summary (also ``summary.json``)."""
+    from pathlib import Path
+
+    from lsan_mj.io import write_json
+    from lsan_mj.validate import checks, tables
+    from lsan_mj.validate.sweep import run_sweep
+
+    mus = list(mus) if mus is not None else [scenario.objects.friction]
+    shapes = list(shapes) if shapes is not None else [scenario.objects.shape]
+    splits = list(splits) if splits is not None else list(DEFAULT_SPLITS)
+    checks.positive("--mu", mus)
+    checks.choices("--shapes", shapes, sc.OBJECT_SHAPES)
+    checks.in_range("--splits", splits, 0.0, 1.0)
+    if slopes is not None:
+        checks.positive("--slopes", slopes)
+    checks.choices("--laws", laws, ("funnel", "distributed", "wave"))
+    checks.choices("--contact", [contact], tuple(sc.CONTACT_MODES))
+    out = Path(out)
+    points = grid(mus, shapes, splits, slopes)
+    settings = {"command": "friction-sweep", "scenario": scenario.to_toml(), "contact": contact,
+                "duration": duration(scenario), "rig_side": rig_side(scenario),
+                "sample_steps": _SAMPLE_STEPS}
+    records = run_sweep(task_for(scenario, contact), points, out, settings=settings,
+                        group=lambda p: p["shape"], desc="friction-sweep", **runner)
+    records.sort(key=lambda r: (r["shape"], r["mu"], -r["a"], r["slope"]))
+    bounds = boundaries(records)
+    tables.write_csv(out / "points.csv", records, POINT_COLUMNS)
+    tables.write_csv(out / "boundary.csv", bounds, BOUNDARY_COLUMNS)
+    heat_map(out / "break_away.png", records, bounds)
+    rec = recommend(scenario, bounds, laws=laws, splits=sorted(set(splits) | {0.0, 1.0}))
+    flat = [b for b in bounds if b["analytic"] > 0]
+    errs = [abs(b["fit_rel_error"]) for b in flat if b["fit_rel_error"] is not None]
+    summary = {
+        "scenario": scenario.name, "contact": contact, "points": len(records),
+        "diverged": sum(r["status"] == "diverged" for r in records),
+        "worst_fit_rel_error": max(errs) if errs else None,
+        "all_bracketed": all(b["bracketed"] for b in bounds),
+        "worst_grid_rel_error": max((abs(b["grid_rel_error"]) for b in flat
+                                     if b["grid_rel_error"] is not None), default=None),
+        "max_creep": max((b["max_creep"] for b in bounds if b["max_creep"] is not None),
+                         default=None),
+        "recommendation": rec,
+    }
+    write_json(out / "recommendation.json", rec)
+    tables.write_markdown(out / "recommendation.md", recommendation_markdown(scenario, rec))
+    write_json(out / "summary.json", summary)
+    return summary
+
+
+def recommendation_markdown(scenario: sc.Scenario, rec: dict) -> str:
+    from lsan_mj.validate.tables import markdown
+
+    if rec["boundary"] is None:
+        return f"# {scenario.name}: no recommendation\n\n{rec['note']}\n"
+    head = (f"# Break-away on {scenario.name}\n\nObject: {rec['shape']}, mu = {rec['mu']:g}; "
+            f"measured break-away slope (largest over the split directions): tan theta = "
+            f"{rec['boundary']:.4g}. Stroke {scenario.layout.stroke:g} m, cell "
+            f"{scenario.layout.cell_size[0]:g} x {scenario.layout.cell_size[1]:g} m.\n\n")
+    cols = ("law", "a", "b", "min_slope", "max_slope", "everywhere", "stuck_cells",
+            "min_stroke", "max_cell")
+    heads = ("law", "a", "b", "smallest cell slope", "largest", "breaks static friction "
+             "on every cell", "cells where objects stay (1-based)", "smallest stroke that "
+             "works (m)", "largest cell that works (m)")
+    fixed = rec["fixed_split_works"]
+    sw = rec["switching"]
+    verdict = ("\nFixed splits that break static friction on every cell: "
+               + (", ".join(f"{law} a = {a:g}" for law, a in fixed) if fixed else "none")
+               + ". Switching the full stroke between the axes (a, b in {0, 1}, the paper's "
+               "prototype): " + "; ".join(
+                   f"{law}: " + (f"every cell moves (smallest cell slope {v['min_slope']:.4g}; "
+                                 f"smallest stroke that works {v['min_stroke']:.4g} m, largest "
+                                 f"cell {v['max_cell']} m)" if v["everywhere"] else
+                                 f"cells {v['stuck_cells']} stay" if v["stuck_cells"] is not None
+                                 else "needs splits 0 and 1 in the sweep")
+                   for law, v in sw.items()) + ".\n")
+    return head + markdown(rec["rows"], cols, heads) + verdict

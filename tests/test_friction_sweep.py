@@ -1,0 +1,82 @@
+"""Break-away sweep against textbook statics (issue 7, item 3): a block stays iff
+tan(theta) <= mu, slides with mu_eff = mu above, a sphere rolls on any slope; the
+prototype's finding (full inclination in one direction) from the recommendation."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from lsan_mj import cli
+from lsan_mj import scenario as sc
+from lsan_mj.validate import friction_sweep as fs
+
+PROTO = sc.load("prototype_t")
+
+
+def _run(points, contact="friction"):
+    out = {}
+    for shape in {p["shape"] for p in points}:  # one batch per shape, as the runner does
+        mine = [p for p in points if p["shape"] == shape]
+        out.update(zip(map(id, mine), fs.break_away_task(PROTO.to_toml(), contact, mine, 2),
+                       strict=True))
+    return [out[id(p)] for p in points]
+
+
+def test_flat_objects_break_away_at_tan_theta_equal_mu_and_spheres_roll():
+    points = [
+        {"shape": s, "mu": mu, "a": a, "slope": r * mu}
+        for s in ("box", "cylinder", "half-sphere") for mu in (0.1, 0.3)
+        for a in (1.0, 0.5) for r in (0.95, 1.05, 1.2)]
+    recs = _run(points)
+    for p, r in zip(points, recs, strict=True):
+        assert r["status"] == "ok"
+        assert r["moves"] == (p["slope"] > p["mu"]), (p, r)
+        if r["moves"] and p["slope"] >= 1.2 * p["mu"] - 1e-12:
+            assert r["mu_eff"] == pytest.approx(p["mu"], rel=0.02), (p, r)
+        if not r["moves"]:
+            assert abs(r["creep"]) < 2e-5, (p, r)  # the friction mode's creep floor
+    spheres = [{"shape": "sphere", "mu": 0.3, "a": 1.0, "slope": t} for t in (0.05, 0.2)]
+    for p, r in zip(spheres, _run(spheres), strict=True):
+        assert r["moves"]
+        theta = np.arctan(p["slope"])
+        assert r["accel"] == pytest.approx(5 / 7 * 9.81 * np.sin(theta), rel=0.03)
+
+
+def test_default_contacts_creep_below_the_angle_where_the_friction_mode_does_not():
+    p = [{"shape": "box", "mu": 0.3, "a": 1.0, "slope": 0.285}]
+    (default,), (friction,) = _run(p, "default"), _run(p, "friction")
+    assert not default["moves"] and not friction["moves"]
+    assert abs(default["creep"]) > 1e-4 > 1e-5 > abs(friction["creep"])
+
+
+def test_prototype_t_needs_full_inclination_in_one_direction(tmp_path):
+    summary = fs.run_command(PROTO, tmp_path, slopes=[0.27, 0.29, 0.31, 0.33],
+                             splits=[1.0, 0.5], progress=False)
+    rec = summary["recommendation"]
+    assert rec["boundary"] == pytest.approx(0.31)
+    assert summary["all_bracketed"]
+    # No fixed split moves every cell of the T; a = 1 / b = 1 switched per axis does,
+    # and the full stroke (tan 1/3 on 0.3 m cells) has 7 % to spare over mu = 0.3.
+    assert rec["fixed_split_works"] == []
+    for law in ("funnel", "distributed", "wave"):
+        assert rec["switching"][law]["everywhere"]
+        assert rec["switching"][law]["min_stroke"] == pytest.approx(0.1 * 0.31 / (0.1 / 0.3))
+    for name in ("points.csv", "boundary.csv", "break_away.png", "recommendation.md",
+                 "results.jsonl", "summary.json"):
+        assert (tmp_path / name).stat().st_size > 0
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--mu", "0"], "--mu 0: must be > 0"),
+    (["--laws", "zigzag"], "--laws 'zigzag': unknown"),
+    (["--shapes", "cube"], "--shapes 'cube': unknown"),
+    (["--splits", "1.5"], "--splits 1.5: must be in [0, 1]"),
+    (["--threads", "0"], "--threads 0: must be >= 1"),
+    (["--contact", "sticky"], "--contact 'sticky': unknown"),
+])
+def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, args, message):
+    rc = cli.main(["friction-sweep", "prototype_t", "--out", str(tmp_path), "--quiet", *args])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and message in err, err
+    assert not (tmp_path / "results.jsonl").exists()
