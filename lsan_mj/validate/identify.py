@@ -144,7 +144,7 @@ def identify(scenario: Scenario, log: LogData, *, max_iters: int = 25,
     from absl import logging as absl_logging
 
     from lsan_mj.twin.model import build_spec, params
-    from lsan_mj.twin.names import name
+    from lsan_mj.twin.names import Addresses, name
 
     absl_logging.set_verbosity(absl_logging.ERROR)  # sysid logs tables and warnings
     tau_s = params.actuator_params(scenario).servo_lag
@@ -168,7 +168,8 @@ def identify(scenario: Scenario, log: LogData, *, max_iters: int = 25,
     steps = int(round(log.time[-1] / dt))
     t_ctrl = np.arange(steps + 1) * dt
     row = np.clip(np.searchsorted(log.time, t_ctrl + 1e-9, side="right") - 1, 0, None)
-    act_ids = [model.actuator(name("act", ia, ja)).id for ia, ja in lay.actuators]
+    addresses = Addresses(model, lay, n_obj)
+    act_ids = addresses.actuators
     ctrl = np.zeros((steps + 1, model.nu))
     ctrl[:, act_ids] = log.commands[row]
     control = sysid.TimeSeries.from_control_names(t_ctrl, ctrl, model)
@@ -176,9 +177,7 @@ def identify(scenario: Scenario, log: LogData, *, max_iters: int = 25,
     key = model.key("home")
     initial = sysid.create_initial_state(model, key.qpos.copy(), np.zeros(model.nv),
                                          key.act.copy())
-    obj_q = np.array([model.jnt_qposadr[model.joint(name("obj", k)).id] for k in range(n_obj)])
-    slide_q = np.array([model.jnt_qposadr[model.joint(name("slide", ia, ja)).id]
-                        for ia, ja in lay.actuators])
+    obj_q, slide_q = addresses.object_qpos, addresses.slide_qpos
     # Columns of the mjSTATE_FULLPHYSICS rows: time, qpos, ...
     pos_cols = (1 + obj_q[:, None] + np.arange(2)).reshape(-1)
     h_cols = 1 + slide_q
