@@ -401,6 +401,13 @@ def _run_and_report(scenario, engine: str, args) -> int:
     io.check_outputs([("--out", args.out, ()), ("--trajectory", args.trajectory, ()),
                       ("--log", log, (".csv",)),
                       ("--plot", args.plot, (".png",)), ("--video", video, (".mp4",))])
+    if engine == "mujoco":
+        from lsan_mj.twin import model
+
+        print(f"lsan: twin actuators: {model.describe_actuators(scenario)}", file=sys.stderr)
+        launch = model.launch_warning(model.twin_actuators(scenario)[0])
+        if launch is not None:
+            print(f"lsan: warning: {launch}", file=sys.stderr)
     if config is not None:
         code = _start_gl(args)
         if code is not None:
@@ -423,6 +430,8 @@ def _run_and_report(scenario, engine: str, args) -> int:
         print(json.dumps(result.summary, indent=2))
     else:
         print(_summary_table([(result.summary, scenario)]))
+    for alert in result.summary.get("alerts", []):  # in every output mode
+        print(f"lsan: warning: {alert}", file=sys.stderr)
     args.result = result
     return 0
 

@@ -48,7 +48,11 @@ def film(scenario, engine: str, path: str | Path, config: VideoConfig, *,
                 from lsan_mj import twin
 
                 if analytic_traj is None:
-                    analytic_traj = analytic.run(scenario).trajectory
+                    # The ghosts: the analytic model of what the twin runs (its default
+                    # actuator where the scenario names none), like for like.
+                    from lsan_mj.twin.model import twin_actuators
+
+                    analytic_traj = analytic.run(twin_actuators(scenario)[0]).trajectory
                 video = TwinVideo(scenario, path, config=config, ghosts=analytic_traj,
                                   on_frame=on_frame,
                                   label=f"MuJoCo twin (contact physics) | {where}")

@@ -53,8 +53,21 @@ __all__ = [
     "run",
 ]
 
+_TIME_EPS = 1e-9  # s, time comparisons (lsan_mj.tracker.TIME_EPS)
 # Tolerance on "is an integer multiple", relative; dm_control's compute_n_steps uses 1e-8.
 _MULTIPLE_RTOL = 1e-8
+LOST_DROP = 0.01
+"""m. An object lower than it rested at the start by more than its size or this (1 cm,
+whichever is larger) has fallen off the surface: MuJoCo's soft contacts sink a resting
+object by 0.6-2.7 mm (docs/seams.md), and the surface never sinks below its start."""
+AIRBORNE_TIME = 0.2
+"""s. An object out of contact with every panel for longer than this has left the
+surface (reported): a ballistic hop of 0.2 s rises g t^2 / 8 = 4.9 cm at 9.81 m/s^2.
+Checked at every control instant, so spans are known to a control period."""
+RESIDUAL_BOUND = 0.01
+"""Share of the shorter cell side. A corner constraint violated by more (2 cm on 2 m
+cells, 3 mm on 0.3 m ones; runs at the twin scenarios' steps stay under 0.5 mm) means
+the panels no longer sit on their tips: the timestep is too long for the mechanism."""
 
 
 def n_sub_steps(scenario: Scenario) -> int:
@@ -115,6 +128,10 @@ class ConveyorTask(control.Task):
         self._action_spec = specs.BoundedArray(
             (count,), np.float64, lo.copy(), hi.copy(), name="heights")
         self.tracker = Tracker(scenario.tracker, period=scenario.controller.period)
+        self._plates = adr.plate_geoms if layout.cells.size else np.zeros(0, int)
+        self._object_of_geom = np.full(m.ngeom, -1)
+        if scenario.n_objects:
+            self._object_of_geom[adr.object_geoms] = np.arange(scenario.n_objects)
         self.reference = np.array(scenario.reference)
         self.on_substep: Callable[[float, np.ndarray], None] | None = None
         self._physics = physics
@@ -141,9 +158,10 @@ class ConveyorTask(control.Task):
     def lost(self, physics) -> np.ndarray:
         """``(N,)`` bool, objects over a wall: off the footprint or below the surface.
 
-        An object is lost when it lies farther than its size off the cells, or lower by
-        more than its size than it rested at the start (the laws only raise actuators
-        above the level reference cell, so the surface never sinks below its start).
+        An object is lost when it lies farther than its size off the cells, or lower than
+        it rested at the start by more than its size or `LOST_DROP` (the laws only raise
+        actuators above the level reference cell, so the surface never sinks below its
+        start; the contact's own sink is a few millimetres).
         """
         xyz = self.object_xyz(physics)
         size = self.scenario.objects.size
@@ -151,7 +169,23 @@ class ConveyorTask(control.Task):
         x, y = xyz[:, 0], xyz[:, 1]
         outside = (x < -size) | (x > lx + size) | (y < -size) | (y > ly + size)
         outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
-        return outside | (xyz[:, 2] < self._z0 - size)
+        return outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP))
+
+    def on_surface(self, physics) -> np.ndarray:
+        """``(N,)`` bool, objects touching a panel's plate now (MuJoCo's contact list)."""
+        d = physics.data
+        ncon = d.ncon
+        touching = np.zeros(self.scenario.n_objects, bool)
+        if not ncon:
+            return touching
+        pairs = np.asarray(d.contact.geom[:ncon])
+        plate = np.isin(pairs, self._plates)
+        for a, b in ((0, 1), (1, 0)):
+            hit = plate[:, b]
+            if hit.any():
+                k = self._object_of_geom[pairs[hit, a]]
+                touching[k[k >= 0]] = True
+        return touching
 
     def inside_reference(self, xy: np.ndarray) -> np.ndarray:
         """``(N,)`` bool, points inside the reference cell (`Layout.in_cell`)."""
@@ -231,6 +265,9 @@ def make_environment(scenario: Scenario, *, physics: TwinPhysics | None = None
     ``physics`` defaults to `make_physics` (pass one to run a hand-made model).
     """
     k = n_sub_steps(scenario)
+    from lsan_mj.twin.model import twin_actuators
+
+    scenario, _ = twin_actuators(scenario)  # the default actuator where none is named
     if scenario.actuators.start != "level":
         raise ScenarioError(f"[actuators] start = {scenario.actuators.start!r}: the twin starts "
                             "level (its objects rest on the flat surface); use \"level\" to "
@@ -293,6 +330,64 @@ class _Diverged(Exception):
     pass
 
 
+class _Airborne:
+    """Spans during which objects touched no panel, at control instants (`AIRBORNE_TIME`)."""
+
+    def __init__(self, n: int):
+        self.since = np.full(n, np.nan)  # time the current span began; NaN: on a panel
+        self.long: list[dict[str, float | int]] = []
+        self.t = 0.0
+
+    def update(self, t: float, touching: np.ndarray, lost: np.ndarray | None) -> None:
+        self.t = t
+        off = ~touching if lost is None else ~touching & ~lost  # lost ones are counted lost
+        start = off & np.isnan(self.since)
+        self.since[start] = t
+        for k in np.flatnonzero(~off & ~np.isnan(self.since)):
+            self._close(int(k), t)
+
+    def _close(self, k: int, t: float) -> None:
+        if t - self.since[k] > AIRBORNE_TIME + _TIME_EPS:
+            self.long.append({"object": k, "from": float(self.since[k]), "to": t,
+                              "duration": t - float(self.since[k])})
+        self.since[k] = np.nan
+
+    def spans(self) -> list[dict[str, float | int]]:
+        """Every span longer than `AIRBORNE_TIME`, the open ones up to the last instant."""
+        out = list(self.long)
+        for k in np.flatnonzero(~np.isnan(self.since)):
+            if self.t - self.since[k] > AIRBORNE_TIME + _TIME_EPS:
+                out.append({"object": int(k), "from": float(self.since[k]), "to": self.t,
+                            "duration": self.t - float(self.since[k])})
+        return sorted(out, key=lambda a: (a["from"], a["object"]))
+
+
+def _alerts(scenario: Scenario, summary: dict[str, Any]) -> list[str]:
+    """What a user must hear about a twin run, one line each (the CLI prints them on
+    stderr in every output mode): lost objects, objects that left the surface, a
+    constraint residual past `RESIDUAL_BOUND`."""
+    out = []
+    lost = summary["lost_objects"]
+    if lost:
+        first = lost[0]
+        out.append(f"{len(lost)} of {scenario.n_objects} objects lost over a wall (first: "
+                   f"object {first['object']} at t = {first['time']:.2f} s)")
+    air = summary["airborne"]
+    if air:
+        worst = max(air, key=lambda a: a["duration"])
+        objs = sorted({a["object"] for a in air})
+        out.append(f"{len(objs)} objects left the surface for more than {AIRBORNE_TIME:g} s "
+                   f"({len(air)} times; longest: object {worst['object']}, "
+                   f"{worst['duration']:.2f} s from t = {worst['from']:.2f} s)")
+    bound = RESIDUAL_BOUND * min(scenario.layout.cell_size)
+    res = summary["max_constraint_residual"]
+    if res > bound:
+        out.append(f"corner constraint residual {1e3 * res:.1f} mm > {1e3 * bound:.1f} mm "
+                   f"({RESIDUAL_BOUND:.0%} of the cell): the panels left their tips; "
+                   f"shorten [twin] timestep (now {scenario.twin.timestep:g} s)")
+    return out
+
+
 def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         observer: Callable[[Any, float], None] | None = None):
     """Run the scenario's controller closed loop on the twin.
@@ -325,16 +420,21 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
     import controllers
     from lsan_mj.trajectory import RunResult, Trajectory
     from lsan_mj.twin.creep import creep_floor
+    from lsan_mj.twin.model import twin_actuators
 
     wall0 = _time.perf_counter()
+    scenario, default_actuator = twin_actuators(scenario)
     env = make_environment(scenario)
     physics, task = env.physics, env.task
     layout = scenario.layout
     controller = controllers.make(scenario)
     monitor: _Monitor | None = None
-    from lsan_mj.twin.model import start_positions
-
-    _, shift = start_positions(scenario)
+    # Where the model placed the objects (its home key, `start_positions`, computed once
+    # when the model was built): the shift off the walls against the scenario's points.
+    home = physics.model.key_qpos[physics.model.name2id("home", "key")]
+    shift = np.linalg.norm(home[task._obj_q[:, :2]] - scenario.objects.positions, axis=-1)
+    shift[shift < 1e-12] = 0.0
+    airborne = _Airborne(scenario.n_objects)
 
     rec: dict[str, list[np.ndarray]] = {k: [] for k in (
         "time", "positions", "velocities", "observed", "commands", "heights")}
@@ -352,6 +452,8 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         rec["observed"].append(obs)
         rec["commands"].append(cmd)
         rec["heights"].append(h)
+        airborne.update(float(physics.data.time), task.on_surface(physics),
+                        task.lost_ever if hasattr(task, "lost_ever") else None)
         return cmd[layout.actuator_mask]
 
     tw = scenario.twin
@@ -390,7 +492,12 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
             start_shift=float(shift.max(initial=0.0)),
             start_shifted=[{"object": int(k), "shift": float(shift[k])}
                            for k in np.flatnonzero(shift > 0)],
+            actuators={"time_constant": scenario.actuators.time_constant,
+                       "speed_limit": scenario.actuators.speed_limit,
+                       "default": default_actuator},
+            airborne=airborne.spans(),
         )
+        summary["alerts"] = _alerts(scenario, summary)
         if error is not None:
             summary["diverged"] = error
         traj.meta["summary"] = summary  # what `lsan rerun` compares against

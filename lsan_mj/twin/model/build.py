@@ -31,6 +31,7 @@ Design notes, every number with its source: ``docs/seams.md`` and ``models/READM
 from __future__ import annotations
 
 import mujoco
+import numpy as np
 
 from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model.objects import _objects
@@ -41,6 +42,7 @@ from lsan_mj.twin.model.params import (
     object_geometry,
     panel_params,
     start_positions,
+    twin_actuators,
 )
 from lsan_mj.twin.model.surface import _actuated_panels, _bevel_plate_vertices, _open_chain_panels
 from lsan_mj.twin.model.walls import _walls
@@ -91,6 +93,7 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
         ``"bevel"`` or ``"exact"`` (`panel_params`, docs/seams.md).
       with_objects: add the scenario's objects (False: the bare surface, for checks).
     """
+    scenario, _ = twin_actuators(scenario)  # the default actuator where none is named
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
     w, l_ = layout.cell_size
     stroke = layout.stroke
@@ -137,14 +140,17 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     else:
         _actuated_panels(spec, scenario, pp)
     _walls(spec, scenario)
+    # Where the objects start, computed once per model (the home key below holds it, and
+    # `lsan_mj.twin.run` reads the shift off that key).
+    start = start_positions(scenario)[0] if with_objects else np.zeros((0, 2))
     if with_objects:
-        _objects(spec, scenario)
+        _objects(spec, scenario, start)
 
     key = spec.add_key(name="home")
     model = spec.compile()
     qpos = model.qpos0.copy()
     rest, _ = object_geometry(objects.shape, objects.size)
-    for k, (x, y) in enumerate(start_positions(scenario)[0] if with_objects else ()):
+    for k, (x, y) in enumerate(start):
         adr = model.jnt_qposadr[model.joint(_name("obj", k)).id]
         qpos[adr : adr + 3] = [x, y, rest]
     key.qpos = qpos.tolist()

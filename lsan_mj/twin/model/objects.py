@@ -7,6 +7,7 @@ from __future__ import annotations
 import math
 
 import mujoco
+import numpy as np
 
 from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model.params import (
@@ -14,7 +15,6 @@ from lsan_mj.twin.model.params import (
     PUCK_HALF_HEIGHT,
     SHELL_MASS_FRACTION,
     object_geometry,
-    start_positions,
 )
 from lsan_mj.twin.names import name as _name
 
@@ -30,7 +30,8 @@ def _half_sphere_vertices(radius: float, rings: int = 6, segments: int = 16) -> 
     return verts
 
 
-def _objects(spec: mujoco.MjSpec, scenario: Scenario) -> None:
+def _objects(spec: mujoco.MjSpec, scenario: Scenario, start: np.ndarray) -> None:
+    """Add the objects at ``start`` ``(N, 2)`` m (`start_positions`, computed by the caller)."""
     objects = scenario.objects
     r, shape, m = objects.size, objects.shape, objects.mass
     rest, inertia_per_mass = object_geometry(shape, r)
@@ -39,7 +40,6 @@ def _objects(spec: mujoco.MjSpec, scenario: Scenario) -> None:
     if shape == "half-sphere":
         mesh = spec.add_mesh(name="half_sphere", uservert=_half_sphere_vertices(r))
         del mesh
-    start, _ = start_positions(scenario)
     for k, (x, y) in enumerate(start):
         body = spec.worldbody.add_body(name=_name("obj", k), pos=[float(x), float(y), rest])
         body.mass = m * (1 - SHELL_MASS_FRACTION)

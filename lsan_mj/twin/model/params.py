@@ -278,6 +278,89 @@ def start_positions(scenario: Scenario) -> tuple[np.ndarray, np.ndarray]:
     return pos, shift
 
 
+# -- the default actuator and the launch criterion --------------------------------------
+
+# Margin of the default actuator's lag: a tip that stops rising decelerates the panel at
+# most l / tau^2 (a first-order lag tau dZ/dt + Z = Z_com after a full-stroke step; the
+# servo's 4 ms inner loop adds nothing at the end of a move). An object resting on it
+# stays on when that is below g (it is held down by gravity alone); the default keeps
+# half of g in hand: l / tau^2 = g / 2.
+DEFAULT_LAG_MARGIN = 0.5
+
+
+def default_time_constant(scenario: Scenario) -> float:
+    """The twin's default actuator lag, s: ``sqrt(l / (DEFAULT_LAG_MARGIN g))``.
+
+    Applied when a scenario names no actuator dynamics (``[actuators] time_constant`` and
+    ``speed_limit`` both 0, the paper's ideal actuators, which rigid panels cannot follow:
+    they would step a full stroke in milliseconds and throw the objects). It is the
+    paper's own actuator model (section "Overview", tau dZ/dt + Z = Z_com) at the
+    slowest-to-launch scale of the surface: 0.45 s on the paper's 1 m stroke at
+    9.81 m/s^2 (paper_s56_twin, measured delivering, uses 0.5 s), 0.14 s on the
+    prototype's 0.1 m (Firgelli L12-I, 100 mm), 4.5 s in the cm reading (g = 0.0981).
+    """
+    g = max(scenario.gravity, 1e-9)
+    return math.sqrt(scenario.layout.stroke / (DEFAULT_LAG_MARGIN * g))
+
+
+def twin_actuators(scenario: Scenario) -> tuple[Scenario, bool]:
+    """``(scenario the twin runs, whether the default actuator was applied)``.
+
+    The returned scenario names the lag the twin uses (`default_time_constant` when the
+    scenario names none), so that its results, its saved scenario and an analytic run of
+    that saved scenario all describe the same actuators.
+    """
+    act = scenario.actuators
+    if act.time_constant > 0 or act.speed_limit > 0:
+        return scenario, False
+    tau = default_time_constant(scenario)
+    return scenario.replace(actuators=dataclasses.replace(act, time_constant=tau)), True
+
+
+def surface_deceleration(scenario: Scenario) -> float:
+    """The largest downward acceleration, m/s^2, of a tip that stops rising (the moment
+    an object on its panel is thrown if it exceeds g): a lag tau after a full-stroke step
+    gives ``l / tau^2``; a speed limit v caps it at ``v / tau`` (a tip at v approaching
+    its command through the lag), or ``v / tau_s`` without a lag (the servo's inner loop,
+    `servo_lag`); ideal actuators stop within the servo lag, ``l / tau_s^2``."""
+    act, stroke = scenario.actuators, scenario.layout.stroke
+    tau_s = servo_lag(scenario.twin.timestep)
+    tau = act.time_constant if act.time_constant > 0 else tau_s
+    decel = stroke / tau ** 2
+    if act.speed_limit > 0:
+        decel = min(decel, act.speed_limit / tau)
+    return decel
+
+
+def describe_actuators(scenario: Scenario) -> str:
+    """One line for a twin run's header: the actuator it runs and where that comes from."""
+    resolved, default = twin_actuators(scenario)
+    act = resolved.actuators
+    parts = []
+    if act.time_constant > 0:
+        parts.append(f"first-order lag {act.time_constant:.3g} s")
+    if act.speed_limit > 0:
+        parts.append(f"speed limit {act.speed_limit:g} m/s")
+    what = " and ".join(parts)
+    if default:
+        what += (f" (the default: the scenario names no actuator dynamics; sqrt(l / (g/2)) "
+                 f"for stroke l = {scenario.layout.stroke:g} m, so a tip that stops "
+                 f"rising decelerates at most g/2; give [actuators] time_constant to choose)")
+    return what
+
+
+def launch_warning(scenario: Scenario) -> str | None:
+    """One line when the surface can out-decelerate gravity (`surface_deceleration` > g):
+    objects resting on a panel that stops rising are then thrown. None otherwise."""
+    decel, g = surface_deceleration(scenario), scenario.gravity
+    if decel <= g:
+        return None
+    tau_min = math.sqrt(scenario.layout.stroke / g)
+    return (f"the actuators can launch objects: a tip that stops rising decelerates at up to "
+            f"{decel:.3g} m/s^2 > g = {g:.3g} m/s^2 ([actuators] time_constant >= "
+            f"{tau_min:.3g} s keeps it below g)")
+
+
 def actuator_params(scenario: Scenario) -> ActuatorParams:
     """Servo parameters from ``scenario.actuators`` (see models/README.md).
 
