@@ -466,7 +466,7 @@ def _cmd_model(args) -> int:
     io.check_outputs([("-o", args.out, ())])
     from lsan_mj.twin import model
 
-    xml = model.to_xml(scenario)
+    xml = model.to_xml(model.twin_actuators(scenario)[0])  # the model the twin runs
     if args.out is None:
         sys.stdout.write(xml)
         return 0

@@ -1174,7 +1174,7 @@
         <geom name="obj_4" class="object" size="0.1" friction="0.02 0 0" material="object"/>
       </body>
     </body>
-    <body name="obj_5" pos="0.1 2.24857 0.1">
+    <body name="obj_5" pos="4.47874 1.75297 0.1">
       <inertial pos="0 0 0" mass="0.999" diaginertia="4e-06 4e-06 4e-06"/>
       <joint name="obj_5" type="free" damping="0.1"/>
       <body name="obj_5_shell">
@@ -1201,7 +1201,7 @@
         <geom name="obj_7" class="object" size="0.1" friction="0.02 0 0" material="object"/>
       </body>
     </body>
-    <body name="obj_8" pos="1.99442 11.9 0.1">
+    <body name="obj_8" pos="6.11714 10.6722 0.1">
       <inertial pos="0 0 0" mass="0.999" diaginertia="4e-06 4e-06 4e-06"/>
       <joint name="obj_8" type="free" damping="0.1"/>
       <body name="obj_8_shell">
@@ -1405,48 +1405,48 @@
   </equality>
 
   <actuator>
-    <general name="act_0_0" joint="slide_0_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_0_1" joint="slide_0_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_0_2" joint="slide_0_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_0_3" joint="slide_0_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_0_4" joint="slide_0_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_0_5" joint="slide_0_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_0_6" joint="slide_0_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_1_0" joint="slide_1_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_1_1" joint="slide_1_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_1_2" joint="slide_1_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_1_3" joint="slide_1_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_1_4" joint="slide_1_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_1_5" joint="slide_1_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_1_6" joint="slide_1_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_2_0" joint="slide_2_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_2_1" joint="slide_2_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_2_2" joint="slide_2_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_2_3" joint="slide_2_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_2_4" joint="slide_2_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_2_5" joint="slide_2_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_2_6" joint="slide_2_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_3_0" joint="slide_3_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_3_1" joint="slide_3_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_3_2" joint="slide_3_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_3_3" joint="slide_3_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_3_4" joint="slide_3_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_3_5" joint="slide_3_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_3_6" joint="slide_3_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_4_0" joint="slide_4_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_4_1" joint="slide_4_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_4_2" joint="slide_4_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_4_3" joint="slide_4_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_4_4" joint="slide_4_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_4_5" joint="slide_4_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_4_6" joint="slide_4_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_5_0" joint="slide_5_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_5_1" joint="slide_5_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_5_2" joint="slide_5_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_5_3" joint="slide_5_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_5_4" joint="slide_5_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_5_5" joint="slide_5_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
-    <general name="act_5_6" joint="slide_5_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_0_0" joint="slide_0_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_0_1" joint="slide_0_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_0_2" joint="slide_0_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_0_3" joint="slide_0_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_0_4" joint="slide_0_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_0_5" joint="slide_0_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_0_6" joint="slide_0_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_1_0" joint="slide_1_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_1_1" joint="slide_1_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_1_2" joint="slide_1_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_1_3" joint="slide_1_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_1_4" joint="slide_1_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_1_5" joint="slide_1_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_1_6" joint="slide_1_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_2_0" joint="slide_2_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_2_1" joint="slide_2_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_2_2" joint="slide_2_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_2_3" joint="slide_2_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_2_4" joint="slide_2_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_2_5" joint="slide_2_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_2_6" joint="slide_2_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_3_0" joint="slide_3_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_3_1" joint="slide_3_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_3_2" joint="slide_3_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_3_3" joint="slide_3_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_3_4" joint="slide_3_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_3_5" joint="slide_3_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_3_6" joint="slide_3_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_4_0" joint="slide_4_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_4_1" joint="slide_4_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_4_2" joint="slide_4_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_4_3" joint="slide_4_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_4_4" joint="slide_4_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_4_5" joint="slide_4_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_4_6" joint="slide_4_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_5_0" joint="slide_5_0" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_5_1" joint="slide_5_1" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_5_2" joint="slide_5_2" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_5_3" joint="slide_5_3" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_5_4" joint="slide_5_4" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_5_5" joint="slide_5_5" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
+    <general name="act_5_6" joint="slide_5_6" ctrlrange="0 1" ctrllimited="true" forcelimited="true" forcerange="-343023 343023" dyntype="filterexact" dynprm="0.447524" actearly="true" input="pos" biastype="affine" gainprm="343023" biasprm="0 -343023"/>
   </actuator>
 
   <keyframe>

@@ -25,8 +25,9 @@ def _scenario(surface: str, objects: str = "positions = [[0.5, 0.5]]", extra: st
 
 @pytest.mark.parametrize("name", MODELS)
 def test_checked_in_model_equals_generator(name):
-    # Regenerate with: lsan model NAME -o models/NAME.xml
-    s = sc.load(name)
+    # Regenerate with: lsan model NAME -o models/NAME.xml (the model the twin runs: the
+    # default actuator where the scenario names none, `twin_actuators`).
+    s, _ = mdl.twin_actuators(sc.load(name))
     assert (ROOT / "models" / f"{name}.xml").read_text() == mdl.to_xml(s)
 
 

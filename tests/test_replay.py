@@ -345,3 +345,148 @@ def test_a_batch_law_sees_the_same_noise_as_a_run_alone():
     a.reset(0.0, x)
     b.reset(0.0, x[0])
     np.testing.assert_array_equal(a.observe(0.0)[0], b.observe(0.0))
+
+
+# -- item 5: twin defaults a user can run ------------------------------------------------
+
+TRACK3 = """
+[surface]
+columns = 3
+rows = 1
+cell = [0.3, 0.3]
+[reference]
+cell = [1, 1]
+[controller]
+name = "wave"
+a = 1.0
+[objects]
+positions = [[0.75, 0.15]]
+[run]
+duration = 3.0
+"""
+
+
+def test_the_twin_default_actuator_delivers_on_the_three_cell_track(tmp_path, capsys):
+    # Issue 10: with ideal actuators the object was thrown off at 2.25 s (1076 N peak).
+    from lsan_mj.twin import model
+
+    sc = parse(TRACK3)
+    resolved, default = model.twin_actuators(sc)
+    tau = resolved.actuators.time_constant
+    assert default and tau == pytest.approx(np.sqrt(1.0 / (0.5 * 9.81)))  # stroke 1 m
+    # A tip that stops rising decelerates at most l / tau^2 = g / 2: nothing is launched.
+    assert model.surface_deceleration(resolved) == pytest.approx(9.81 / 2)
+    assert model.launch_warning(resolved) is None
+    out, traj = tmp_path / "r.json", tmp_path / "T.npz"
+    assert main(["run", str(_write(tmp_path, TRACK3)), "--engine", "mujoco", "--json",
+                 "--out", str(out), "--trajectory", str(traj)]) == 0
+    err = capsys.readouterr().err
+    assert f"first-order lag {tau:.3g} s (the default" in err  # the run's header
+    r = json.loads(out.read_text())
+    assert r["objects_lost"] == 0 and r["arrival_times"][0] is not None
+    assert r["actuators"] == {"time_constant": tau, "speed_limit": 0.0, "default": True}
+    # The saved scenario names the lag the twin ran: an analytic run of it is like for like.
+    assert parse(Trajectory.load(traj).meta["scenario"]).actuators.time_constant == tau
+
+
+def _write(tmp_path, text, name="s.toml"):
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+def test_fast_actuators_are_warned_about_and_their_losses_reported(tmp_path, capsys):
+    # A 50 ms lag on a 1 m stroke: l / tau^2 = 400 m/s^2 > g, the object is thrown.
+    path = _write(tmp_path, TRACK3 + "[actuators]\ntime_constant = 0.05\n")
+    assert main(["run", str(path), "--engine", "mujoco", "--json"]) == 0
+    captured = capsys.readouterr()
+    r = json.loads(captured.out)
+    lines = captured.err.splitlines()
+    launch = [ln for ln in lines if "can launch objects" in ln]
+    assert launch and "400 m/s^2 > g" in launch[0] and "time_constant >= 0.319 s" in launch[0]
+    # With --json too, the losses and flights are said on stderr, one line each.
+    assert r["objects_lost"] == 1
+    assert any(ln.startswith("lsan: warning: 1 of 1 objects lost") for ln in lines)
+    assert r["airborne"] and max(a["duration"] for a in r["airborne"]) > 0.2
+    assert any("left the surface for more than 0.2 s" in ln for ln in lines)
+
+
+def test_a_timestep_as_long_as_the_period_is_warned_about(capsys, tmp_path):
+    # Issue 10: a timestep equal to the control period gave a 14 cm residual, no warning.
+    path = _write(tmp_path, TRACK3.replace("duration = 3.0", "duration = 1.0")
+                  + "[twin]\ntimestep = 0.05\n")
+    assert main(["run", str(path), "--engine", "mujoco", "--quiet"]) == 0
+    err = capsys.readouterr().err
+    assert "corner constraint residual" in err and "shorten [twin] timestep" in err
+
+
+def test_a_tiny_object_resting_on_a_panel_is_not_lost():
+    # Issue 10: objects of size 1e-4 m resting on a panel were counted lost: the contact
+    # sinks them by more than their size. Lost now means 1 cm below the start (LOST_DROP).
+    sc = parse(TINY.format(period=0.05, duration=0.5)).with_objects(size=1e-4)
+    env = twin.make_environment(sc)
+    env.reset()
+    z0 = env.task.object_xyz(env.physics)[0, 2]
+    for _ in range(10):
+        env.step(np.zeros(len(sc.layout.actuators)))  # level: it rests where it was put
+    z = env.task.object_xyz(env.physics)[0, 2]
+    assert z < z0 - 1e-4  # sunk by more than its size: the old test called it lost
+    assert not env.task.lost(env.physics).any()
+
+
+def test_random_placement_keeps_clear_of_walls_and_objects_in_both_engines():
+    # Issue 10: on a 3 x 2 surface of 0.3 m cells, 12 of seeds 0-19 were refused.
+    from lsan_mj.twin.model import start_positions
+
+    text = """
+[surface]
+columns = 3
+rows = 2
+cell = [0.3, 0.3]
+stroke = 0.05
+[reference]
+cell = [1, 1]
+[objects]
+count = 8
+seed = {seed}
+size = 0.04
+shape = "{shape}"
+[run]
+duration = 0.1
+"""
+    for shape in ("sphere", "box"):
+        for seed in range(20):
+            sc = parse(text.format(seed=seed, shape=shape))
+            pos, shift = start_positions(sc)  # refuses overlaps, shifts objects off walls
+            assert shift.max() == 0.0, seed
+            p = sc.objects.positions
+            assert (p >= 0.04).all() and (p <= [0.9 - 0.04, 0.6 - 0.04]).all()
+    sc = parse(text.format(seed=3, shape="sphere"))
+    a, t = analytic.run(sc).trajectory, twin.run(sc).trajectory
+    np.testing.assert_allclose(a.positions[0], t.positions[0], atol=1e-12)
+    # Too many for the surface: one line naming the count.
+    with pytest.raises(Exception, match="cannot place 60 objects of size 0.04 m"):
+        parse(text.format(seed=0, shape="sphere").replace("count = 8", "count = 60"))
+
+
+def test_start_shifts_and_the_overlap_rule():
+    base = TINY.format(period=0.05, duration=0.1)
+    # 0.01 m from the west wall with a 0.02 m radius: moved 0.01 m east, reported.
+    sc = parse(base.replace("[[0.45, 0.15]]", "[[0.01, 0.15], [0.45, 0.15]]"))
+    r = twin.run(sc).summary
+    assert r["start_shift"] == pytest.approx(0.01, abs=1e-12)
+    assert r["start_shifted"] == [{"object": 0, "shift": pytest.approx(0.01, abs=1e-12)}]
+    from lsan_mj.scenario import ScenarioError
+
+    with pytest.raises(ScenarioError, match=r"positions\[0\].*positions\[1\].*overlapping"):
+        twin.run(parse(base.replace("[[0.45, 0.15]]", "[[0.45, 0.15], [0.47, 0.16]]")))
+
+
+def test_start_positions_is_computed_once_per_twin_run(monkeypatch):
+    from lsan_mj.twin.model import build, params
+
+    calls = []
+    real = params.start_positions
+    monkeypatch.setattr(build, "start_positions", lambda s: calls.append(1) or real(s))
+    twin.run(parse(TINY.format(period=0.05, duration=0.1)))
+    assert len(calls) == 1

@@ -376,7 +376,8 @@ def _alerts(scenario: Scenario, summary: dict[str, Any]) -> list[str]:
     if air:
         worst = max(air, key=lambda a: a["duration"])
         objs = sorted({a["object"] for a in air})
-        out.append(f"{len(objs)} objects left the surface for more than {AIRBORNE_TIME:g} s "
+        out.append(f"{len(objs)} object{'s' if len(objs) > 1 else ''} left the surface "
+                   f"for more than {AIRBORNE_TIME:g} s "
                    f"({len(air)} times; longest: object {worst['object']}, "
                    f"{worst['duration']:.2f} s from t = {worst['from']:.2f} s)")
     bound = RESIDUAL_BOUND * min(scenario.layout.cell_size)

@@ -42,7 +42,6 @@ from lsan_mj.twin.model.params import (
     object_geometry,
     panel_params,
     start_positions,
-    twin_actuators,
 )
 from lsan_mj.twin.model.surface import _actuated_panels, _bevel_plate_vertices, _open_chain_panels
 from lsan_mj.twin.model.walls import _walls
@@ -93,7 +92,6 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
         ``"bevel"`` or ``"exact"`` (`panel_params`, docs/seams.md).
       with_objects: add the scenario's objects (False: the bare surface, for checks).
     """
-    scenario, _ = twin_actuators(scenario)  # the default actuator where none is named
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
     w, l_ = layout.cell_size
     stroke = layout.stroke
