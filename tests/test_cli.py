@@ -137,7 +137,10 @@ def test_a_divergence_keeps_what_was_computed_and_exits_3(tmp_path, capsys, monk
                  "--trajectory", str(traj), "--quiet"])
     err = capsys.readouterr().err
     assert code == 3
-    assert err.count("\n") == 1 and "diverged: qacc not finite" in err
+    # One error line, after the run's header (the twin's actuators, on stderr).
+    errors = [ln for ln in err.splitlines() if ln.startswith("lsan: error:")]
+    assert len(errors) == 1 and "diverged: qacc not finite" in errors[0]
+    assert err.splitlines()[-1] == errors[0]
     assert json.loads(out.read_text())["diverged"] == "qacc"
     assert len(Trajectory.load(traj).time) == len(partial.trajectory.time)
 
