@@ -609,6 +609,9 @@ def _positions(obj, layout, fail) -> np.ndarray:
 
 PLACEMENT_TRIES = 1000
 """Draws per object before `random_positions` gives up on a crowded surface."""
+PLACEMENT_DENSITY = 0.4
+"""Largest share of the surface the objects' footprints may cover for `random_positions`
+(random sequential placement of discs jams near 0.55; beyond 0.4 it slows down sharply)."""
 
 
 def random_positions(layout: Layout, count: int, rng: np.random.Generator, *,
@@ -631,6 +634,12 @@ def random_positions(layout: Layout, count: int, rng: np.random.Generator, *,
     if 2 * size >= cell_size.min():
         raise ValueError(f"objects of size {size:g} m do not fit a cell of "
                          f"{cell_size.min():g} m with clearance from its walls")
+    footprint = (4.0 if box else math.pi) * size * size
+    area = len(layout.cells) * float(np.prod(cell_size))
+    if count * footprint > PLACEMENT_DENSITY * area:
+        raise ValueError(f"{count} objects of size {size:g} m would cover "
+                         f"{count * footprint / area:.0%} of the surface; random placement "
+                         f"stops at {PLACEMENT_DENSITY:.0%} (fewer or smaller objects)")
     mask = np.pad(layout.mask, 1)
 
     def clear(k: int) -> bool:

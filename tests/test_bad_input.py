@@ -81,7 +81,8 @@ def _toml(tmp_path, text, name="s.toml"):
      .replace("duration = 2.0", "duration = 1e5"), "1e+09 control steps: at most 1e+07"),
     (lambda s: s.replace("duration = 2.0", "duration = 600.0\nmax_step = 1e-6"),
      "integration pieces: at most 1e+07"),
-    (lambda s: s.replace("positions = [[0.5, 1.5], [2.5, 0.5]]", "count = 10000")
+    # (objects of 1 mm: random placement keeps sizes apart, 10000 of 0.1 m do not fit)
+    (lambda s: s.replace("positions = [[0.5, 1.5], [2.5, 0.5]]", "count = 10000\nsize = 0.001")
      .replace("duration = 2.0", "duration = 1e4"), "the recorded trajectory would take"),
     (lambda s: s.replace("columns = 3", "mask = " + "[" * 3000 + "]" * 3000)
      .replace("rows = 2", ""), "nested too deep"),
