@@ -40,3 +40,17 @@ def test_a_missing_element_is_named():
     assert len(bare.actuators) == len(sc.layout.actuators)  # the surface resolves
     with pytest.raises(ValueError, match="no joint named 'obj_0'"):
         _ = bare.object_qpos
+
+
+def test_no_module_resolves_model_names_by_hand():
+    # One home for the name -> address map: only names.py (and the generator) look up a
+    # compiled model's joints, actuators, bodies and geoms by their names.
+    import re
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1] / "lsan_mj"
+    pattern = re.compile(r"""\.(joint|actuator|body|geom)\(f?["']|jnt_qposadr\[|jnt_dofadr\[""")
+    home = {root / "twin" / "names.py"} | set((root / "twin" / "model").glob("*.py"))
+    offenders = [f"{p.relative_to(root)}:{k + 1}" for p in root.rglob("*.py") if p not in home
+                 for k, line in enumerate(p.read_text().splitlines()) if pattern.search(line)]
+    assert not offenders, offenders

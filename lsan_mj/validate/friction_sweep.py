@@ -128,6 +128,7 @@ def break_away_task(scenario_text: str, contact: str, points: list[dict], nthrea
     import mujoco.batch
 
     from lsan_mj.twin.model import build_model
+    from lsan_mj.twin.names import Addresses
 
     scenario = sc.parse(scenario_text).with_contact(contact)
     shapes = {p["shape"] for p in points}
@@ -140,7 +141,8 @@ def break_away_task(scenario_text: str, contact: str, points: list[dict], nthrea
     n = len(points)
     batch = mujoco.batch.Batch(model, nsim=n, nthread=nthread)
     friction = batch.expand("geom_friction")
-    gid = model.geom("obj_0").id
+    names = Addresses(model, rig.layout, 1)
+    gid = int(names.object_geoms[0])
     grav = batch.expand("opt.gravity")
     u = np.array([_direction(p["a"], w, l_) for p in points])
     theta = np.arctan([p["slope"] for p in points])
@@ -151,7 +153,7 @@ def break_away_task(scenario_text: str, contact: str, points: list[dict], nthrea
     batch.set_const()
     batch.reset(keyframe=np.zeros(n, int))
     qpos, time_ = batch.bind("qpos"), batch.bind("time")
-    adr = model.jnt_qposadr[model.joint("obj_0").id]
+    adr = int(names.object_qpos[0])
     p0 = qpos[:, adr : adr + 2].copy()
     dt = model.opt.timestep
     T = duration(scenario)
