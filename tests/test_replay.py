@@ -434,7 +434,7 @@ def test_a_tiny_object_resting_on_a_panel_is_not_lost():
     assert not env.task.lost(env.physics).any()
 
 
-def test_random_placement_keeps_clear_of_walls_and_objects_in_both_engines():
+def test_random_placement_keeps_clear_of_walls_and_objects_in_both_engines(monkeypatch):
     # Issue 10: on a 3 x 2 surface of 0.3 m cells, 12 of seeds 0-19 were refused.
     from lsan_mj.twin.model import start_positions
 
@@ -464,9 +464,21 @@ duration = 0.1
     sc = parse(text.format(seed=3, shape="sphere"))
     a, t = analytic.run(sc).trajectory, twin.run(sc).trajectory
     np.testing.assert_allclose(a.positions[0], t.positions[0], atol=1e-12)
-    # Too many for the surface: one line naming the count.
-    with pytest.raises(Exception, match="cannot place 60 objects of size 0.04 m"):
+    # Too many for the surface: one line naming the count, up front or after the draws.
+    from lsan_mj.scenario import ScenarioError
+
+    with pytest.raises(ScenarioError, match=r"count = 60: 60 objects of size 0.04 m would "
+                       r"cover 56% of the surface"):
         parse(text.format(seed=0, shape="sphere").replace("count = 8", "count = 60"))
+    import lsan_mj.scenario as scenario_mod
+
+    crowded = text.format(seed=0, shape="sphere").replace("count = 8", "count = 6").replace(
+        "size = 0.04", "size = 0.1")  # 35 % cover: placeable (seed 0), not in one draw each
+    parse(crowded)
+    monkeypatch.setattr(scenario_mod, "PLACEMENT_TRIES", 1)
+    with pytest.raises(ScenarioError, match=r"cannot place 6 objects of size 0.1 m in "
+                       r"1 draws each"):
+        parse(crowded)
 
 
 def test_start_shifts_and_the_overlap_rule():
