@@ -259,7 +259,13 @@ def simulate(
 
 
 def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResult:
-    """Run one scenario (`lsan_mj.scenario.Scenario`) on the analytic engine."""
+    """Run one scenario (`lsan_mj.scenario.Scenario`) on the analytic engine.
+
+    Raises `lsan_mj.limits.OutOfBounds` before any work if the run passes a size limit.
+    """
+    from lsan_mj import limits
+
+    limits.check_run(scenario, "analytic")
     start = _time.perf_counter()
     c, act = scenario.controller, scenario.actuators
     out = simulate(

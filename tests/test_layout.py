@@ -138,3 +138,16 @@ def test_cell_of_points():
     np.testing.assert_array_equal(
         lay.cell_of(xy), [[0, 0], [1, 1], [-1, -1], [1, 1], [-1, -1], [1, 1]])
     np.testing.assert_array_equal(lay.contains(xy), [True, True, False, True, False, True])
+
+
+def test_lsan_analyze_s500_with_the_default_run(tmp_path, capsys):
+    # A surface too large to run for the default 600 s is still one to analyze.
+    import json
+
+    from lsan_mj.cli import main
+
+    toml = tmp_path / "s500.toml"
+    toml.write_text("[surface]\ncolumns = 500\nrows = 500\n[reference]\ncell = [1, 1]\n")
+    assert main(["analyze", str(toml), "--json"]) == 0
+    facts = json.loads(capsys.readouterr().out)
+    assert (facts["cells"], facts["dof"], facts["constraints_rank"]) == (250_000, 1001, 250_000)

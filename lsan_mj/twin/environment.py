@@ -419,10 +419,12 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         trajectory and summary attached.
     """
     import controllers
+    from lsan_mj import limits
     from lsan_mj.trajectory import RunResult, Trajectory
     from lsan_mj.twin.creep import creep_floor
     from lsan_mj.twin.model import twin_actuators
 
+    limits.check_run(scenario, "mujoco")  # OutOfBounds before any work
     wall0 = _time.perf_counter()
     scenario, default_actuator = twin_actuators(scenario)
     env = make_environment(scenario)
