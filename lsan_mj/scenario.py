@@ -509,7 +509,7 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     )
     # The size of a run (steps, memory) is checked where a run starts (the CLI before any
     # work, `lsan_mj.analytic.run`, `lsan_mj.twin.run`), not here: a surface too large to
-    # run for 600 s is still one to analyze (`lsan analyze`) or to build (`lsan model`).
+    # run for 600 s is still one to analyze (`lsan analyze`).
     return scenario
 
 
