@@ -109,6 +109,8 @@ def simulate(
     max_step: float | None = None,
     start: str = "level",
     tracker: TrackerConfig | None = None,
+    friction: float | np.ndarray | None = None,
+    static_friction: float | np.ndarray | None = None,
     record: bool = True,
     progress: Callable[[float], None] | None = None,
 ) -> BatchRollout:
@@ -132,6 +134,10 @@ def simulate(
       tracker: what the law sees (`lsan_mj.tracker.Tracker`); None or the default config:
         the true positions at every control instant. Frames are captured at the exact
         sample instants (the integration is cut there, which changes no trajectory).
+      friction: None: the paper's viscous model; else the Coulomb coefficient mu,
+        scalar or ``(B,)``, of the Coulomb engine (`lsan_mj.coulomb`; its pieces are then
+        at most 5 ms unless ``max_step`` says otherwise).
+      static_friction: Coulomb engine: mu_s >= mu, scalar or ``(B,)``; default mu.
       record: keep the sampled time series.
       progress: called with the simulated time now and then.
     """
@@ -146,11 +152,20 @@ def simulate(
     steps, t_final = control_steps(duration, period)
     pieces = max(1, math.ceil(period / max_step - 1e-9)) if max_step else 1
     lagging = time_constant > 0 or speed_limit > 0
-    if lagging and max_step is None:
+    if (lagging or friction is not None) and max_step is None:
         pieces = max(pieces, math.ceil(period / min(0.005, period)))
     dt = period / pieces
     b = np.broadcast_to(np.asarray(viscous_friction, float), (bsz,))
-    stepper = _Stepper(layout, gravity, b, x0, reference, period)
+    if friction is None:
+        stepper = _Stepper(layout, gravity, b, x0, reference, period)
+    else:
+        from lsan_mj.coulomb import CoulombStepper
+
+        mu = np.broadcast_to(np.asarray(friction, float), (bsz,))
+        mu_s = mu if static_friction is None else np.broadcast_to(
+            np.asarray(static_friction, float), (bsz,))
+        stepper = CoulombStepper(layout, gravity, b, x0, reference, period, friction=mu,
+                                 static_friction=mu_s)
     x, v = stepper.x.reshape(bsz, nobj, 2), stepper.v.reshape(bsz, nobj, 2)  # views
     arrivals = ArrivalTracker(layout, reference, (bsz, nobj))
     arrivals.observe(0.0, x)
@@ -268,13 +283,14 @@ def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResu
     limits.check_run(scenario, "analytic")
     start = _time.perf_counter()
     c, act = scenario.controller, scenario.actuators
+    mu, mu_s, b = scenario.analytic.coefficients(scenario.objects)
     out = simulate(
         scenario.layout, controllers.make(scenario), scenario.objects.positions[None],
         reference=scenario.reference, duration=scenario.duration, period=c.period,
-        gravity=scenario.gravity, viscous_friction=scenario.objects.viscous_friction,
+        gravity=scenario.gravity, viscous_friction=b,
         time_constant=act.time_constant, speed_limit=act.speed_limit,
         max_step=scenario.max_step, start=act.start, tracker=scenario.tracker,
-        progress=progress,
+        friction=mu, static_friction=mu_s, progress=progress,
     )
     wall = _time.perf_counter() - start
     summary = {
@@ -288,9 +304,19 @@ def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResu
         "events": out.events,
         "event_overflows": out.event_overflows,
     }
+    if mu is not None:
+        summary.update(friction_model="coulomb", friction=mu, static_friction=mu_s,
+                       viscous_friction=b)
     meta = {"engine": "analytic", "name": scenario.name, "scenario": scenario.to_toml(),
             "summary": summary}
-    return RunResult(out.trajectory(0, meta=meta), summary)
+    result = RunResult(out.trajectory(0, meta=meta), summary)
+    if mu is not None:
+        # An object stuck by static friction outside the reference cell is a stall, not a
+        # slow delivery (the one definition every report uses).
+        from lsan_mj.validate.stall import stalls_of
+
+        summary["stalls"] = [st.to_dict() for st in stalls_of(result, scenario)]
+    return result
 
 
 def _actuate(h, command, dt, tau, vmax):
@@ -377,7 +403,7 @@ class _Stepper:
         Objects at rest against a wall that gravity presses them into keep no normal
         velocity or acceleration there (resting contact).
         """
-        a = self.accel[self._cell(idx)]
+        a = self._forcing(idx)
         x, v, ij = self.x[idx], self.v[idx], self.ij[idx]
         lo, hi = ij * self.size, (ij + 1) * self.size
         open_ = self.open[ij[:, 0], ij[:, 1]]
@@ -391,6 +417,17 @@ class _Stepper:
             self.v[mi] = v[moved]
             self.xa[mi], self.va[mi], self.aa[mi] = self.x[mi], self.v[mi], a[moved]
             self.ta[mi] = t if np.ndim(t) == 0 else t[moved]
+
+    def _forcing(self, idx):
+        """``(len(idx), 2)`` acceleration of objects ``idx`` from now to their next event,
+        less the viscous term: gravity on the cell's plane (eq. ``eom``). The Coulomb
+        engine (`lsan_mj.coulomb`) adds its friction here."""
+        return self.accel[self._cell(idx)]
+
+    def _stop_time(self, idx):
+        """Absolute time at which each object ``idx`` (all when None) comes to rest under
+        its anchor, ``inf`` if it does not; None: objects never stop (the paper's model)."""
+        return None
 
     def advance(self, t0: float, t1: float, t_end: float):
         """Advance every object from time ``t0`` to ``t1``, within the control period that
@@ -414,6 +451,9 @@ class _Stepper:
         xn = self.xa + self.va * e1 + self.aa * e2
         vn = self.va * decay + self.aa * e1
         suspect = ((xn < self.lo) | (xn > self.hi) | (self.v * vn < 0)).any(-1)
+        stops = self._stop_time(None)
+        if stops is not None:
+            suspect |= stops <= t1
         if not _any(suspect):
             self.x[:], self.v[:] = xn, vn
             return None, None
@@ -433,6 +473,12 @@ class _Stepper:
             s_hit, axis, side = _first_exit(
                 self.x[idx], self.va[idx], self.aa[idx], self.xa[idx], self.b[idx], lo, hi,
                 tc - ta, t1 - ta, (t_end - self.period) - ta, t_end - ta)
+            stop_at = self._stop_time(idx)
+            rests = None
+            if stop_at is not None:  # coming to rest (Coulomb) is an event too
+                s_stop = stop_at - ta
+                rests = s_stop <= np.minimum(s_hit, t1 - ta)
+                s_hit = np.where(rests, s_stop, s_hit)
             hit = np.isfinite(s_hit)
             if not hit.all():
                 q = idx[~hit]
@@ -443,14 +489,19 @@ class _Stepper:
             q, ax, sd = idx[h], axis[h], side[h]
             t_ev = self.ta[q] + s_hit[h]
             xq, vq = self._state(q, t_ev)
+            wall = np.ones(len(q), bool) if rests is None else ~rests[h]
+            rows = np.flatnonzero(wall)
             bound = np.where(sd == 1, hi[h, ax], lo[h, ax])
-            xq[np.arange(len(q)), ax] = bound  # exactly on the boundary
-            crossing = self.open[ij[h, 0], ij[h, 1], ax, sd]
+            xq[rows, ax[rows]] = bound[rows]  # exactly on the boundary
+            crossing = self.open[ij[h, 0], ij[h, 1], ax, sd] & wall
             new_ij = ij[h].copy()
             new_ij[crossing, ax[crossing]] += 2 * sd[crossing] - 1
-            if (~crossing).any():
-                vq[~crossing] = _reflect(vq[~crossing], ax[~crossing],
-                                         self.slope[self._cell(q[~crossing])])
+            bounce = wall & ~crossing
+            if bounce.any():
+                vq[bounce] = _reflect(vq[bounce], ax[bounce], self.slope[self._cell(q[bounce])])
+            if not wall.all():  # at rest where it stopped, on its cell
+                xq[~wall] = np.clip(xq[~wall], lo[h][~wall], hi[h][~wall])
+                vq[~wall] = 0.0
             was_in = (ij[h] == self.ref).all(-1)
             now_in = (new_ij == self.ref).all(-1)
             if (was_in != now_in).any():

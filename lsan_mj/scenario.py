@@ -27,6 +27,8 @@ __all__ = [
     "TwinConfig",
     "CONTACT_MODES",
     "TrackerConfig",
+    "AnalyticConfig",
+    "FRICTION_MODELS",
     "CONTROLLERS",
     "OBJECT_SHAPES",
     "START_STATES",
@@ -51,6 +53,7 @@ CONTACT_MODES: dict[str, dict[str, Any]] = {
 noslip_iterations and solref it stands for."""
 OBJECT_SHAPES = ("sphere", "box", "cylinder", "half-sphere")
 START_STATES = ("level", "settled")
+FRICTION_MODELS = ("viscous", "coulomb")
 _REQUIRED = object()
 
 
@@ -145,6 +148,31 @@ class TwinConfig:
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
+class AnalyticConfig:
+    """The analytic engine's friction model (ignored by the twin)."""
+
+    friction_model: str = "viscous"
+    """One of `FRICTION_MODELS`: "viscous", the paper's (eq. ``eom``), or "coulomb", the
+    paper's plus Coulomb friction with a static threshold (`lsan_mj.coulomb`)."""
+    friction: float | None = None
+    """coulomb: sliding coefficient mu; None: ``[objects] friction`` (the twin's)."""
+    static_friction: float | None = None
+    """coulomb: static coefficient mu_s >= mu (at rest while tan(inclination) <= mu_s);
+    None: equal to the sliding one."""
+    viscous_friction: float | None = None
+    """The analytic engine's b_f, 1/s; None: ``[objects] viscous_friction`` (a calibration,
+    scripts/calibrate_coulomb.py, fits its own)."""
+
+    def coefficients(self, objects: ObjectsConfig) -> tuple[float | None, float | None, float]:
+        """``(mu, mu_s, b_f)`` the engine runs with; mu and mu_s None for "viscous"."""
+        b = objects.viscous_friction if self.viscous_friction is None else self.viscous_friction
+        if self.friction_model != "coulomb":
+            return None, None, b
+        mu = objects.friction if self.friction is None else self.friction
+        return mu, mu if self.static_friction is None else self.static_friction, b
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
 class TrackerConfig:
     """How the controller sees the objects (the prototype: overhead webcam, 7 Hz)."""
 
@@ -171,6 +199,7 @@ class Scenario:
     actuators: ActuatorConfig = ActuatorConfig()
     twin: TwinConfig = TwinConfig()
     tracker: TrackerConfig = TrackerConfig()
+    analytic: AnalyticConfig = AnalyticConfig()
     gravity: float = 9.81
     """m/s^2."""
     duration: float = 600.0
@@ -242,6 +271,7 @@ class Scenario:
             "run": run,
             "twin": table(self.twin),
             "tracker": table(self.tracker),
+            "analytic": table(self.analytic),
         }
 
     def to_toml(self) -> str:
@@ -382,6 +412,12 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "wall_restitution": (1.0, _num(0.0, 1.0)),
         "wall_height": (0.0, _num(0.0, 1e3, unit="m")),
     },
+    "analytic": {
+        "friction_model": ("viscous", _choice(FRICTION_MODELS)),
+        "friction": (None, _num(0.0, 10.0)),
+        "static_friction": (None, _num(0.0, 10.0)),
+        "viscous_friction": (None, _num(0.0, 1e3, unit="1/s")),
+    },
     "tracker": {
         "rate": (0.0, _num(0.0, 1e6, unit="Hz")),
         "delay": (0.0, _TIME),
@@ -502,6 +538,7 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
         actuators=ActuatorConfig(**cfg["actuators"]),
         twin=_twin(cfg["twin"]),
         tracker=TrackerConfig(**cfg["tracker"]),
+        analytic=_analytic(cfg["analytic"], cfg["objects"], fail),
         gravity=cfg["physics"]["gravity"], duration=duration, max_step=cfg["run"]["max_step"],
         name=cfg["scenario"]["name"] if "name" in raw.get("scenario", {}) else (name or
                                                                                "scenario"),
@@ -511,6 +548,17 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     # work, `lsan_mj.analytic.run`, `lsan_mj.twin.run`), not here: a surface too large to
     # run for 600 s is still one to analyze (`lsan analyze`).
     return scenario
+
+
+def _analytic(values: dict[str, Any], objects: dict[str, Any], fail) -> AnalyticConfig:
+    """`AnalyticConfig`; mu_s below mu is refused."""
+    cfg = AnalyticConfig(**values)
+    mu = objects["friction"] if cfg.friction is None else cfg.friction
+    if cfg.static_friction is not None and cfg.static_friction < mu:
+        raise fail("[analytic] static_friction", cfg.static_friction,
+                   f"must be >= the sliding friction {mu:g} (static friction is never "
+                   "below sliding friction)")
+    return cfg
 
 
 def _twin(values: dict[str, Any]) -> TwinConfig:
