@@ -353,24 +353,33 @@ _TIME = _num(0.0, 1e4, unit="s")
 _INT_SEED = _num(0, limits.MAX_SEED, integer=True)
 _GRID = _num(1, limits.MAX_GRID, integer=True, why=f"at most {limits.MAX_CELLS:,} cells")
 
+def _default(cls, field: str) -> Any:
+    """The default of a dataclass field: the one place each default is written (the
+    dataclasses above, with their sources); `SCHEMA` reads them from there."""
+    return cls.__dataclass_fields__[field].default
+
+
 SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
-    "scenario": {"name": ("scenario", _string)},
+    "scenario": {"name": (_default(Scenario, "name"), _string)},
     "surface": {
         "columns": (None, _GRID),
         "rows": (None, _GRID),
         "mask": (None, _mask),
         "preset": (None, _choice(("prototype-t",))),
-        "cell": ([2.0, 2.0], _pair(_LEN)),  # W, L m (paper: 200 cm x 200 cm)
+        # W, L m (paper: 200 cm x 200 cm)
+        "cell": (list(_default(Layout, "cell_size")), _pair(_LEN)),
         # l m (paper: 100 cm; the prototype's Firgelli L12-I: 0.1 m)
-        "stroke": (1.0, _num(1e-4, 1e3, unit="m", why="0.1 mm to 1 km")),
+        "stroke": (_default(Layout, "stroke"),
+                   _num(1e-4, 1e3, unit="m", why="0.1 mm to 1 km")),
     },
     "reference": {"cell": (_REQUIRED, _pair(_num(1, limits.MAX_GRID, integer=True)))},
     "controller": {
-        "name": ("wave", _choice(CONTROLLERS)),
+        "name": (_default(ControllerConfig, "name"), _choice(CONTROLLERS)),
         "a": (None, _num(0.0, 1.0)),
         "b": (None, _num(0.0, 1.0)),
         # 0.1 ms (10 kHz) to 1000 s; the paper's prototype ran at 11 Hz.
-        "period": (0.05, _num(1e-4, 1e3, unit="s", why="10 kHz down to one step in 1000 s")),
+        "period": (_default(ControllerConfig, "period"),
+                   _num(1e-4, 1e3, unit="s", why="10 kHz down to one step in 1000 s")),
         "target": (None, _pair(_COORD)),
         "gain": (None, _pair(_num(0.0, 1e6, unit="m/m"))),
         "saturation": (None, _pair(_num(0.0, 1e6, lo_open=True, unit="m"))),
@@ -380,37 +389,43 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "count": (None, _num(1, limits.MAX_OBJECTS, integer=True)),
         "seed": (0, _INT_SEED),
         # b_f 1/s (paper: 0.1); 1000/s stops an object within a millisecond.
-        "viscous_friction": (0.1, _num(0.0, 1e3, unit="1/s")),
-        "mass": (1.0, _num(1e-6, 1e6, unit="kg", why="1 mg to 1000 t")),  # kg (paper: 1)
-        "shape": ("sphere", _choice(OBJECT_SHAPES)),
-        "size": (0.1, _num(1e-4, 1e2, unit="m", why="0.1 mm to 100 m")),
-        "friction": (0.02, _num(0.0, 10.0, why="Coulomb coefficients of real pairs are "
-                                "below about 1.5")),
+        "viscous_friction": (_default(ObjectsConfig, "viscous_friction"),
+                             _num(0.0, 1e3, unit="1/s")),
+        "mass": (_default(ObjectsConfig, "mass"),  # kg (paper: 1)
+                 _num(1e-6, 1e6, unit="kg", why="1 mg to 1000 t")),
+        "shape": (_default(ObjectsConfig, "shape"), _choice(OBJECT_SHAPES)),
+        "size": (_default(ObjectsConfig, "size"),
+                 _num(1e-4, 1e2, unit="m", why="0.1 mm to 100 m")),
+        "friction": (_default(ObjectsConfig, "friction"),
+                     _num(0.0, 10.0, why="Coulomb coefficients of real pairs are below about 1.5")),
     },
     "actuators": {
-        "time_constant": (0.0, _TIME),
-        "speed_limit": (0.0, _num(0.0, 1e3, unit="m/s")),  # Firgelli L12-I: 0.023
-        "force_limit": (0.0, _num(0.0, 1e9, unit="N")),  # Firgelli L12-I: 43
-        "start": ("level", _choice(START_STATES)),
+        "time_constant": (_default(ActuatorConfig, "time_constant"), _TIME),
+        "speed_limit": (_default(ActuatorConfig, "speed_limit"),  # Firgelli L12-I: 0.023
+                        _num(0.0, 1e3, unit="m/s")),
+        "force_limit": (_default(ActuatorConfig, "force_limit"),  # Firgelli L12-I: 43
+                        _num(0.0, 1e9, unit="N")),
+        "start": (_default(ActuatorConfig, "start"), _choice(START_STATES)),
     },
     # 0 to 1000 m/s^2: Jupiter's surface gravity is 24.8 m/s^2.
-    "physics": {"gravity": (9.81, _num(0.0, 1e3, unit="m/s^2"))},
+    "physics": {"gravity": (_default(Scenario, "gravity"), _num(0.0, 1e3, unit="m/s^2"))},
     "run": {
         # The run's steps and memory are bounded in `lsan_mj.limits`.
-        "duration": (600.0, _num(0.0, limits.MAX_DURATION, lo_open=True, unit="s")),
-        "max_step": (None, _num(1e-6, 1e3, unit="s")),
+        "duration": (_default(Scenario, "duration"),
+                     _num(0.0, limits.MAX_DURATION, lo_open=True, unit="s")),
+        "max_step": (_default(Scenario, "max_step"), _num(1e-6, 1e3, unit="s")),
     },
     "twin": {
-        "contact": ("default", _choice(tuple(CONTACT_MODES))),
+        "contact": (_default(TwinConfig, "contact"), _choice(tuple(CONTACT_MODES))),
         # 1 us to 0.1 s; MuJoCo's default is 2 ms.
-        "timestep": (0.002, _num(1e-6, 0.1, unit="s")),
+        "timestep": (_default(TwinConfig, "timestep"), _num(1e-6, 0.1, unit="s")),
         # None: the value of the [twin] contact preset (CONTACT_MODES).
         "cone": (None, _choice(("pyramidal", "elliptic"))),
         "impratio": (None, _num(1.0, 1e3)),
         "noslip_iterations": (None, _num(0, 1000, integer=True)),
         "solref": (None, _pair(_num(0.0, 1e3, lo_open=True))),
-        "wall_restitution": (1.0, _num(0.0, 1.0)),
-        "wall_height": (0.0, _num(0.0, 1e3, unit="m")),
+        "wall_restitution": (_default(TwinConfig, "wall_restitution"), _num(0.0, 1.0)),
+        "wall_height": (_default(TwinConfig, "wall_height"), _num(0.0, 1e3, unit="m")),
     },
     "analytic": {
         "friction_model": ("viscous", _choice(FRICTION_MODELS)),
@@ -419,10 +434,10 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "viscous_friction": (None, _num(0.0, 1e3, unit="1/s")),
     },
     "tracker": {
-        "rate": (0.0, _num(0.0, 1e6, unit="Hz")),
-        "delay": (0.0, _TIME),
-        "noise": (0.0, _num(0.0, 1e3, unit="m")),
-        "seed": (0, _INT_SEED),
+        "rate": (_default(TrackerConfig, "rate"), _num(0.0, 1e6, unit="Hz")),
+        "delay": (_default(TrackerConfig, "delay"), _TIME),
+        "noise": (_default(TrackerConfig, "noise"), _num(0.0, 1e3, unit="m")),
+        "seed": (_default(TrackerConfig, "seed"), _INT_SEED),
     },
 }
 
