@@ -155,13 +155,28 @@ def check_run(scenario, engine: str | None = None, *, speed: float | None = None
             f"{len(lay.actuators)} actuators: the recorded trajectory would take {_gib(mem)}, "
             f"at most {_gib(MAX_TRAJECTORY_BYTES)} (a twelfth of a 24 GiB machine; shorten "
             "the run, lengthen the period or use fewer objects)")
-    if engine in (None, "analytic") and scenario.max_step is not None:
-        pieces = steps * max(1, math.ceil(period / scenario.max_step - 1e-9))
+    tr = scenario.tracker
+    interval = 1.0 / tr.rate if tr.rate > 0 else period
+    held = (min(tr.delay, duration) / interval + 2) * scenario.n_objects * 16
+    if held > MAX_TRAJECTORY_BYTES:
+        raise OutOfBounds(
+            f"[tracker] delay {tr.delay:g} s at {1 / interval:g} frames/s x "
+            f"{scenario.n_objects} objects: the frames in flight would take {_gib(held)}, at "
+            f"most {_gib(MAX_TRAJECTORY_BYTES)} (lower the rate or the delay)")
+    if engine in (None, "analytic"):
+        act = scenario.actuators
+        piece = scenario.max_step
+        if piece is None and (act.time_constant > 0 or act.speed_limit > 0):
+            piece = min(0.005, period)  # the engine's default piece under a lag (analytic.py)
+        pieces = steps * (max(1, math.ceil(period / piece - 1e-9)) if piece else 1)
+        # The engine also stops at every tracker sample (rate > 0).
+        pieces += duration * tr.rate
         if pieces > MAX_PIECES:
             raise OutOfBounds(
-                f"duration {duration:g} s / max_step {scenario.max_step:g} s = {pieces:.3g} "
-                f"integration pieces: at most {MAX_PIECES:.0e} (each costs about a control "
-                "step; lengthen [run] max_step)")
+                f"duration {duration:g} s in pieces of max_step "
+                f"{piece or period:g} s and at [tracker] rate {tr.rate:g} Hz = "
+                f"{pieces:.3g} integration pieces: at most {MAX_PIECES:.0e} (each costs "
+                "about a control step; lengthen [run] max_step or lower the rate)")
     if engine == "mujoco":
         check_twin_size(lay)
         physics = duration / scenario.twin.timestep
