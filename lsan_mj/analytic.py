@@ -33,6 +33,7 @@ import numpy as np
 
 import controllers
 from lsan_mj import kinematics
+from lsan_mj.errors import Interrupted
 from lsan_mj.layout import Layout
 from lsan_mj.metrics import ArrivalTracker
 from lsan_mj.scenario import START_STATES, TrackerConfig
@@ -191,6 +192,7 @@ def simulate(
     cell_based = getattr(law, "cell_based", False) and not seeing
     command = np.zeros((bsz,) + grid)
     rows_none, unchanged = np.zeros(0, int), np.zeros(bsz, bool)
+    done = -1  # the last control instant recorded
 
     def advance(ta: float, tb: float, t_end: float) -> None:
         # Cut at the tracker's sample instants (closed forms: the cut changes nothing).
@@ -209,58 +211,76 @@ def simulate(
             arrivals.update(stepper.t_entry.reshape(bsz, nobj), inside.reshape(bsz, nobj),
                             entered=entered.reshape(bsz, nobj))
 
-    for k in range(steps + 1):
-        t0 = k * period if k < steps else t_final
-        if seeing:
-            camera.capture(t0, x)
-            seen = camera.observe(t0)
-        else:
-            seen = x
-        if not cell_based:
-            rows = np.arange(bsz)
-        elif _any(stepper.crossed):
-            rows = np.flatnonzero(stepper.crossed)
-        else:
-            rows = rows_none
-        if rows.size == bsz:
-            new = law(seen).heights
-            changed = (new != command).any((1, 2)) if k else np.ones(bsz, bool)
-            command[:] = new
-        elif rows.size:
-            new = law(seen[rows]).heights
-            changed = np.zeros(bsz, bool)
-            changed[rows] = (new != command[rows]).any((1, 2))
-            command[rows] = new
-        else:
-            changed = unchanged
-        stepper.crossed[:] = False
-        if not lagging:
-            heights = command
-        if record:
-            rec_p[:, k], rec_v[:, k], rec_c[:, k], rec_h[:, k] = x, v, command, heights
+    try:
+        for k in range(steps + 1):
+            t0 = k * period if k < steps else t_final
             if seeing:
-                rec_o[:, k] = seen
-        if k == steps:
-            break
-        # Control instants are k * period exactly, however the period is cut; the last
-        # period ends at t_final (shorter when the duration is not whole periods).
-        t_stop = (k + 1) * period if k < steps - 1 else t_final
-        for p in range(pieces):
-            ts = t0 + p * dt
-            if ts >= t_stop - TIME_EPS:
+                camera.capture(t0, x)
+                seen = camera.observe(t0)
+            else:
+                seen = x
+            if not cell_based:
+                rows = np.arange(bsz)
+            elif _any(stepper.crossed):
+                rows = np.flatnonzero(stepper.crossed)
+            else:
+                rows = rows_none
+            if rows.size == bsz:
+                new = law(seen).heights
+                changed = (new != command).any((1, 2)) if k else np.ones(bsz, bool)
+                command[:] = new
+            elif rows.size:
+                new = law(seen[rows]).heights
+                changed = np.zeros(bsz, bool)
+                changed[rows] = (new != command[rows]).any((1, 2))
+                command[rows] = new
+            else:
+                changed = unchanged
+            stepper.crossed[:] = False
+            if not lagging:
+                heights = command
+            if record:
+                rec_p[:, k], rec_v[:, k], rec_c[:, k], rec_h[:, k] = x, v, command, heights
+                if seeing:
+                    rec_o[:, k] = seen
+                done = k
+            if k == steps:
                 break
-            nominal = (k + 1) * period if p == pieces - 1 else t0 + (p + 1) * dt
-            t1 = min(nominal, t_stop)
-            h = dt if t1 == nominal else t1 - ts  # a piece cut short by the end of the run
-            if lagging:
-                mid = _actuate(heights, command, h / 2, time_constant, speed_limit)
-                stepper.set_surface(mid)  # every run, every piece: the surface moves
-                heights = _actuate(heights, command, h, time_constant, speed_limit)
-            elif p == 0 and _any(changed):
-                stepper.set_surface(heights, np.flatnonzero(changed))
-            advance(ts, t1, (k + 1) * period)
-        if progress is not None and k % 200 == 0:
-            progress(t0 + period)
+            # Control instants are k * period exactly, however the period is cut; the last
+            # period ends at t_final (shorter when the duration is not whole periods).
+            t_stop = (k + 1) * period if k < steps - 1 else t_final
+            for p in range(pieces):
+                ts = t0 + p * dt
+                if ts >= t_stop - TIME_EPS:
+                    break
+                nominal = (k + 1) * period if p == pieces - 1 else t0 + (p + 1) * dt
+                t1 = min(nominal, t_stop)
+                h = dt if t1 == nominal else t1 - ts  # a piece cut short by the end of the run
+                if lagging:
+                    mid = _actuate(heights, command, h / 2, time_constant, speed_limit)
+                    stepper.set_surface(mid)  # every run, every piece: the surface moves
+                    heights = _actuate(heights, command, h, time_constant, speed_limit)
+                elif p == 0 and _any(changed):
+                    stepper.set_surface(heights, np.flatnonzero(changed))
+                advance(ts, t1, (k + 1) * period)
+            if progress is not None and k % 200 == 0:
+                progress(t0 + period)
+    except KeyboardInterrupt:
+        if not record or done < 0:
+            raise
+        # Keep what was recorded: control instants 0..done (Ctrl-C or SIGTERM midway).
+        time = np.arange(done + 1) * period
+        if done == steps:
+            time[-1] = t_final
+        cut = slice(0, done + 1)
+        partial = BatchRollout(
+            time=time, positions=rec_p[:, cut], velocities=rec_v[:, cut],
+            observed=rec_o[:, cut], commands=rec_c[:, cut], heights=rec_h[:, cut],
+            final_positions=rec_p[:, done].copy(), final_velocities=rec_v[:, done].copy(),
+            arrivals=arrivals, events=stepper.events, event_overflows=stepper.overflows,
+            steps=done)
+        raise Interrupted(f"interrupted at t = {time[-1]:.2f} s", time=float(time[-1]),
+                          partial=partial) from None
     if progress is not None:
         progress(t_final)
     time = np.arange(steps + 1) * period
@@ -276,7 +296,9 @@ def simulate(
 def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResult:
     """Run one scenario (`lsan_mj.scenario.Scenario`) on the analytic engine.
 
-    Raises `lsan_mj.limits.OutOfBounds` before any work if the run passes a size limit.
+    Raises `lsan_mj.limits.OutOfBounds` before any work if the run passes a size limit,
+    and `lsan_mj.errors.Interrupted` (a KeyboardInterrupt) with the trajectory and summary
+    up to the last control instant when Ctrl-C stops it midway.
     """
     from lsan_mj import limits
 
@@ -284,19 +306,31 @@ def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResu
     start = _time.perf_counter()
     c, act = scenario.controller, scenario.actuators
     mu, mu_s, b = scenario.analytic.coefficients(scenario.objects)
-    out = simulate(
-        scenario.layout, controllers.make(scenario), scenario.objects.positions[None],
-        reference=scenario.reference, duration=scenario.duration, period=c.period,
-        gravity=scenario.gravity, viscous_friction=b,
-        time_constant=act.time_constant, speed_limit=act.speed_limit,
-        max_step=scenario.max_step, start=act.start, tracker=scenario.tracker,
-        friction=mu, static_friction=mu_s, progress=progress,
-    )
-    wall = _time.perf_counter() - start
+    try:
+        out = simulate(
+            scenario.layout, controllers.make(scenario), scenario.objects.positions[None],
+            reference=scenario.reference, duration=scenario.duration, period=c.period,
+            gravity=scenario.gravity, viscous_friction=b,
+            time_constant=act.time_constant, speed_limit=act.speed_limit,
+            max_step=scenario.max_step, start=act.start, tracker=scenario.tracker,
+            friction=mu, static_friction=mu_s, progress=progress,
+        )
+    except Interrupted as e:
+        if e.partial is None:
+            raise
+        result = _result(scenario, e.partial, _time.perf_counter() - start, mu, mu_s, b)
+        result.summary["interrupted"] = str(e)
+        raise Interrupted(str(e), time=e.time, trajectory=result.trajectory,
+                          summary=result.summary) from None
+    return _result(scenario, out, _time.perf_counter() - start, mu, mu_s, b)
+
+
+def _result(scenario, out: BatchRollout, wall: float, mu, mu_s, b) -> RunResult:
+    """The trajectory and the result summary of a rollout of ``scenario``."""
     summary = {
         "engine": "analytic",
         "scenario": scenario.name,
-        "controller": c.name,
+        "controller": scenario.controller.name,
         **out.arrivals.summary(0),
         "final_positions": out.final_positions[0].tolist(),
         "sim_time": float(out.time[-1]),

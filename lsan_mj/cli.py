@@ -38,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
     except SystemExit as e:  # --help (0) or a bad argument (2, one line printed)
         return e.code if isinstance(e.code, int) else 0
     args.argv = list(sys.argv[1:] if argv is None else argv)
-    from lsan_mj.errors import TwinDivergence, UserError
+    from lsan_mj.errors import Interrupted, TwinDivergence, UserError
     from lsan_mj.layout import LayoutError
     from lsan_mj.scenario import ScenarioError
 
@@ -50,28 +50,28 @@ def main(argv: list[str] | None = None) -> int:
             return EXIT_USAGE
         except TwinDivergence as e:
             # What was computed up to the divergence is kept (--out, --trajectory).
-            saved = []
-            traj_path, out_path = getattr(args, "trajectory", None), getattr(args, "out", None)
-            if traj_path is not None and e.trajectory is not None:
-                e.trajectory.save(traj_path)
-                saved.append(str(traj_path))
-            log_path = getattr(args, "log", None)
-            if log_path is not None and e.trajectory is not None:
-                from lsan_mj import scenario as sc
-
-                _write_log(log_path, e.trajectory,
-                           sc.parse(e.trajectory.meta["scenario"]).layout)
-                saved.append(str(log_path))
-            if out_path is not None and e.summary is not None:
-                _write_json(out_path, e.summary)
-                saved.append(str(out_path))
-            where = f"; kept what was computed in {', '.join(saved)}" if saved else ""
+            where = _keep_partial(args, e)
             print(f"lsan: error: the simulation diverged: {e}{where}", file=sys.stderr)
             return EXIT_DIVERGED
-        except KeyboardInterrupt:
+        except KeyboardInterrupt as e:
+            where = _keep_partial(args, e) if isinstance(e, Interrupted) else ""
             name = "terminated (SIGTERM)" if got else "interrupted"
-            print(f"lsan: {name}", file=sys.stderr)
+            at = f" at t = {e.time:.2f} s" if isinstance(e, Interrupted) else ""
+            print(f"lsan: {name}{at}{where}", file=sys.stderr)
             return 128 + (signal.SIGTERM if got else signal.SIGINT)
+
+
+def _keep_partial(args, e) -> str:
+    """Write what a stopped run computed to --trajectory and --out; say where."""
+    saved = []
+    traj_path, out_path = getattr(args, "trajectory", None), getattr(args, "out", None)
+    if traj_path is not None and e.trajectory is not None:
+        e.trajectory.save(traj_path)
+        saved.append(str(traj_path))
+    if out_path is not None and e.summary is not None:
+        _write_json(out_path, e.summary)
+        saved.append(str(out_path))
+    return f"; kept what was computed in {', '.join(saved)}" if saved else ""
 
 
 @contextlib.contextmanager

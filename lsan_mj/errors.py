@@ -20,3 +20,24 @@ class TwinDivergence(RuntimeError):
         self.time = time
         self.trajectory = trajectory
         self.summary = summary
+
+
+class Interrupted(KeyboardInterrupt):
+    """A run stopped by Ctrl-C or SIGTERM (the CLI turns SIGTERM into KeyboardInterrupt).
+    A KeyboardInterrupt, so code that handles Ctrl-C handles it; exit status 130 (143 for
+    SIGTERM).
+
+    Attributes:
+      time: simulated time of the last control instant recorded, seconds.
+      trajectory: the `Trajectory` recorded up to then (None: nothing recorded).
+      summary: the result summary computed up to then (``interrupted`` holds the time).
+      partial: engine-internal partial state (the analytic engine's rollout).
+    """
+
+    def __init__(self, message: str = "interrupted", *, time: float = 0.0, trajectory=None,
+                 summary=None, partial=None):
+        super().__init__(message)
+        self.time = time
+        self.trajectory = trajectory
+        self.summary = summary
+        self.partial = partial

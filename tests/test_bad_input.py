@@ -363,3 +363,39 @@ def test_demo_writes_every_result_and_a_short_video(tmp_path, capsys):
     assert meta["size"] == (96, 64) and sum(1 for _ in gen) == 2  # 0.4 s at 5 fps
     printed = capsys.readouterr().out
     assert "paper_s56_twin" in printed and "analytic" in printed
+
+
+# -- interrupted runs ----------------------------------------------------------------------
+
+def test_an_interrupted_analytic_run_keeps_what_was_computed(tmp_path, capsys, monkeypatch):
+    import controllers
+
+    make = controllers.make
+
+    def stopping_law(scenario):
+        law, calls = make(scenario), [0]
+
+        def stop_at_100(x):
+            calls[0] += 1
+            if calls[0] == 100:  # Ctrl-C (or SIGTERM, the same) during the 100th period
+                raise KeyboardInterrupt
+            return law(x)
+
+        return stop_at_100
+
+    monkeypatch.setattr(controllers, "make", stopping_law)
+    out, traj = tmp_path / "r.json", tmp_path / "t.npz"
+    code = main(["run", _toml(tmp_path, GOOD.replace("duration = 2.0", "duration = 60.0")),
+                 "--quiet", "--out", str(out), "--trajectory", str(traj)])
+    assert code == 130
+    err = capsys.readouterr().err.strip()
+    assert err == f"lsan: interrupted at t = 4.90 s; kept what was computed in {traj}, {out}"
+    summary, t = json.loads(out.read_text()), Trajectory.load(traj)
+    assert summary["interrupted"] == "interrupted at t = 4.90 s"
+    assert len(t) == 99 and t.time[-1] == pytest.approx(4.9) == summary["sim_time"]
+    np.testing.assert_array_equal(t.positions[-1], summary["final_positions"])
+    # The same instants as an uninterrupted run, bit for bit.
+    monkeypatch.setattr(controllers, "make", make)
+    full = analytic.run(sc.parse(GOOD.replace("duration = 2.0", "duration = 60.0")))
+    np.testing.assert_array_equal(full.trajectory.positions[:99], t.positions)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["r.json", "s.toml", "t.npz"]

@@ -9,6 +9,7 @@ import os
 os.environ.setdefault("MUJOCO_GL", "egl")  # before mujoco is imported
 
 import ctypes.util  # noqa: E402
+import json  # noqa: E402
 import signal  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
@@ -21,6 +22,7 @@ import pytest  # noqa: E402
 from lsan_mj import analytic, render, twin  # noqa: E402
 from lsan_mj import scenario as sc  # noqa: E402
 from lsan_mj.cli import main  # noqa: E402
+from lsan_mj.trajectory import Trajectory  # noqa: E402
 
 SCENARIO = """
 [surface]
@@ -215,14 +217,14 @@ def _cli(*args, env=None, **kw):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kw)
 
 
-def _wait_for_frames(p, deadline_s=120.0) -> str:
-    """Read the child's stderr until its progress bar shows a frame written (the child's
-    own signal that the video has begun); the text read back."""
+def _wait_for_frames(p, frames: int = 5, deadline_s: float = 120.0) -> str:
+    """Read the child's stderr until its progress bar shows ``frames`` frames written (the
+    child's own signal that the run is under way); the text read back."""
     import re
 
     seen = ""
     deadline = time.monotonic() + deadline_s
-    while not re.search(r"\| [1-9]\d*/\d+ frames", seen):
+    while not any(int(n) >= frames for n in re.findall(r"\| (\d+)/\d+ frames", seen)):
         assert time.monotonic() < deadline, f"no frame written in {deadline_s} s: {seen}"
         chunk = os.read(p.stderr.fileno(), 4096).decode(errors="replace")
         assert chunk or p.poll() is None, f"the CLI ended before a frame: {seen}"
@@ -234,26 +236,33 @@ def _wait_for_frames(p, deadline_s=120.0) -> str:
                          ids=["SIGINT", "SIGTERM"])
 def test_a_signal_midway_leaves_a_playable_video(tmp_path, sig, code):
     toml = tmp_path / "s.toml"
-    toml.write_text(SCENARIO.replace("duration = 2.0", "duration = 120.0"))
-    out, result = tmp_path / "cut.mp4", tmp_path / "r.json"
-    result.write_text("previous result")
+    toml.write_text(SCENARIO.replace("duration = 2.0", "duration = 30.0"))
+    out, result, traj = tmp_path / "cut.mp4", tmp_path / "r.json", tmp_path / "t.npz"
     # A new session: a signal to its process group is what a terminal's Ctrl-C (or a
     # supervisor's SIGTERM) sends, to the CLI and to its ffmpeg child alike.
     p = subprocess.Popen([sys.executable, "-m", "lsan_mj.cli", "run", str(toml), "--engine",
                           "mujoco", "--video", str(out), "--fps", "10", "--size", "160x120",
-                          "--out", str(result)], stdout=subprocess.PIPE,
-                         stderr=subprocess.PIPE, start_new_session=True)
+                          "--out", str(result), "--trajectory", str(traj)],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                         start_new_session=True)
     seen = _wait_for_frames(p)
     os.killpg(p.pid, sig)
     _, rest = p.communicate(timeout=60)
     err = seen + rest.decode(errors="replace")
     assert p.returncode == code, err
     assert "frames written" in err and "Traceback" not in err
+    assert "kept what was computed in" in err
     frames, _ = read_video(out)
-    assert 0 < len(frames) < 1200
+    assert 5 <= len(frames) < 300
     assert frames.shape[1:] == (120, 160, 3)
-    assert result.read_text() == "previous result"  # nothing half-written
-    assert sorted(f.name for f in tmp_path.iterdir()) == ["cut.mp4", "r.json", "s.toml"]
+    # What was computed is kept, whole: the summary and the trajectory up to the stop.
+    summary = json.loads(result.read_text())
+    t = Trajectory.load(traj)
+    assert summary["interrupted"].startswith("interrupted at t = ")
+    assert summary["sim_time"] == pytest.approx(t.time[-1]) and 0 < t.time[-1] < 30
+    assert len(frames) <= round(t.time[-1] * 10) + 1 + 10  # frames up to about that time
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["cut.mp4", "r.json", "s.toml",
+                                                          "t.npz"]
 
 
 def test_egl_failure_falls_back_to_osmesa(tmp_path):

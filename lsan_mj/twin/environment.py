@@ -38,7 +38,7 @@ from dm_control.mujoco import wrapper
 from dm_control.rl import control
 from dm_env import specs
 
-from lsan_mj.errors import TwinDivergence
+from lsan_mj.errors import Interrupted, TwinDivergence
 from lsan_mj.scenario import Scenario, ScenarioError
 from lsan_mj.tracker import Tracker
 from lsan_mj.twin.names import Addresses
@@ -536,6 +536,18 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         traj, summary = results(message)
         raise TwinDivergence(message, time=monitor.t_ok + scenario.twin.timestep,
                              trajectory=traj, summary=summary) from None
+    except KeyboardInterrupt:
+        # Ctrl-C or SIGTERM midway: keep the control instants recorded in full.
+        done = min(len(v) for v in rec.values())
+        if done == 0:
+            raise
+        for v in rec.values():
+            del v[done:]
+        message = f"interrupted at t = {rec['time'][-1]:.2f} s"
+        traj, summary = results(None)
+        summary["interrupted"] = message
+        raise Interrupted(message, time=float(rec["time"][-1]), trajectory=traj,
+                          summary=summary) from None
     finally:
         task.on_substep = None
     if progress is not None:
