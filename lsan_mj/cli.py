@@ -254,6 +254,31 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(func=_cmd_check_kinematics)
 
+    p = sub.add_parser("crosscheck", help="run the analytic engine and the twin on one "
+                       "scenario and report where and why they part",
+                       description="Run the analytic engine (the scenario's [analytic] "
+                       "friction model) and the MuJoCo twin on SCENARIO and write report.md "
+                       "with plots into DIR: arrival times and converged_at in each engine, "
+                       "the distance between the trajectories, stalls, and the reasons they "
+                       "part (static friction, rolling, seams, actuator lag, tracker delay, "
+                       "stalls), each with its number. Exit status 1 when a deviation "
+                       "passes a threshold given, 0 otherwise.")
+    _scenario_arg(p)
+    p.add_argument("--report", type=Path, required=True, metavar="DIR",
+                   help="folder for report.md, report.json and the PNG plots")
+    p.add_argument("--duration", type=_number(**_DURATION), default=None,
+                   help="override [run] duration, s")
+    p.add_argument("--max-arrival-error", type=_number(0.0, 1e6, unit="s"), default=None,
+                   metavar="S", help="exit 1 when an object's arrival times differ by more "
+                   "than S seconds (or it arrives in one engine only)")
+    p.add_argument("--max-rms", type=_number(0.0, 1e6, unit="m"), default=None, metavar="M",
+                   help="exit 1 when the RMS distance between the trajectories exceeds M m")
+    p.add_argument("--stall-time", type=_number(0.0, 1e6, lo_open=True, unit="s"),
+                   default=None, metavar="S", help="an object at rest outside the reference "
+                   "cell this long is a stall (default: 10 s)")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_crosscheck)
+
     p = sub.add_parser("identify", help="estimate friction, viscous term and actuator lag "
                        "from a run log (mujoco.sysid)",
                        description="Replay a run log (lsan run --log, or the hardware "
@@ -493,6 +518,42 @@ def _cmd_check_kinematics(args) -> int:
     print(f"height error     max {r['height_error_max_mm']:.3f} mm")
     print(f"MuJoCo warnings  {r['warnings']}")
     return 0
+
+
+def _cmd_crosscheck(args) -> int:
+    from lsan_mj import io
+    from lsan_mj import scenario as sc
+    from lsan_mj.validate import crosscheck, stall
+
+    scenario = sc.load(args.scenario)
+    if args.duration is not None:
+        scenario = scenario.replace(duration=args.duration)
+    _check_run(scenario, "analytic")
+    _check_run(scenario, "mujoco")
+    files = ("report.md", "report.json", "arrivals.png", "distance.png", "positions.png")
+    io.check_output_dir(args.report, "--report", files)
+    progress = not args.quiet
+    a = _run_engine(scenario, "analytic", progress=progress)
+    t = _run_engine(scenario, "mujoco", progress=progress)
+    stall_time = stall.DEFAULT_STALL_TIME if args.stall_time is None else args.stall_time
+    cc = crosscheck.compare(scenario, a, t, stall_time=stall_time)
+    crosscheck.write_report(cc, args.report, max_arrival_error=args.max_arrival_error,
+                            max_rms=args.max_rms)
+    print(_summary_table([(a.summary, scenario), (t.summary, scenario)]))
+    for eng, name in (("mujoco", "twin"), ("analytic", "analytic")):
+        for st in cc.stalls[eng]:
+            print(f"stall ({name}): object {st.object + 1} at ({st.position[0]:.3f}, "
+                  f"{st.position[1]:.3f}) m from {st.start:.2f} s"
+                  + (" to the end" if st.ongoing else f" to {st.end:.2f} s"))
+    print(f"RMS distance between the engines {cc.rms:.4g} m; reasons that apply: "
+          + (", ".join(r.name for r in cc.reasons if r.applies) or "none"))
+    print(f"wrote {args.report}/ (report.md, report.json, arrivals.png, distance.png, "
+          "positions.png)")
+    failed = crosscheck.deviations(cc, max_arrival_error=args.max_arrival_error,
+                                   max_rms=args.max_rms)
+    for line in failed:
+        print(f"lsan crosscheck: deviation: {line}", file=sys.stderr)
+    return 1 if failed else 0
 
 
 def _cmd_identify(args) -> int:
