@@ -428,7 +428,7 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "wall_height": (_default(TwinConfig, "wall_height"), _num(0.0, 1e3, unit="m")),
     },
     "analytic": {
-        "friction_model": ("viscous", _choice(FRICTION_MODELS)),
+        "friction_model": (_default(AnalyticConfig, "friction_model"), _choice(FRICTION_MODELS)),
         "friction": (None, _num(0.0, 10.0)),
         "static_friction": (None, _num(0.0, 10.0)),
         "viscous_friction": (None, _num(0.0, 1e3, unit="1/s")),

@@ -5,6 +5,7 @@ import dataclasses
 from lsan_mj.layout import Layout
 from lsan_mj.scenario import (
     ActuatorConfig,
+    AnalyticConfig,
     ControllerConfig,
     ObjectsConfig,
     Scenario,
@@ -18,6 +19,7 @@ def test_an_empty_scenario_takes_the_dataclass_defaults():
     sc = parse("[surface]\ncolumns = 2\nrows = 2\n[reference]\ncell = [1, 1]\n")
     assert sc.actuators == ActuatorConfig()
     assert sc.tracker == TrackerConfig()
+    assert sc.analytic == AnalyticConfig()
     assert (sc.twin.contact, sc.twin.timestep, sc.twin.wall_restitution,
             sc.twin.wall_height) == (TwinConfig().contact, TwinConfig().timestep,
                                      TwinConfig().wall_restitution, TwinConfig().wall_height)
