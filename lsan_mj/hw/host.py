@@ -1,0 +1,474 @@
+"""The host driver: a scenario's control law closed-loop over a serial line.
+
+`run` drives the same ``controllers.make(scenario)`` code as the engines against a device
+(the board, its firmware's host build, or `lsan_mj.hw.emulator`) at a set control rate
+(default the prototype's 11 Hz; paper, "Experimental Prototype"), with object positions
+from the device's POSITIONS frames, from a tracker feed on another line, or from a
+stand-in camera that simulates the objects on the heights the board reports
+(``positions="sim"``, for a board without a camera).
+
+The line is watched: a device that says nothing for ``timeout`` s is declared lost; the
+host then sends a safe stop (level the surface) in case the line still carries it, closes
+the port, reopens it every ``RETRY`` s and resumes the law after a new HELLO/INFO
+handshake. Bad frames, duplicates and frames out of order are counted and dropped, never
+acted on. Every frame sent and received is a row of the run log (`lsan_mj.runlog`).
+
+Times in the result and the log are seconds of the run clock: wall time since the start
+times ``time_scale`` (1 against a real board; an emulator may run its physics faster).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+import controllers
+from lsan_mj.errors import UserError
+from lsan_mj.hw import protocol as p
+from lsan_mj.hw.link import Link, LinkDown
+from lsan_mj.metrics import ArrivalTracker
+from lsan_mj.runlog import RunLog
+from lsan_mj.trajectory import RunResult, Trajectory
+
+__all__ = ["HostConfig", "run", "RATE", "POSITIONS_RATE", "RETRY"]
+
+RATE = 11.0
+"""Hz, control rate (paper: the prototype's Arduino Uno ran the law at 11 Hz)."""
+POSITIONS_RATE = 7.0
+"""Hz, tracker rate (paper: webcam positions sent over serial/XBee at 7 Hz)."""
+RETRY = 0.5
+"""s of wall time between attempts to reopen a lost line or repeat an unanswered HELLO."""
+HEARTBEAT = 0.5
+"""s of wall time after which the host sends a HEARTBEAT if it sent nothing else (half the
+device's default 1 s watchdog)."""
+
+
+@dataclasses.dataclass(frozen=True, kw_only=True)
+class HostConfig:
+    """How the host runs.
+
+    Attributes:
+      port: pyserial URL of the device.
+      rate: control rate, Hz (run clock).
+      positions_rate: rate asked of the device's tracker, Hz (run clock).
+      positions: ``device``, ``sim`` or a pyserial URL of a tracker feed.
+      duration: run-clock seconds to run.
+      timeout: wall seconds of device silence before the line is declared lost.
+      connect_timeout: wall seconds to wait for the first handshake.
+      time_scale: run-clock seconds per wall second.
+      stop_when_converged: end early once every object has stayed inside the reference
+        cell this long, s (None: run the whole duration).
+      log: run log CSV path, or None.
+    """
+
+    port: str
+    rate: float = RATE
+    positions_rate: float = POSITIONS_RATE
+    positions: str = "device"
+    duration: float = 600.0
+    timeout: float = 1.0
+    connect_timeout: float = 5.0
+    time_scale: float = 1.0
+    stop_when_converged: float | None = None
+    log: str | None = None
+
+    def __post_init__(self):
+        for name, lo in (("rate", 0.0), ("positions_rate", 1000 / 65535), ("duration", 0.0),
+                         ("timeout", 0.0), ("connect_timeout", 0.0), ("time_scale", 0.0)):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > lo):
+                raise UserError(f"--{name.replace('_', '-')} {v:g}: must be > {lo:.3g}")
+        if self.rate > 1000:
+            raise UserError(f"--rate {self.rate:g} Hz: at most 1000 Hz")
+        if self.stop_when_converged is not None and not self.stop_when_converged >= 0:
+            raise UserError(f"--stop-when-converged {self.stop_when_converged:g}: must be "
+                            ">= 0 s")
+
+
+class _Session:
+    """The host's protocol state on one line: sequence numbers, decoder, handshake."""
+
+    def __init__(self, link: Link, log: Callable[..., None], counts: dict):
+        self.link = link
+        self.decoder = p.StreamDecoder()
+        self.seq = 0
+        self.rx_seq: int | None = None
+        self.log = log
+        self.counts = counts
+        self.last_tx = -math.inf
+
+    def send(self, msg: p.Message, t: float, **fields) -> int:
+        seq = self.seq
+        self.link.write(p.encode(msg, seq))
+        self.seq = (seq + 1) & 0xFF
+        self.counts["frames_sent"] += 1
+        self.last_tx = time.monotonic()
+        self.log(t, f"tx:{msg.TYPE.name}", **fields)
+        return seq
+
+    def receive(self, timeout: float):
+        """Decoded items from the line within ``timeout`` s; duplicates and frames out of
+        order (by the device's sequence number) are dropped and counted."""
+        out = []
+        for item in self.decoder.feed(self.link.read(timeout)):
+            if isinstance(item, p.FrameError):
+                out.append(item)
+                continue
+            seq, msg = item
+            if isinstance(msg, p.Info):
+                self.rx_seq = None  # a new session (the device may have restarted)
+            if self.rx_seq is not None:
+                ahead = (seq - self.rx_seq) & 0xFF
+                if ahead == 0:
+                    self.counts["duplicates"] += 1
+                    continue
+                if ahead >= 128:
+                    self.counts["out_of_order"] += 1
+                    continue
+            self.rx_seq = seq
+            out.append(msg)
+        return out
+
+
+def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) -> RunResult:
+    """Run ``scenario``'s law against the device at ``config.port``.
+
+    ``report`` gets one line per event worth a human's attention (connected, link lost,
+    restored, a refused command, the watchdog). Raises `UserError` when the device cannot
+    be reached at all, speaks another protocol version or is another surface.
+    """
+    layout = scenario.layout
+    law = controllers.make(scenario)
+    n_obj = scenario.n_objects
+    mask = layout.actuator_mask
+    grid0 = np.zeros(mask.shape)
+    arrivals = ArrivalTracker(layout, scenario.reference, (1, n_obj))
+    counts = {k: 0 for k in ("frames_sent", "frames_received", "bad_frames", "duplicates",
+                             "out_of_order", "link_losses", "reconnects", "acks", "refused",
+                             "watchdog_trips", "positions_frames")}
+    device_errors: dict[str, int] = {}
+    runlog = RunLog(config.log, layout, n_obj) if config.log else None
+
+    def log(t, event, *, commands=None, heights=None, positions=None):
+        if runlog is not None:
+            runlog.row(t, event, commands=commands, heights=heights, positions=positions)
+
+    def grid(values):
+        g = grid0.copy()
+        g[mask] = values
+        return g
+
+    wall0 = time.monotonic()
+
+    def clock() -> tuple[float, float]:
+        wall = time.monotonic() - wall0
+        return wall * config.time_scale, wall
+
+    link = Link(config.port)
+    session = _Session(link, log, counts)
+    feed = _Feed(config.positions, n_obj, log, counts) if config.positions not in (
+        "device", "sim") else None
+    stand_in = None
+    if config.positions == "sim":
+        from lsan_mj.hw.plant import AnalyticPlant
+
+        stand_in = AnalyticPlant(scenario)
+    want_positions = config.positions == "device"
+    hello = p.Hello(round(1e3 / config.positions_rate) if want_positions else 0)
+
+    state = "down"  # down -> hello -> ready (HELLO repeated every RETRY s until INFO)
+    ever_ready = False
+    last_try = -math.inf
+    last_rx = 0.0
+    lost_at: float | None = None
+    observed: np.ndarray | None = None
+    measured: np.ndarray | None = None
+    command = np.zeros(len(layout.actuators))
+    rec: dict[str, list] = {k: [] for k in ("time", "observed", "commands", "heights")}
+    k_ctrl = 0
+    period = 1.0 / config.rate
+    next_sample = 0.0
+    hold_since: float | None = None
+
+    def lose(why: str, t: float) -> None:
+        nonlocal state, lost_at
+        counts["link_losses"] += 1
+        report(f"lsan hw: link lost at t = {t:.2f} s ({why}); the device's watchdog levels "
+               "the surface; reconnecting")
+        if link.is_open:  # the line may still carry a last word
+            try:
+                session.send(p.Stop(), t)
+            except LinkDown:
+                pass
+        link.close()
+        state = "down"
+        lost_at = t
+
+    def on_message(msg, t: float, wall: float) -> None:
+        nonlocal state, ever_ready, measured, observed, last_rx, lost_at
+        counts["frames_received"] += 1
+        last_rx = wall
+        if isinstance(msg, p.FrameError):
+            counts["bad_frames"] += 1
+            log(t, "rx:bad")
+            if msg.code == p.ErrorCode.BAD_VERSION:
+                raise UserError(f"{config.port}: the device speaks protocol version "
+                                f"{msg.detail}; this host speaks version {p.VERSION}")
+            if counts["bad_frames"] in (1, 10, 100, 1000):
+                report(f"lsan hw: dropped a bad frame from the device ({msg}); "
+                       f"{counts['bad_frames']} so far")
+            return
+        name = msg.TYPE.name
+        if isinstance(msg, p.Heights):
+            if len(msg.heights_um) == len(command):
+                measured = np.array(msg.heights_um) * 1e-6
+                log(t, f"rx:{name}", heights=grid(measured))
+            else:
+                log(t, f"rx:{name}")
+            return
+        if isinstance(msg, p.Positions):
+            if want_positions and len(msg.positions_um) >= n_obj:
+                observed = np.array(msg.positions_um[:n_obj], float).reshape(n_obj, 2) * 1e-6
+                counts["positions_frames"] += 1
+                arrivals.observe(t, observed[None])
+                log(t, f"rx:{name}", positions=observed)
+            else:
+                log(t, f"rx:{name}")
+            return
+        log(t, f"rx:{name}")
+        if isinstance(msg, p.Info):
+            _check_info(msg, scenario, config)
+            if want_positions and msg.n_objects < n_obj:
+                raise UserError(f"{config.port}: the device tracks {msg.n_objects} objects, "
+                                f"the scenario has {n_obj}; use --positions sim or a "
+                                "tracker feed URL")
+            if state != "ready":
+                if ever_ready:
+                    counts["reconnects"] += 1
+                    report(f"lsan hw: link restored at t = {t:.2f} s (down "
+                           f"{t - (lost_at or t):.2f} s); resuming the law")
+                else:
+                    report(f"lsan hw: connected to {config.port}: {msg.n_actuators} "
+                           f"actuators, stroke {msg.stroke_um / 1e3:g} mm, watchdog "
+                           f"{msg.watchdog_ms} ms")
+                state, ever_ready = "ready", True
+        elif isinstance(msg, p.Ack):
+            counts["acks"] += 1
+        elif isinstance(msg, p.Error):
+            code = _code_name(msg.code)
+            device_errors[code] = device_errors.get(code, 0) + 1
+            if msg.code == p.ErrorCode.WATCHDOG:
+                counts["watchdog_trips"] += 1
+                report(f"lsan hw: t = {t:.2f} s: the device levelled the surface (its "
+                       "watchdog fired)")
+            elif msg.code == p.ErrorCode.NOT_READY:  # the device lost the session
+                if state == "ready":
+                    state = "hello"
+                    report(f"lsan hw: t = {t:.2f} s: the device has no session (restarted?); "
+                           "saying HELLO again")
+            else:
+                counts["refused"] += 1
+                if device_errors[code] in (1, 10, 100):
+                    report(f"lsan hw: t = {t:.2f} s: the device refused a frame: "
+                           f"{msg.describe()}")
+
+    try:
+        while True:
+            t, wall = clock()
+            if t >= config.duration:
+                break
+            if (config.stop_when_converged is not None and hold_since is not None
+                    and t - hold_since >= config.stop_when_converged):
+                break
+            # -- the line ------------------------------------------------------------
+            if state == "down" and wall - last_try >= RETRY:
+                last_try = wall
+                try:
+                    link.open()
+                    session.decoder = p.StreamDecoder()
+                    session.send(hello, t)
+                    state, last_rx = "hello", wall
+                except LinkDown as e:
+                    if not ever_ready and wall > config.connect_timeout:
+                        raise UserError(f"--port {config.port}: cannot open it ({e})") \
+                            from None
+                except ValueError as e:
+                    raise UserError(f"--port {config.port!r}: {e}; allowed: a device path "
+                                    "(/dev/ttyUSB0, /dev/pts/N) or a pyserial URL "
+                                    "(socket://HOST:PORT, rfc2217://HOST:PORT, loop://)") \
+                        from None
+            elif state == "hello" and wall - last_try >= RETRY:
+                last_try = wall
+                try:
+                    session.send(hello, t)
+                except LinkDown as e:
+                    lose(str(e), t)
+            if not ever_ready and wall > config.connect_timeout:
+                raise UserError(f"--port {config.port}: no answer to HELLO within "
+                                f"{config.connect_timeout:g} s (is the device there, and on "
+                                "this protocol?)")
+            # -- wait for frames until the next control instant ------------------------
+            t_next = k_ctrl * period
+            wait = max(0.0, min((t_next - t) / config.time_scale, 0.02))
+            if link.is_open:
+                try:
+                    items = session.receive(wait)
+                except LinkDown as e:
+                    lose(str(e), t)
+                    items = []
+                t, wall = clock()
+                for item in items:
+                    on_message(item, t, wall)
+                if state != "down" and wall - last_rx > config.timeout:
+                    lose(f"no frame for {config.timeout:g} s", t)
+            else:
+                time.sleep(wait)
+            if feed is not None:
+                got = feed.poll(t)
+                if got is not None:
+                    observed = got
+                    arrivals.observe(t, observed[None])
+            if stand_in is not None and measured is not None:
+                stand_in.advance(t, lambda _t, h=measured: h)
+                if t >= next_sample:
+                    next_sample = t + 1.0 / config.positions_rate
+                    observed = stand_in.positions
+                    arrivals.observe(t, observed[None])
+            # -- the law ---------------------------------------------------------------
+            t, wall = clock()
+            if t < t_next:
+                continue
+            k_ctrl = max(k_ctrl + 1, math.floor(t / period) + 1)  # skip missed instants
+            if state == "ready" and observed is not None:
+                command = np.asarray(law(observed[None]).heights, float)[0][mask]
+                um = np.rint(command * 1e6)
+                if um.min() < 0 or um.max() > layout.stroke * 1e6:
+                    raise UserError(f"the law commanded heights in [{command.min():.6g}, "
+                                    f"{command.max():.6g}] m, outside the stroke "
+                                    f"[0, {layout.stroke:g}] m")
+                try:
+                    session.send(p.SetHeights(tuple(int(v) for v in um)), t,
+                                 commands=grid(command))
+                except LinkDown as e:
+                    lose(str(e), t)
+                rec["time"].append(t)
+                rec["observed"].append(observed.copy())
+                rec["commands"].append(grid(command))
+                rec["heights"].append(grid(command if measured is None else measured))
+            elif state != "down" and time.monotonic() - session.last_tx > HEARTBEAT:
+                try:
+                    session.send(p.Heartbeat(int(t * 1e3) & 0xFFFFFFFF), t)
+                except LinkDown as e:
+                    lose(str(e), t)
+            inside = arrivals.inside[0].all()
+            hold_since = (hold_since if hold_since is not None else t) if inside else None
+    finally:
+        t, _ = clock()
+        if link.is_open:
+            try:  # the safe state at the end, whatever ended the run
+                session.send(p.Stop(), t)
+                deadline = time.monotonic() + min(config.timeout, 0.5)
+                while time.monotonic() < deadline:
+                    acked = [m for m in session.receive(0.05)
+                             if isinstance(m, p.Ack) and m.type == p.MsgType.STOP]
+                    if acked:
+                        log(clock()[0], "rx:ACK")
+                        break
+            except LinkDown:
+                pass
+            link.close()
+        if feed is not None:
+            feed.close()
+        if runlog is not None:
+            runlog.close()
+    t_end, wall_end = clock()
+    if not rec["time"]:
+        raise UserError(f"--port {config.port}: the device never sent positions, so the law "
+                        "never ran" + ("" if want_positions else " (no tracker positions)"))
+    obs = np.array(rec["observed"])
+    traj = Trajectory(
+        time=np.array(rec["time"]), positions=obs, velocities=np.full_like(obs, np.nan),
+        observed=obs, commands=np.array(rec["commands"]), heights=np.array(rec["heights"]),
+        meta={"engine": "hardware", "scenario": scenario.text, "name": scenario.name,
+              "port": config.port},
+    )
+    summary = {
+        "engine": "hardware",
+        "controller": scenario.controller.name,
+        **arrivals.summary(0),
+        "final_positions": obs[-1].tolist(),
+        "sim_time": float(t_end),
+        "wall_time": float(wall_end),
+        "port": config.port,
+        "rate": config.rate,
+        "positions": config.positions,
+        **counts,
+        "device_errors": device_errors,
+    }
+    return RunResult(traj, summary)
+
+
+def _code_name(code: int) -> str:
+    try:
+        return p.ErrorCode(code).name
+    except ValueError:
+        return f"code_{code}"
+
+
+def _check_info(info: p.Info, scenario, config: HostConfig) -> None:
+    """`UserError` unless the device is the scenario's surface."""
+    lay = scenario.layout
+    want = [tuple(int(i) for i in c) for c in lay.incidence]
+    stroke_um = round(lay.stroke * 1e6)
+    if info.n_actuators != len(lay.actuators) or list(info.cells) != want:
+        raise UserError(f"{config.port}: the device has {info.n_actuators} actuators and "
+                        f"{len(info.cells)} cells, scenario {scenario.name} "
+                        f"{len(lay.actuators)} and {len(want)} (or other cell corners)")
+    if info.stroke_um != stroke_um:
+        raise UserError(f"{config.port}: the device's stroke is {info.stroke_um} um, "
+                        f"scenario {scenario.name}'s {stroke_um} um")
+
+
+class _Feed:
+    """A tracker feed: POSITIONS frames on another line (no handshake)."""
+
+    def __init__(self, url: str, n_obj: int, log, counts: dict):
+        self.link = Link(url)
+        self.n = n_obj
+        self.decoder = p.StreamDecoder()
+        self.log, self.counts = log, counts
+        try:
+            self.link.open()
+        except LinkDown as e:
+            raise UserError(f"--positions {url}: cannot open the tracker feed ({e})") \
+                from None
+        except ValueError as e:
+            raise UserError(f"--positions {url!r}: {e}; allowed: device, sim or a pyserial "
+                            "URL") from None
+
+    def poll(self, t: float) -> np.ndarray | None:
+        if not self.link.is_open:
+            return None
+        try:
+            items = self.decoder.feed(self.link.read(0.0))
+        except LinkDown:
+            return None
+        got = None
+        for item in items:
+            if isinstance(item, p.FrameError) or not isinstance(item[1], p.Positions):
+                self.log(t, "rx:bad" if isinstance(item, p.FrameError)
+                         else f"rx:{item[1].TYPE.name}")
+                continue
+            msg = item[1]
+            if len(msg.positions_um) >= self.n:
+                got = np.array(msg.positions_um[: self.n], float).reshape(self.n, 2) * 1e-6
+                self.counts["positions_frames"] += 1
+                self.log(t, "rx:POSITIONS", positions=got)
+        return got
+
+    def close(self) -> None:
+        self.link.close()
