@@ -193,6 +193,7 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
     period = 1.0 / config.rate
     next_sample = 0.0
     hold_since: float | None = None
+    heartbeat = HEARTBEAT
 
     def lose(why: str, t: float) -> None:
         nonlocal state, lost_at
@@ -209,7 +210,7 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
         lost_at = t
 
     def on_message(msg, t: float, wall: float) -> None:
-        nonlocal state, ever_ready, measured, observed, last_rx, lost_at
+        nonlocal state, ever_ready, measured, observed, last_rx, lost_at, heartbeat
         counts["frames_received"] += 1
         last_rx = wall
         if isinstance(msg, p.FrameError):
@@ -242,6 +243,8 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
         log(t, f"rx:{name}")
         if isinstance(msg, p.Info):
             _check_info(msg, scenario, config)
+            # A third of the device's watchdog, which may run on a scaled clock.
+            heartbeat = min(HEARTBEAT, msg.watchdog_ms / 3e3 / config.time_scale)
             if want_positions and msg.n_objects < n_obj:
                 raise UserError(f"{config.port}: the device tracks {msg.n_objects} objects, "
                                 f"the scenario has {n_obj}; use --positions sim or a "
@@ -332,8 +335,11 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
                 if got is not None:
                     observed = got
                     arrivals.observe(t, observed[None])
-            if stand_in is not None and measured is not None:
-                stand_in.advance(t, lambda _t, h=measured: h)
+            if stand_in is not None and state == "ready":
+                # The objects start where the scenario places them, on a level surface
+                # until the board reports its heights.
+                h_now = np.zeros(len(command)) if measured is None else measured
+                stand_in.advance(t, lambda _t, h=h_now: h)
                 if t >= next_sample:
                     next_sample = t + 1.0 / config.positions_rate
                     observed = stand_in.positions
@@ -359,7 +365,7 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
                 rec["observed"].append(observed.copy())
                 rec["commands"].append(grid(command))
                 rec["heights"].append(grid(command if measured is None else measured))
-            elif state != "down" and time.monotonic() - session.last_tx > HEARTBEAT:
+            elif state != "down" and time.monotonic() - session.last_tx > heartbeat:
                 try:
                     session.send(p.Heartbeat(int(t * 1e3) & 0xFFFFFFFF), t)
                 except LinkDown as e:
