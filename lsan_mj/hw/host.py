@@ -183,6 +183,7 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
     state = "down"  # down -> hello -> ready (HELLO repeated every RETRY s until INFO)
     ever_ready = False
     last_try = -math.inf
+    open_error: str | None = None
     last_rx = 0.0
     lost_at: float | None = None
     observed: np.ndarray | None = None
@@ -292,13 +293,12 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
                 last_try = wall
                 try:
                     link.open()
+                    open_error = None
                     session.decoder = p.StreamDecoder()
                     session.send(hello, t)
                     state, last_rx = "hello", wall
                 except LinkDown as e:
-                    if not ever_ready and wall > config.connect_timeout:
-                        raise UserError(f"--port {config.port}: cannot open it ({e})") \
-                            from None
+                    open_error = str(e)
                 except ValueError as e:
                     raise UserError(f"--port {config.port!r}: {e}; allowed: a device path "
                                     "(/dev/ttyUSB0, /dev/pts/N) or a pyserial URL "
@@ -311,6 +311,8 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
                 except LinkDown as e:
                     lose(str(e), t)
             if not ever_ready and wall > config.connect_timeout:
+                if open_error is not None and not link.is_open:
+                    raise UserError(f"--port {config.port}: cannot open it ({open_error})")
                 raise UserError(f"--port {config.port}: no answer to HELLO within "
                                 f"{config.connect_timeout:g} s (is the device there, and on "
                                 "this protocol?)")

@@ -1,0 +1,125 @@
+"""Whole deliveries over a serial line: `lsan hw run` against `lsan hw emulate` on a local
+socket and on a pty, and against the firmware's host build on a pty."""
+
+import json
+import re
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+
+from hw_firmware import host_binary
+from lsan_mj import analytic, cli, runlog
+from lsan_mj import scenario as sc
+from lsan_mj.hw.emulator import Emulator
+from lsan_mj.hw.endpoint import PtyEndpoint
+from lsan_mj.trajectory import Trajectory
+
+DATA = Path(__file__).parent / "data"
+SCENARIO = str(DATA / "hw_prototype.toml")
+SCALE = "4"  # run clock seconds per wall second, emulator and host alike
+# The keys every engine's result has (lsan run; README "Commands").
+RESULT_KEYS = {"engine", "controller", "converged_at", "first_all_inside", "arrival_times",
+               "final_positions", "sim_time", "wall_time"}
+
+
+def _start(cmd: list[str]) -> tuple[subprocess.Popen, str]:
+    """Start a device process; the address it prints."""
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line = proc.stdout.readline()
+    m = re.search(r"(socket://\S+|/dev/pts/\d+)", line)
+    if not m:
+        proc.kill()
+        raise AssertionError(f"no address in {line!r}: {proc.stderr.read()}")
+    return proc, m[1]
+
+
+def _hw_run(port: str, tmp_path: Path, *extra: str) -> dict:
+    out, log = tmp_path / "r.json", tmp_path / "log.csv"
+    code = cli.main(["hw", "run", SCENARIO, "--port", port, "--time-scale", SCALE,
+                     "--stop-when-converged", "1", "--duration", "20", "--out", str(out),
+                     "--log", str(log), "--trajectory", str(tmp_path / "t.npz"), *extra])
+    assert code == 0
+    result = json.loads(out.read_text())
+    header, events, values = runlog.read(log)
+    result["_events"] = events
+    return result
+
+
+def _delivered(r: dict) -> None:
+    assert RESULT_KEYS <= r.keys()
+    assert r["engine"] == "hardware" and r["controller"] == "wave"
+    assert r["converged_at"] is not None and all(a is not None for a in r["arrival_times"])
+    assert r["bad_frames"] == 0 and r["refused"] == 0 and r["link_losses"] == 0
+    # Every frame sent and received is one row of the run log.
+    tx = sum(e.startswith("tx:") for e in r["_events"])
+    rx = sum(e.startswith("rx:") for e in r["_events"])
+    assert tx == r["frames_sent"] and rx >= r["frames_received"]
+    assert r["acks"] > 10
+
+
+def test_delivery_over_a_local_socket(tmp_path):
+    proc, url = _start([sys.executable, "-m", "lsan_mj.cli", "hw", "emulate", SCENARIO,
+                        "--listen", "socket://127.0.0.1:0", "--time-scale", SCALE,
+                        "--for", "60"])
+    try:
+        r = _hw_run(url, tmp_path)
+    finally:
+        proc.kill()
+        proc.wait()
+    _delivered(r)
+    assert r["positions_frames"] > 5
+    # The same keys as `lsan run` (the analytic engine adds its own, events).
+    ref = analytic.run(sc.load(SCENARIO).replace(duration=1.0)).summary
+    assert RESULT_KEYS <= ref.keys()
+
+
+def test_delivery_over_a_pty(tmp_path):
+    scenario = sc.load(SCENARIO)
+    ep = PtyEndpoint()
+    emu = Emulator(scenario, ep, time_scale=float(SCALE))
+    done = threading.Event()
+    th = threading.Thread(target=emu.serve, kwargs={"until": done.is_set}, daemon=True)
+    th.start()
+    try:
+        r = _hw_run(ep.path, tmp_path)
+    finally:
+        done.set()
+        th.join(5)
+        ep.close()
+    _delivered(r)
+    assert emu.device.counts["frames_in"] == r["frames_sent"]
+
+
+def test_delivery_against_the_firmware_host_build(tmp_path):
+    """The whole firmware (device.cpp, simulated L12-I at 23 mm/s) on a pty; positions
+    from the stand-in camera on the heights the firmware reports."""
+    proc, pty = _start([str(host_binary()), "--pty", "--time-scale", SCALE])
+    try:
+        r = _hw_run(pty, tmp_path, "--positions", "sim")
+    finally:
+        proc.kill()
+        proc.wait()
+    _delivered(r)
+    # The firmware reports heights that move at the L12-I's speed, not jumps (the first
+    # sample holds the command: no heights were reported yet).
+    t = Trajectory.load(tmp_path / "t.npz")
+    dz = abs(t.heights[2:] - t.heights[1:-1]).max()
+    dt = (t.time[2:] - t.time[1:-1]).max()
+    assert 0 < dz <= 0.023 * dt * 1.5 + 2e-3
+
+
+@pytest.mark.parametrize("cmd", [
+    ["hw", "run", SCENARIO, "--port", "nosuch://x"],
+    ["hw", "run", SCENARIO, "--port", "/dev/nonexistent-tty", "--connect-timeout", "0.2"],
+    ["hw", "run", SCENARIO, "--port", "loop://", "--rate", "-1"],
+    ["hw", "emulate", SCENARIO, "--listen", "tcp://127.0.0.1:1"],
+])
+def test_bad_input_is_one_line_and_exit_2(cmd, capsys):
+    assert cli.main(cmd) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("lsan: error: ")
+    assert "allowed" in err[0] or "must" in err[0] or "cannot" in err[0]
