@@ -286,7 +286,7 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
             if t >= config.duration:
                 break
             if (config.stop_when_converged is not None and hold_since is not None
-                    and t - hold_since >= config.stop_when_converged):
+                    and state == "ready" and t - hold_since >= config.stop_when_converged):
                 break
             # -- the line ------------------------------------------------------------
             if state == "down" and wall - last_try >= RETRY:

@@ -1,0 +1,340 @@
+"""Faults on the line and bad commands: the host never crashes, says what happened, puts
+the surface in its safe state when the link is lost and resumes when it returns; the
+device side (emulator and firmware) refuses bad commands with an error frame."""
+
+import json
+import select
+import socket
+import subprocess
+import threading
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from hw_firmware import host_binary
+from lsan_mj import cli
+from lsan_mj import scenario as sc
+from lsan_mj.errors import UserError
+from lsan_mj.hw import host
+from lsan_mj.hw import protocol as p
+from lsan_mj.hw.device import Device, DeviceConfig
+from lsan_mj.hw.emulator import Emulator
+from lsan_mj.hw.endpoint import SocketEndpoint
+
+DATA = Path(__file__).parent / "data"
+SCENARIO = sc.load(DATA / "hw_prototype.toml")
+SCALE = 4.0
+
+
+class Proxy:
+    """A TCP relay between the host and a device that damages the line on purpose.
+
+    ``faults``: per frame, the chance of a flipped byte, a truncation, a duplicate and a
+    swap with the next frame (out of order), device -> host; host -> device frames get
+    flipped bytes only. ``cut``: ``(start, length)`` wall seconds during which the relay
+    drops every connection. ``mute_after``: wall seconds after which the device's frames
+    stop reaching the host (a silent device on a live line).
+    """
+
+    def __init__(self, target: str, *, faults: float = 0.0, cut=None, mute_after=None,
+                 seed: int = 0):
+        host_, port = target.removeprefix("socket://").split(":")
+        self.target = (host_, int(port))
+        self.faults, self.cut, self.mute_after = faults, cut, mute_after
+        self.rng = np.random.default_rng(seed)
+        self.srv = socket.create_server(("127.0.0.1", 0))
+        self.url = f"socket://127.0.0.1:{self.srv.getsockname()[1]}"
+        self.t0 = time.monotonic()
+        self.to_device: list[int] = []  # types of the host's frames passed on
+        self.muted_types: list[int] = []  # types the host sent after the device went mute
+        self.stop = threading.Event()
+        threading.Thread(target=self._serve, daemon=True).start()
+
+    def _in_cut(self) -> bool:
+        if self.cut is None:
+            return False
+        dt = time.monotonic() - self.t0
+        return self.cut[0] <= dt < self.cut[0] + self.cut[1]
+
+    def _mangle(self, frames: list[bytes], *, full: bool) -> list[bytes]:
+        out, held = [], None
+        for f in frames:
+            r = self.rng.random(4) < self.faults
+            if r[0] and f:
+                b = bytearray(f)
+                b[int(self.rng.integers(len(b)))] ^= 0x5A
+                f = bytes(v if v else 1 for v in b)
+            if full and r[1] and len(f) > 2:
+                f = f[: len(f) // 2]
+            out.append(f)
+            if full and r[2]:
+                out.append(f)
+            if held is not None:
+                out.append(held)
+                held = None
+            if full and r[3]:
+                held = out.pop()
+        if held is not None:
+            out.append(held)
+        return out
+
+    def _serve(self) -> None:
+        while not self.stop.is_set():
+            try:
+                r, _, _ = select.select([self.srv], [], [], 0.05)
+                if not r:
+                    continue
+                conn, _ = self.srv.accept()
+            except OSError:  # closed
+                return
+            if self._in_cut():
+                conn.close()
+                continue
+            try:
+                dev = socket.create_connection(self.target)
+            except OSError:
+                conn.close()
+                continue
+            self._pump(conn, dev)
+
+    def _pump(self, conn, dev) -> None:
+        bufs = {conn: b"", dev: b""}
+        try:
+            while not self.stop.is_set():
+                if self._in_cut():
+                    return
+                r, _, _ = select.select([conn, dev], [], [], 0.02)
+                for s in r:
+                    data = s.recv(65536)
+                    if not data:
+                        return
+                    buf = bufs[s] + data
+                    *frames, bufs[s] = buf.split(b"\x00")
+                    from_device = s is dev
+                    if not from_device:
+                        for f in frames:
+                            try:
+                                t = p.decode(f)[1].TYPE
+                            except p.FrameError:
+                                continue
+                            self.to_device.append(t)
+                            if self._muted():
+                                self.muted_types.append(t)
+                    if from_device and self._muted():
+                        continue
+                    frames = self._mangle(frames, full=from_device)
+                    (conn if from_device else dev).sendall(
+                        b"".join(f + b"\x00" for f in frames))
+        except OSError:
+            return
+        finally:
+            conn.close()
+            dev.close()
+
+    def _muted(self) -> bool:
+        return self.mute_after is not None and time.monotonic() - self.t0 > self.mute_after
+
+    def close(self) -> None:
+        self.stop.set()
+        self.srv.close()
+
+
+@pytest.fixture
+def emulator():
+    ep = SocketEndpoint("127.0.0.1", 0)
+    emu = Emulator(SCENARIO, ep, time_scale=SCALE, watchdog=0.3)
+    done = threading.Event()
+    th = threading.Thread(target=emu.serve, kwargs={"until": done.is_set}, daemon=True)
+    th.start()
+    yield emu
+    done.set()
+    th.join(5)
+    ep.close()
+
+
+def _run(url: str, lines: list[str], **kw) -> dict:
+    config = host.HostConfig(port=url, time_scale=SCALE, duration=kw.pop("duration", 24.0),
+                             stop_when_converged=kw.pop("hold", 1.0), **kw)
+    return host.run(SCENARIO, config, report=lines.append).summary
+
+
+def test_corrupt_truncated_duplicated_reordered_frames(emulator):
+    proxy = Proxy(emulator.endpoint.address, faults=0.08, seed=3)
+    lines: list[str] = []
+    try:
+        r = _run(proxy.url, lines, timeout=2.0)
+    finally:
+        proxy.close()
+    assert r["converged_at"] is not None
+    assert r["bad_frames"] > 0 and r["duplicates"] > 0 and r["out_of_order"] > 0
+    # The host's damaged frames were refused by the device as bad frames, never acted on.
+    assert r["device_errors"].get("BAD_FRAME", 0) > 0
+    assert emulator.device.counts["bad_frames"] == r["device_errors"]["BAD_FRAME"]
+    assert any("dropped a bad frame" in ln for ln in lines)
+
+
+def test_dropped_and_reopened_port(emulator):
+    proxy = Proxy(emulator.endpoint.address, cut=(0.15, 1.0))
+    lines: list[str] = []
+    try:
+        r = _run(proxy.url, lines, timeout=0.3, hold=2.0)
+    finally:
+        proxy.close()
+    assert r["link_losses"] >= 1 and r["reconnects"] >= 1
+    assert r["converged_at"] is not None
+    assert any("link lost" in ln for ln in lines) and any("restored" in ln for ln in lines)
+    # While the host was away the device levelled the surface on its own.
+    assert emulator.device.counts["watchdog_trips"] >= 1
+
+
+def test_silent_device_mid_run_gets_a_safe_stop(emulator):
+    proxy = Proxy(emulator.endpoint.address, mute_after=0.6)
+    lines: list[str] = []
+    try:
+        r = _run(proxy.url, lines, timeout=0.3, duration=6.0, hold=None)
+    finally:
+        proxy.close()
+    assert r["link_losses"] >= 1
+    assert any("no frame for 0.3 s" in ln for ln in lines)
+    # The first thing the host sent once the device fell silent (after heartbeats and
+    # commands in flight) includes STOP: level the surface.
+    assert p.MsgType.STOP in proxy.muted_types
+
+
+def test_silent_device_at_start_is_one_line_exit_2(capsys):
+    srv = socket.create_server(("127.0.0.1", 0))  # accepts, never answers
+    url = f"socket://127.0.0.1:{srv.getsockname()[1]}"
+    try:
+        code = cli.main(["hw", "run", str(DATA / "hw_prototype.toml"), "--port", url,
+                         "--connect-timeout", "0.5"])
+    finally:
+        srv.close()
+    assert code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "no answer to HELLO within 0.5 s" in err[0]
+
+
+def test_other_protocol_version_is_refused_by_name():
+    srv = socket.create_server(("127.0.0.1", 0))
+    url = f"socket://127.0.0.1:{srv.getsockname()[1]}"
+
+    def device():
+        conn, _ = srv.accept()
+        conn.recv(100)
+        conn.sendall(p.encode(p.Heartbeat(0), 0, version=2))
+        time.sleep(1)
+        conn.close()
+
+    threading.Thread(target=device, daemon=True).start()
+    try:
+        with pytest.raises(UserError, match="protocol version 2; this host speaks version 1"):
+            _run(url, [], connect_timeout=2.0)
+    finally:
+        srv.close()
+
+
+# -- the device side: the same refusals from the emulator's logic and the firmware -------------
+
+
+def _script() -> bytes:
+    """HELLO-less command, HELLO, then bad and good commands, as one byte stream."""
+    lay = SCENARIO.layout
+    n = len(lay.actuators)
+    good = [0] * n
+    tall = list(good)
+    tall[4] = 100_001  # 1 um past the 100 mm stroke
+    twisted = list(good)
+    twisted[7] = 5_000  # one corner of cells 2 and 3 up 5 mm: not planar
+    frames = [
+        p.encode(p.SetHeights(tuple(good)), 0),
+        p.encode(p.Hello(0), 1),
+        p.encode(p.SetHeights(tuple(tall)), 2),
+        p.encode(p.SetHeights(tuple(twisted)), 3),
+        p.encode(p.SetHeights(tuple(good[:-1])), 4),
+        b"\x05\x99\x99\x99\x99\x00",  # noise
+        p.encode(p.Ack(1, 1), 5),  # a frame only a device sends
+        p.encode(p.SetHeights(tuple(good)), 6),
+        p.encode(p.Stop(), 7),
+    ]
+    return b"".join(frames)
+
+
+def _replies(data: bytes) -> list:
+    out = [x for x in p.StreamDecoder().feed(data)]
+    assert not any(isinstance(x, p.FrameError) for x in out)
+    return [m for _, m in out]
+
+
+EXPECTED = [
+    ("ERROR", p.ErrorCode.NOT_READY, 0, p.MsgType.SET_HEIGHTS),
+    ("INFO",),
+    ("ERROR", p.ErrorCode.OUT_OF_STROKE, 2, 4),
+    ("ERROR", p.ErrorCode.PLANARITY, 3, 2),
+    ("ERROR", p.ErrorCode.BAD_LENGTH, 4, p.MsgType.SET_HEIGHTS),
+    ("ERROR", p.ErrorCode.BAD_FRAME, 0, 0),
+    ("ERROR", p.ErrorCode.UNKNOWN_TYPE, 5, p.MsgType.ACK),
+    ("ACK", 6), ("HEIGHTS",), ("ACK", 7),
+]
+
+
+def _summary(msgs) -> list[tuple]:
+    out = []
+    for m in msgs:
+        if isinstance(m, p.Error):
+            out.append(("ERROR", m.code, m.seq, m.detail))
+        elif isinstance(m, p.Ack):
+            out.append(("ACK", m.seq))
+        else:
+            out.append((m.TYPE.name,))
+    return out
+
+
+def test_emulator_device_refuses_bad_commands():
+    dev = Device(DeviceConfig(layout=SCENARIO.layout, speed_limit=0.023))
+    msgs = _replies(dev.receive(_script(), 0.0))
+    assert _summary(msgs) == EXPECTED
+    info = msgs[1]
+    assert info.cells == tuple(tuple(c) for c in SCENARIO.layout.incidence.tolist())
+
+
+def test_firmware_refuses_bad_commands_alike():
+    proc = subprocess.Popen([str(host_binary()), "--pty"], stdout=subprocess.PIPE, text=True)
+    try:
+        path = proc.stdout.readline().split()[-1]
+        import os
+        import tty
+
+        fd = os.open(path, os.O_RDWR | os.O_NOCTTY)
+        tty.setraw(fd)
+        os.write(fd, _script())
+        data, deadline = b"", time.monotonic() + 3
+        while data.count(b"\x00") < len(EXPECTED) and time.monotonic() < deadline:
+            if select.select([fd], [], [], 0.1)[0]:
+                data += os.read(fd, 4096)
+        msgs = _replies(data)
+        assert _summary(msgs) == EXPECTED
+        # The firmware's compiled-in surface is the prototype's T, as the Python layout.
+        ref = DeviceConfig(layout=SCENARIO.layout, speed_limit=0.023, watchdog=1.0).info()
+        assert msgs[1] == ref
+        # Host silent for longer than the 1 s watchdog: the firmware levels the surface.
+        more, deadline = b"", time.monotonic() + 3
+        while b"\x00" not in more and time.monotonic() < deadline:
+            if select.select([fd], [], [], 0.1)[0]:
+                more += os.read(fd, 4096)
+        assert _summary(_replies(more)) == [("ERROR", p.ErrorCode.WATCHDOG, 0, 0)]
+        os.close(fd)
+    finally:
+        proc.kill()
+        proc.wait()
+
+
+def test_result_json_of_a_faulty_run_is_complete(emulator, tmp_path):
+    out = tmp_path / "r.json"
+    code = cli.main(["hw", "run", str(DATA / "hw_prototype.toml"), "--port",
+                     emulator.endpoint.address, "--time-scale", str(SCALE), "--duration", "3",
+                     "--out", str(out), "--controller", "funnel"])
+    assert code == 0
+    r = json.loads(out.read_text())
+    assert r["controller"] == "funnel" and r["sim_time"] >= 3.0
