@@ -19,7 +19,9 @@ AVR_FLAGS := -mmcu=$(MCU) -DF_CPU=$(F_CPU) -DARDUINO=10807 -DARDUINO_AVR_UNO \
 	-I$(ARDUINO)/cores/arduino -I$(ARDUINO)/variants/standard -I$(SRC)
 AVR_CXXFLAGS := $(AVR_FLAGS) -std=gnu++11 -fno-exceptions -fno-threadsafe-statics -Wall
 CORE_C := $(wildcard $(ARDUINO)/cores/arduino/*.c)
-CORE_CXX := $(wildcard $(ARDUINO)/cores/arduino/*.cpp)
+# WString.cpp is left out: the sketch uses no String, and Debian's avr-gcc 5.4 lacks the
+# DECIMAL_DIG it needs (Arduino's own toolchain is avr-gcc 7.3).
+CORE_CXX := $(filter-out %/WString.cpp,$(wildcard $(ARDUINO)/cores/arduino/*.cpp))
 
 .PHONY: host avr sim size clean
 host: $(BUILD)/fw_host
@@ -55,7 +57,7 @@ size: $(BUILD)/lsan_surface.elf
 
 $(BUILD)/uno_pty: sim/uno_pty.c
 	@mkdir -p $(BUILD)
-	$(CC) -O2 -Wall -I/usr/include/simavr -o $@ $< -lsimavr -lsimavrparts -lelf -lpthread -lutil
+	$(CC) -O2 -Wall -I/usr/include/simavr -o $@ $< -lsimavr -lsimavrparts -lpthread -lutil
 
 clean:
 	rm -rf $(BUILD)

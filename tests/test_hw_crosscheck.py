@@ -3,11 +3,11 @@ the same frames: one format, two implementations that cannot drift apart."""
 
 import subprocess
 
+from hw_firmware import host_binary
+from hw_frames import MESSAGES, corpus
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hw_firmware import host_binary
-from hw_frames import MESSAGES, corpus
 from lsan_mj.hw import protocol as p
 
 FUZZ_FRAMES = 120_000

@@ -6,12 +6,11 @@ import re
 import subprocess
 import sys
 import threading
-import time
 from pathlib import Path
 
 import pytest
+from hw_firmware import device_command
 
-from hw_firmware import host_binary
 from lsan_mj import analytic, cli, runlog
 from lsan_mj import scenario as sc
 from lsan_mj.hw.emulator import Emulator
@@ -29,8 +28,11 @@ RESULT_KEYS = {"engine", "controller", "converged_at", "first_all_inside", "arri
 def _start(cmd: list[str]) -> tuple[subprocess.Popen, str]:
     """Start a device process; the address it prints."""
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    line = proc.stdout.readline()
-    m = re.search(r"(socket://\S+|/dev/pts/\d+)", line)
+    for _ in range(20):  # simavr says a few things first
+        line = proc.stdout.readline()
+        m = re.search(r"(?:on|at) (socket://\S+|/dev/pts/\d+)$", line.strip())
+        if m or not line:
+            break
     if not m:
         proc.kill()
         raise AssertionError(f"no address in {line!r}: {proc.stderr.read()}")
@@ -40,8 +42,8 @@ def _start(cmd: list[str]) -> tuple[subprocess.Popen, str]:
 def _hw_run(port: str, tmp_path: Path, *extra: str) -> dict:
     out, log = tmp_path / "r.json", tmp_path / "log.csv"
     code = cli.main(["hw", "run", SCENARIO, "--port", port, "--time-scale", SCALE,
-                     "--stop-when-converged", "1", "--duration", "20", "--out", str(out),
-                     "--log", str(log), "--trajectory", str(tmp_path / "t.npz"), *extra])
+                     *extra, "--stop-when-converged", "1", "--duration", "20", "--out", str(out),
+                     "--log", str(log), "--trajectory", str(tmp_path / "t.npz")])
     assert code == 0
     result = json.loads(out.read_text())
     header, events, values = runlog.read(log)
@@ -94,12 +96,19 @@ def test_delivery_over_a_pty(tmp_path):
     assert emu.device.counts["frames_in"] == r["frames_sent"]
 
 
-def test_delivery_against_the_firmware_host_build(tmp_path):
-    """The whole firmware (device.cpp, simulated L12-I at 23 mm/s) on a pty; positions
-    from the stand-in camera on the heights the firmware reports."""
-    proc, pty = _start([str(host_binary()), "--pty", "--time-scale", SCALE])
+@pytest.mark.parametrize("kind", ["host", "simavr"])
+def test_delivery_against_the_firmware(kind, tmp_path):
+    """The whole firmware (device.cpp, simulated L12-I at 23 mm/s) on a pty: its g++ host
+    build, or the AVR image itself on simavr's ATmega328P (real time only: the simulated
+    clock keeps to the wall clock). Positions from the stand-in camera on the heights the
+    firmware reports."""
+    cmd = device_command(kind)
+    scale = SCALE if kind == "host" else "1"
+    if kind == "host":
+        cmd += ["--time-scale", SCALE]
+    proc, pty = _start(cmd)
     try:
-        r = _hw_run(pty, tmp_path, "--positions", "sim")
+        r = _hw_run(pty, tmp_path, "--positions", "sim", "--time-scale", scale)
     finally:
         proc.kill()
         proc.wait()
@@ -123,3 +132,29 @@ def test_bad_input_is_one_line_and_exit_2(cmd, capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("lsan: error: ")
     assert "allowed" in err[0] or "must" in err[0] or "cannot" in err[0]
+
+
+def test_the_twin_behind_the_emulator():
+    """The MuJoCo twin as the plant (built-in prototype_t: half-spheres, Coulomb friction,
+    L12-I speed and force): the law over the line moves both objects toward the middle."""
+    from lsan_mj.hw import host
+    from lsan_mj.hw.endpoint import SocketEndpoint
+
+    scenario = sc.load("prototype_t")
+    ep = SocketEndpoint("127.0.0.1", 0)
+    emu = Emulator(scenario, ep, engine="mujoco", time_scale=2.0)
+    done = threading.Event()
+    th = threading.Thread(target=emu.serve, kwargs={"until": done.is_set}, daemon=True)
+    th.start()
+    try:
+        r = host.run(scenario, host.HostConfig(port=ep.address, time_scale=2.0,
+                                               duration=6.0), report=lambda _: None).summary
+    finally:
+        done.set()
+        th.join(5)
+        ep.close()
+    x0 = scenario.objects.positions[:, 0]
+    x1 = [xy[0] for xy in r["final_positions"]]
+    mid = 0.45  # m, x of the reference cell's centre (cell 2 of 0.3 m)
+    assert all(abs(b - mid) < abs(a - mid) - 0.05 for a, b in zip(x0, x1, strict=True))
+    assert r["refused"] == 0 and r["bad_frames"] == 0 and r["acks"] > 20

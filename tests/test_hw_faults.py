@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hw_firmware import device_command
 
-from hw_firmware import host_binary
 from lsan_mj import cli
 from lsan_mj import scenario as sc
 from lsan_mj.errors import UserError
@@ -50,6 +50,7 @@ class Proxy:
         self.to_device: list[int] = []  # types of the host's frames passed on
         self.muted_types: list[int] = []  # types the host sent after the device went mute
         self.stop = threading.Event()
+        self._held: bytes | None = None
         threading.Thread(target=self._serve, daemon=True).start()
 
     def _in_cut(self) -> bool:
@@ -59,7 +60,8 @@ class Proxy:
         return self.cut[0] <= dt < self.cut[0] + self.cut[1]
 
     def _mangle(self, frames: list[bytes], *, full: bool) -> list[bytes]:
-        out, held = [], None
+        # A frame held back for a swap waits for the next one, across reads.
+        out, held = [], (self._held if full else None)
         for f in frames:
             r = self.rng.random(4) < self.faults
             if r[0] and f:
@@ -76,7 +78,9 @@ class Proxy:
                 held = None
             if full and r[3]:
                 held = out.pop()
-        if held is not None:
+        if full:
+            self._held = held
+        elif held is not None:
             out.append(held)
         return out
 
@@ -171,7 +175,8 @@ def test_corrupt_truncated_duplicated_reordered_frames(emulator):
     assert r["bad_frames"] > 0 and r["duplicates"] > 0 and r["out_of_order"] > 0
     # The host's damaged frames were refused by the device as bad frames, never acted on.
     assert r["device_errors"].get("BAD_FRAME", 0) > 0
-    assert emulator.device.counts["bad_frames"] == r["device_errors"]["BAD_FRAME"]
+    # (Some of the device's answers were themselves damaged on the way back.)
+    assert 0 < r["device_errors"]["BAD_FRAME"] <= emulator.device.counts["bad_frames"]
     assert any("dropped a bad frame" in ln for ln in lines)
 
 
@@ -299,10 +304,17 @@ def test_emulator_device_refuses_bad_commands():
     assert info.cells == tuple(tuple(c) for c in SCENARIO.layout.incidence.tolist())
 
 
-def test_firmware_refuses_bad_commands_alike():
-    proc = subprocess.Popen([str(host_binary()), "--pty"], stdout=subprocess.PIPE, text=True)
+@pytest.mark.parametrize("kind", ["host", "simavr"])
+def test_firmware_refuses_bad_commands_alike(kind):
+    """The firmware, host build and AVR image on simavr, answers the same script with the
+    same frames as the emulator's device logic, and its watchdog levels the surface."""
+    proc = subprocess.Popen(device_command(kind), stdout=subprocess.PIPE, text=True)
     try:
-        path = proc.stdout.readline().split()[-1]
+        path = ""
+        while "device at" not in path:
+            path = proc.stdout.readline()
+            assert path, "the device process ended before printing its pty"
+        path = path.split()[-1]
         import os
         import tty
 

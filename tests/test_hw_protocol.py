@@ -1,11 +1,11 @@
 """The wire protocol (lsan_mj/hw/protocol.py): round trips, resynchronization, fuzz."""
 
 import pytest
+from hw_frames import MESSAGES, corpus
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from lsan_mj.hw import protocol as p
-from hw_frames import MESSAGES, corpus
 
 FUZZ_FRAMES = 120_000
 
