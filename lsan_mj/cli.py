@@ -309,25 +309,29 @@ def _hw_parsers(sub) -> None:
     _scenario_arg(p)
     p.add_argument("--port", required=True, help="pyserial URL: /dev/ttyUSB0, /dev/pts/N, "
                    "socket://HOST:PORT, rfc2217://HOST:PORT, loop://")
-    p.add_argument("--rate", type=float, default=11.0,
+    p.add_argument("--rate", type=_number(0.0, 1000.0, lo_open=True, unit="Hz"), default=11.0,
                    help="control rate, Hz (default: %(default)s, the prototype's)")
-    p.add_argument("--positions-rate", type=float, default=7.0,
+    p.add_argument("--positions-rate", type=_number(0.016, 1000.0, unit="Hz",
+                   why="a period of at most 65.5 s fits the HELLO frame"), default=7.0,
                    help="tracker rate asked of the device, Hz (default: %(default)s)")
     p.add_argument("--positions", default="device",
                    help="where positions come from: device (its POSITIONS frames), sim (a "
                    "stand-in camera simulating the objects on the heights the device "
                    "reports) or the pyserial URL of a tracker feed (default: %(default)s)")
     p.add_argument("--controller", default=None, help="override [controller] name")
-    p.add_argument("--duration", type=float, default=None, help="override [run] duration, s")
-    p.add_argument("--timeout", type=float, default=1.0,
+    p.add_argument("--duration", type=_number(**_DURATION), default=None,
+                   help="override [run] duration, s")
+    p.add_argument("--timeout", type=_number(0.0, 3600.0, lo_open=True, unit="s"), default=1.0,
                    help="s of device silence before the link counts as lost (default: "
                    "%(default)s)")
-    p.add_argument("--connect-timeout", type=float, default=5.0,
+    p.add_argument("--connect-timeout", type=_number(0.0, 3600.0, lo_open=True, unit="s"),
+                   default=5.0,
                    help="s to wait for the device at the start (default: %(default)s)")
-    p.add_argument("--time-scale", type=float, default=1.0,
+    p.add_argument("--time-scale", type=_number(0.0, 1000.0, lo_open=True), default=1.0,
                    help="run-clock seconds per wall second; match the emulator's "
                    "(default: %(default)s)")
-    p.add_argument("--stop-when-converged", type=float, default=None, metavar="S",
+    p.add_argument("--stop-when-converged", type=_number(0.0, 1e6, unit="s"), default=None,
+                   metavar="S",
                    help="end once every object has stayed inside the reference cell S s")
     p.add_argument("--log", type=Path, default=None, metavar="FILE.csv",
                    help="log every frame sent and received (lsan_mj/runlog.py)")
@@ -349,12 +353,14 @@ def _hw_parsers(sub) -> None:
                        help="serve on a pseudo-terminal (its /dev/pts/N is printed)")
     p.add_argument("--engine", choices=ENGINES, default="analytic",
                    help="the plant (default: %(default)s)")
-    p.add_argument("--time-scale", type=float, default=1.0,
+    p.add_argument("--time-scale", type=_number(0.0, 1000.0, lo_open=True), default=1.0,
                    help="device seconds per wall second (default: %(default)s)")
-    p.add_argument("--watchdog", type=float, default=1.0,
+    p.add_argument("--watchdog", type=_number(0.001, 65.535, unit="s",
+                   why="whole ms in the INFO frame's u16"), default=1.0,
                    help="s of host silence before the surface is levelled (default: "
                    "%(default)s)")
-    p.add_argument("--for", dest="serve_for", type=float, default=None, metavar="S",
+    p.add_argument("--for", dest="serve_for", type=_number(0.0, 1e6, lo_open=True, unit="s"),
+                   default=None, metavar="S",
                    help="stop after S wall seconds (default: until Ctrl-C)")
     p.set_defaults(func=_cmd_hw_emulate)
 
@@ -671,6 +677,7 @@ def _cmd_plot(args) -> int:
 
 
 def _cmd_hw_run(args) -> int:
+    from lsan_mj import io
     from lsan_mj import scenario as sc
     from lsan_mj.errors import UserError
     from lsan_mj.hw import host
@@ -680,13 +687,15 @@ def _cmd_hw_run(args) -> int:
         if args.controller not in sc.CONTROLLERS:
             raise UserError(f"--controller {args.controller!r}: must be one of "
                             + ", ".join(sc.CONTROLLERS))
-        scenario = sc.parse(_override(scenario.text, "controller", "name", args.controller),
-                            source=args.scenario, name=scenario.name)
+        scenario = sc.override(scenario, {"controller": {"name": args.controller}},
+                               source=f"{args.scenario} with --controller")
+    io.check_outputs([("--out", args.out, ()), ("--trajectory", args.trajectory, ()),
+                      ("--log", args.log, (".csv",))])
     config = host.HostConfig(
         port=args.port, rate=args.rate, positions_rate=args.positions_rate,
         positions=args.positions,
-        duration=_positive("--duration", args.duration) if args.duration is not None
-        else scenario.duration, timeout=args.timeout, connect_timeout=args.connect_timeout,
+        duration=args.duration if args.duration is not None else scenario.duration,
+        timeout=args.timeout, connect_timeout=args.connect_timeout,
         time_scale=args.time_scale, stop_when_converged=args.stop_when_converged,
         log=str(args.log) if args.log is not None else None)
     result = host.run(scenario, config, report=lambda line: print(line, file=sys.stderr,
@@ -710,8 +719,6 @@ def _cmd_hw_emulate(args) -> int:
     from lsan_mj.hw.emulator import Emulator
 
     scenario = sc.load(args.scenario)
-    _positive("--time-scale", args.time_scale)
-    _positive("--watchdog", args.watchdog)
     if args.listen is not None:
         ep = endpoint.SocketEndpoint(*endpoint.parse_listen(args.listen))
     else:

@@ -126,6 +126,9 @@ def test_delivery_against_the_firmware(kind, tmp_path):
     ["hw", "run", SCENARIO, "--port", "/dev/nonexistent-tty", "--connect-timeout", "0.2"],
     ["hw", "run", SCENARIO, "--port", "loop://", "--rate", "-1"],
     ["hw", "emulate", SCENARIO, "--listen", "tcp://127.0.0.1:1"],
+    ["hw", "run", SCENARIO, "--port", "loop://", "--log", "frames.txt"],
+    ["hw", "run", SCENARIO, "--port", "loop://", "--positions", "nosuch://feed"],
+    ["hw", "run", SCENARIO, "--port", "loop://", "--controller", "spiral"],
 ])
 def test_bad_input_is_one_line_and_exit_2(cmd, capsys):
     assert cli.main(cmd) == 2
