@@ -333,10 +333,10 @@ def _hw_parsers(sub) -> None:
     p.add_argument("--stop-when-converged", type=_number(0.0, 1e6, unit="s"), default=None,
                    metavar="S",
                    help="end once every object has stayed inside the reference cell S s")
-    p.add_argument("--log", type=Path, default=None, metavar="FILE.csv",
+    p.add_argument("--log", type=_output, default=None, metavar="FILE.csv",
                    help="log every frame sent and received (lsan_mj/runlog.py)")
-    p.add_argument("--out", type=Path, default=None, help="write the result as JSON here")
-    p.add_argument("--trajectory", type=Path, default=None, help="write the time series "
+    p.add_argument("--out", type=_output, default=None, help="write the result as JSON here")
+    p.add_argument("--trajectory", type=_output, default=None, help="write the time series "
                    "here (.npz)")
     p.add_argument("--json", action="store_true", help="print the result JSON, not a table")
     p.set_defaults(func=_cmd_hw_run)
