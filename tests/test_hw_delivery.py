@@ -6,8 +6,10 @@ import re
 import subprocess
 import sys
 import threading
+import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 from hw_firmware import device_command
 
@@ -94,6 +96,8 @@ def test_delivery_over_a_pty(tmp_path):
         ep.close()
     _delivered(r)
     assert emu.device.counts["frames_in"] == r["frames_sent"]
+    # The run ended with a safe stop: the device holds the surface level.
+    assert not emu.device.loop.target.any()
 
 
 @pytest.mark.parametrize("kind", ["host", "simavr"])
@@ -161,3 +165,48 @@ def test_the_twin_behind_the_emulator():
     mid = 0.45  # m, x of the reference cell's centre (cell 2 of 0.3 m)
     assert all(abs(b - mid) < abs(a - mid) - 0.05 for a, b in zip(x0, x1, strict=True))
     assert r["refused"] == 0 and r["bad_frames"] == 0 and r["acks"] > 20
+
+
+def test_positions_from_a_tracker_feed(tmp_path):
+    """--positions URL: the law sees a camera's POSITIONS frames from another line, not the
+    device's. The feed here reports both objects in the reference cell, so the run is
+    converged at once although the device's own objects are elsewhere."""
+    import socket
+
+    from lsan_mj.hw import protocol as p
+
+    srv = socket.create_server(("127.0.0.1", 0))
+    feed = f"socket://127.0.0.1:{srv.getsockname()[1]}"
+    stop = threading.Event()
+
+    def camera():
+        conn, _ = srv.accept()
+        k = 0
+        try:
+            while not stop.is_set():
+                k += 1
+                conn.sendall(p.encode(p.Positions(k, ((400_000, 420_000), (500_000, 480_000))),
+                                      k))
+                time.sleep(0.02)
+        except OSError:  # the host closed the feed
+            pass
+        conn.close()
+
+    threading.Thread(target=camera, daemon=True).start()
+    scenario = sc.load(SCENARIO)
+    ep = PtyEndpoint()
+    emu = Emulator(scenario, ep, time_scale=float(SCALE))
+    done = threading.Event()
+    th = threading.Thread(target=emu.serve, kwargs={"until": done.is_set}, daemon=True)
+    th.start()
+    try:
+        r = _hw_run(ep.path, tmp_path, "--positions", feed)
+    finally:
+        done.set()
+        stop.set()
+        th.join(5)
+        ep.close()
+        srv.close()
+    np.testing.assert_allclose(r["final_positions"], [[0.4, 0.42], [0.5, 0.48]], atol=1e-9)
+    assert r["converged_at"] is not None
+    assert r["positions_frames"] > 5
