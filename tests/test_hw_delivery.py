@@ -76,9 +76,10 @@ def test_delivery_over_a_local_socket(tmp_path):
         proc.wait()
     _delivered(r)
     assert r["positions_frames"] > 5
-    # The same keys as `lsan run` (the analytic engine adds its own, events).
+    # The same keys as `lsan run` (but the analytic engine's own: its event counts).
     ref = analytic.run(sc.load(SCENARIO).replace(duration=1.0)).summary
-    assert RESULT_KEYS <= ref.keys()
+    assert ref.keys() - {"events", "event_overflows"} <= r.keys()
+    assert r["scenario"] == "hw_prototype"
 
 
 def test_delivery_over_a_pty(tmp_path):

@@ -401,11 +401,12 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) 
     traj = Trajectory(
         time=np.array(rec["time"]), positions=obs, velocities=np.full_like(obs, np.nan),
         observed=obs, commands=np.array(rec["commands"]), heights=np.array(rec["heights"]),
-        meta={"engine": "hardware", "scenario": scenario.text, "name": scenario.name,
+        meta={"engine": "hardware", "scenario": scenario.to_toml(), "name": scenario.name,
               "port": config.port},
     )
     summary = {
         "engine": "hardware",
+        "scenario": scenario.name,
         "controller": scenario.controller.name,
         **arrivals.summary(0),
         "final_positions": obs[-1].tolist(),
