@@ -497,8 +497,17 @@ def test_start_shifts_and_the_overlap_rule():
 def test_start_positions_is_computed_once_per_twin_run(monkeypatch):
     from lsan_mj.twin.model import build, params
 
+    sc = parse(TINY.format(period=0.05, duration=0.1))
     calls = []
     real = params.start_positions
-    monkeypatch.setattr(build, "start_positions", lambda s: calls.append(1) or real(s))
-    twin.run(parse(TINY.format(period=0.05, duration=0.1)))
+
+    def counting(s):
+        # Only the run's own scenario (the creep floor builds a rig of its own).
+        if np.array_equal(s.objects.positions, sc.objects.positions):
+            calls.append(1)
+        return real(s)
+
+    monkeypatch.setattr(build, "start_positions", counting)
+    twin.run(sc)
     assert len(calls) == 1
+
