@@ -145,6 +145,11 @@ def _check_shapes(a: dict[str, np.ndarray]) -> None:
         raise ValueError(f"its commands have shape {c.shape}, not (T={len(t)}, n+1, m+1)")
     if a["heights"].shape != c.shape:
         raise ValueError(f"its heights have shape {a['heights'].shape}, not {c.shape}")
+    # Lengths in metres: finite and within the bound on scenario coordinates (velocities
+    # and observed may be NaN where unknown, e.g. a hardware log).
+    for key in ("positions", "commands", "heights"):
+        if not (np.abs(a[key]) <= 1e6).all():
+            raise ValueError(f"its {key} are not all finite and within 1e6 m")
 
 
 @dataclasses.dataclass

@@ -399,3 +399,13 @@ def test_an_interrupted_analytic_run_keeps_what_was_computed(tmp_path, capsys, m
     full = analytic.run(sc.parse(GOOD.replace("duration = 2.0", "duration = 60.0")))
     np.testing.assert_array_equal(full.trajectory.positions[:99], t.positions)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.json", "s.toml", "t.npz"]
+
+
+def test_the_smallest_video_renders_its_text_overlay(tmp_path):
+    import imageio_ffmpeg
+
+    out = tmp_path / "tiny.mp4"
+    assert main(["run", _toml(tmp_path, GOOD), "--quiet", "--video", str(out), "--size",
+                 "16x16", "--fps", "5", "--duration", "1"]) == 0
+    gen = imageio_ffmpeg.read_frames(str(out))
+    assert next(gen)["size"] == (16, 16) and sum(1 for _ in gen) == 5

@@ -1,5 +1,5 @@
-"""Fuzz: a few hundred malformed scenarios and command lines, generated from a fixed seed,
-run in-process through `lsan_mj.cli.main`.
+"""Fuzz: a few hundred malformed scenarios, command lines and trajectory files, generated
+from a fixed seed, run in-process through `lsan_mj.cli.main`.
 
 Every case must end either in a correct run (exit 0, no error line) or in exactly one
 stderr line ``lsan: error: ...`` with exit 2: never an exception, a traceback, a numpy
@@ -21,6 +21,7 @@ from lsan_mj.cli import main
 SEED = 20261216
 SCENARIOS = 400
 COMMAND_LINES = 200
+TRAJECTORIES = 60
 
 BASE = {
     "surface": {"columns": 3, "rows": 2, "cell": [1.0, 1.0], "stroke": 0.5},
@@ -167,14 +168,14 @@ def _check(args, code, err, elapsed):
 def small_limits(monkeypatch):
     """Limits small enough that any accepted run takes milliseconds."""
     for name, value in (("MAX_CONTROL_STEPS", 400), ("MAX_PIECES", 4000),
-                        ("MAX_TRAJECTORY_BYTES", 4 * 2**20), ("MAX_TWIN_CELLS", 0),
+                        ("MAX_TRAJECTORY_BYTES", 4 * 2**20), ("MAX_TWIN_CELLS", 6),
                         ("MAX_TWIN_STEPS", 0), ("MAX_VIDEO_FRAMES", 0)):
         monkeypatch.setattr(limits, name, value)
 
 
 def test_fuzzed_scenarios_end_in_one_line_or_a_run(tmp_path, capsys, small_limits):
     rng = random.Random(SEED)
-    outcomes = {0: 0, 2: 0}
+    outcomes, models = {0: 0, 2: 0}, 0
     path = tmp_path / "f.toml"
     for _ in range(SCENARIOS):
         data = _scenario_case(rng)
@@ -190,8 +191,19 @@ def test_fuzzed_scenarios_end_in_one_line_or_a_run(tmp_path, capsys, small_limit
         out = capsys.readouterr()
         _check(data[:2000], code, out.err, time.monotonic() - t0)
         outcomes[code] += 1
+        if code == 0:  # a valid scenario: the twin's model must build too (or one line)
+            t0 = time.monotonic()
+            with warnings.catch_warnings():
+                warnings.simplefilter("error")
+                try:
+                    code = main(["model", str(path)])
+                except BaseException as e:  # noqa: BLE001
+                    pytest.fail(f"model: {type(e).__name__}: {e} on\n{data[:2000]!r}")
+            _check(["model", data[:2000]], code, capsys.readouterr().err,
+                   time.monotonic() - t0)
+            models += code == 0
     # The generator makes both kinds (a fuzz that only ever errs tests little).
-    assert outcomes[0] >= 20 and outcomes[2] >= 150, outcomes
+    assert outcomes[0] >= 20 and outcomes[2] >= 150 and models >= 10, (outcomes, models)
 
 
 def test_fuzzed_command_lines_end_in_one_line_or_a_run(tmp_path, capsys, small_limits,
@@ -215,3 +227,76 @@ def test_fuzzed_command_lines_end_in_one_line_or_a_run(tmp_path, capsys, small_l
         outcomes[code] += 1
     assert outcomes[0] >= 10 and outcomes[2] >= 100, outcomes
     assert (tmp_path / "pipe").exists() and not (tmp_path / "pipe").is_file()
+
+
+def _mutate_trajectory(rng: random.Random, raw: bytes, arrays: dict) -> tuple[str, object]:
+    """A damaged trajectory: ("bytes", data) or ("arrays", dict for np.savez)."""
+    import numpy as np
+
+    kind = rng.random()
+    if kind < 0.3:  # bytes flipped, cut or spliced
+        data = bytearray(raw)
+        for _ in range(rng.randint(1, 8)):
+            data[rng.randrange(len(data))] = rng.randrange(256)
+        if rng.random() < 0.3:
+            data = data[: rng.randrange(len(data))]
+        return "bytes", bytes(data)
+    a = dict(arrays)
+    key = rng.choice(list(a))
+    choice = rng.randrange(8)
+    v = a[key]
+    if choice == 0:
+        a.pop(key)
+    elif choice == 1:
+        a[key] = v[: rng.randrange(len(v) + 1)] if v.ndim else v
+    elif choice == 2:
+        a[key] = v.reshape(-1) if v.ndim else np.array([1.0, 2.0])
+    elif choice == 3:
+        a[key] = np.full_like(v, np.nan, dtype=float) if v.dtype.kind in "fiu" else v
+    elif choice == 4:
+        a[key] = v.astype(str) if v.ndim else np.array(rng.choice(
+            ["", "{", "[]", "null", '{"scenario": 1}', '{"scenario": "[x"}', "1e999"]))
+    elif choice == 5:
+        a[key] = np.zeros((0,) + v.shape[1:]) if v.ndim else v
+    elif choice == 6:
+        a[key] = np.array(1e308) * np.ones_like(v, dtype=float) if v.ndim else v
+    else:
+        a["meta"] = np.array("[" * 5000 + "]" * 5000)
+    return "arrays", a
+
+
+def test_fuzzed_trajectories_plot_or_end_in_one_line(tmp_path, capsys, small_limits):
+    import numpy as np
+
+    saved = tmp_path / "good.npz"
+    assert main(["run", "track10", "--duration", "1", "--trajectory", str(saved),
+                 "--quiet"]) == 0
+    capsys.readouterr()
+    raw = saved.read_bytes()
+    with np.load(saved) as z:
+        arrays = {k: z[k] for k in z.files}
+    rng = random.Random(SEED + 2)
+    outcomes = {0: 0, 2: 0}
+    for i in range(TRAJECTORIES):
+        kind, content = _mutate_trajectory(rng, raw, arrays)
+        path = tmp_path / f"t{i}.npz"
+        if kind == "bytes":
+            path.write_bytes(content)
+        else:
+            np.savez(path, **content)
+        command = rng.choice([["plot", str(path), "-o", str(tmp_path / "p.png")],
+                              ["rerun", str(path), "--quiet"]])
+        t0 = time.monotonic()
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            try:
+                code = main(command)
+            except BaseException as e:  # noqa: BLE001
+                pytest.fail(f"{type(e).__name__}: {e} on {kind} {command}")
+        err = capsys.readouterr().err
+        if command[0] == "rerun" and code == 1:  # ran, and differs from the damaged file's
+            assert "lsan: rerun: differs from the saved run" in err, err
+            code = 0
+        _check(command, code, err, time.monotonic() - t0)
+        outcomes[code] += 1
+    assert outcomes[0] >= 5 and outcomes[2] >= TRAJECTORIES // 2, outcomes
