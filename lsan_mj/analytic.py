@@ -112,6 +112,7 @@ def simulate(
     tracker: TrackerConfig | None = None,
     friction: float | np.ndarray | None = None,
     static_friction: float | np.ndarray | None = None,
+    footprint: float = 0.0,
     record: bool = True,
     progress: Callable[[float], None] | None = None,
 ) -> BatchRollout:
@@ -139,6 +140,8 @@ def simulate(
         scalar or ``(B,)``, of the Coulomb engine (`lsan_mj.coulomb`; its pieces are then
         at most 5 ms unless ``max_step`` says otherwise).
       static_friction: Coulomb engine: mu_s >= mu, scalar or ``(B,)``; default mu.
+      footprint: Coulomb engine: half length of the objects' flat face, m; within it of a
+        valley fold an object rests on both planes (`lsan_mj.coulomb`); 0: point masses.
       record: keep the sampled time series.
       progress: called with the simulated time now and then.
     """
@@ -166,7 +169,7 @@ def simulate(
         mu_s = mu if static_friction is None else np.broadcast_to(
             np.asarray(static_friction, float), (bsz,))
         stepper = CoulombStepper(layout, gravity, b, x0, reference, period, friction=mu,
-                                 static_friction=mu_s)
+                                 static_friction=mu_s, footprint=footprint)
     x, v = stepper.x.reshape(bsz, nobj, 2), stepper.v.reshape(bsz, nobj, 2)  # views
     arrivals = ArrivalTracker(layout, reference, (bsz, nobj))
     arrivals.observe(0.0, x)
@@ -313,7 +316,8 @@ def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResu
             gravity=scenario.gravity, viscous_friction=b,
             time_constant=act.time_constant, speed_limit=act.speed_limit,
             max_step=scenario.max_step, start=act.start, tracker=scenario.tracker,
-            friction=mu, static_friction=mu_s, progress=progress,
+            friction=mu, static_friction=mu_s, footprint=scenario.analytic.footprint,
+        progress=progress,
         )
     except Interrupted as e:
         if e.partial is None:
@@ -340,7 +344,7 @@ def _result(scenario, out: BatchRollout, wall: float, mu, mu_s, b) -> RunResult:
     }
     if mu is not None:
         summary.update(friction_model="coulomb", friction=mu, static_friction=mu_s,
-                       viscous_friction=b)
+                       viscous_friction=b, footprint=scenario.analytic.footprint)
     meta = {"engine": "analytic", "name": scenario.name, "scenario": scenario.to_toml(),
             "summary": summary}
     result = RunResult(out.trajectory(0, meta=meta), summary)
@@ -458,6 +462,12 @@ class _Stepper:
         engine (`lsan_mj.coulomb`) adds its friction here."""
         return self.accel[self._cell(idx)]
 
+    def _set_bounds(self, idx):
+        """Set the region objects ``idx`` move in, ``self.lo``/``self.hi``: their cell (the
+        Coulomb engine's footprint splits a cell's edges off). Events happen at its sides."""
+        ij = self.ij[idx]
+        self.lo[idx], self.hi[idx] = ij * self.size, (ij + 1) * self.size
+
     def _stop_time(self, idx):
         """Absolute time at which each object ``idx`` (all when None) comes to rest under
         its anchor, ``inf`` if it does not; None: objects never stop (the paper's model)."""
@@ -502,7 +512,7 @@ class _Stepper:
         for _ in range(MAX_EVENTS):
             self._reanchor(idx, tc)
             ij = self.ij[idx]
-            lo, hi = ij * self.size, (ij + 1) * self.size  # one formula per boundary
+            lo, hi = self.lo[idx], self.hi[idx]  # the region: its cell (`_set_bounds`)
             ta = self.ta[idx]
             s_hit, axis, side = _first_exit(
                 self.x[idx], self.va[idx], self.aa[idx], self.xa[idx], self.b[idx], lo, hi,
@@ -527,10 +537,12 @@ class _Stepper:
             rows = np.flatnonzero(wall)
             bound = np.where(sd == 1, hi[h, ax], lo[h, ax])
             xq[rows, ax[rows]] = bound[rows]  # exactly on the boundary
-            crossing = self.open[ij[h, 0], ij[h, 1], ax, sd] & wall
+            # A region's side that is not a cell edge (the Coulomb footprint) is passed.
+            edge = bound == (ij[h, ax] + sd) * self.size[ax]
+            crossing = self.open[ij[h, 0], ij[h, 1], ax, sd] & wall & edge
             new_ij = ij[h].copy()
             new_ij[crossing, ax[crossing]] += 2 * sd[crossing] - 1
-            bounce = wall & ~crossing
+            bounce = wall & ~crossing & edge
             if bounce.any():
                 vq[bounce] = _reflect(vq[bounce], ax[bounce], self.slope[self._cell(q[bounce])])
             if not wall.all():  # at rest where it stopped, on its cell
@@ -548,7 +560,7 @@ class _Stepper:
                 inside[q] = now_in
                 self.t_entry[q[now_in & ~was_in]] = t_ev[now_in & ~was_in]
             self.x[q], self.v[q], self.ij[q] = xq, vq, new_ij
-            self.lo[q], self.hi[q] = new_ij * self.size, (new_ij + 1) * self.size
+            self._set_bounds(q)
             self.crossed[self.run_of[q[crossing]]] = True
             self.aa[q] = np.nan  # re-anchor at the event
             self.events += len(q)

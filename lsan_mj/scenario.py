@@ -162,6 +162,10 @@ class AnalyticConfig:
     viscous_friction: float | None = None
     """The analytic engine's b_f, 1/s; None: ``[objects] viscous_friction`` (a calibration,
     scripts/calibrate_coulomb.py, fits its own)."""
+    footprint: float = 0.0
+    """coulomb: half length of the objects' flat face, m (a box's half side, a puck's or a
+    half-sphere's radius); within it of a valley fold an object rests on both planes and
+    feels their mean (`lsan_mj.coulomb`). 0: point masses, the paper's."""
 
     def coefficients(self, objects: ObjectsConfig) -> tuple[float | None, float | None, float]:
         """``(mu, mu_s, b_f)`` the engine runs with; mu and mu_s None for "viscous"."""
@@ -432,6 +436,7 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "friction": (None, _num(0.0, 10.0)),
         "static_friction": (None, _num(0.0, 10.0)),
         "viscous_friction": (None, _num(0.0, 1e3, unit="1/s")),
+        "footprint": (0.0, _num(0.0, 1e2, unit="m")),
     },
     "tracker": {
         "rate": (_default(TrackerConfig, "rate"), _num(0.0, 1e6, unit="Hz")),

@@ -3,7 +3,8 @@
 Runs the twin (friction contact mode: creep-free statics) on a few small scenarios, then
 fits the Coulomb model's parameters, an effective friction mu = k_mu x the twin's mu and
 an effective viscous term b_f (``[analytic] friction``, ``viscous_friction``), so that the
-model predicts the twin's ``converged_at`` and median arrival time. The fit uses the
+model predicts the twin's ``converged_at`` and median arrival time. The footprint
+(``[analytic] footprint``) is the boxes' half side, not fitted. The fit uses the
 scenarios marked ``fit`` only; the ``test`` scenarios are predicted with the fitted values
 and never seen by the fit. The fit is a grid search (each grid one batch of the
 vectorized analytic engine per scenario), refined once around its best point; its cost is
@@ -41,6 +42,7 @@ stroke = 0.1
 [controller]
 period = 0.05
 [objects]
+positions = [[0.15, 0.15]]  # replaced by each scenario's
 shape = "box"
 size = 0.03
 mass = 0.2
@@ -85,6 +87,7 @@ SCENARIOS = {
 K_MU = np.linspace(0.5, 1.5, 11)  # effective / twin friction
 B_F = np.geomspace(0.05, 5.0, 11)  # 1/s
 MISS = 1.0  # relative error charged for a time the model does not predict (never)
+FOOTPRINT = 1.0  # [analytic] footprint / [objects] size: a box's half side, not fitted
 
 
 def scenario_of(name: str) -> sc.Scenario:
@@ -112,7 +115,8 @@ def predict(s: sc.Scenario, k_mu: np.ndarray, b_f: np.ndarray) -> list[tuple]:
         reference=s.reference, duration=s.duration, period=s.controller.period,
         gravity=s.gravity, viscous_friction=b_f, time_constant=s.actuators.time_constant,
         speed_limit=s.actuators.speed_limit, start=s.actuators.start, tracker=s.tracker,
-        friction=k_mu * s.objects.friction, record=False)
+        friction=k_mu * s.objects.friction, footprint=FOOTPRINT * s.objects.size,
+        record=False)
     return [times(out.arrivals.summary(i)) for i in range(bsz)]
 
 
@@ -190,6 +194,7 @@ def main() -> int:
                      if r["role"] == "test")
     result = {
         "fit": {"k_mu": k_best, "viscous_friction": b_best, "cost": c_best,
+                "footprint_per_size": FOOTPRINT,
                 "fit_scenarios": fit, "used": usable, "test_scenarios": test,
                 "grid": {"k_mu": K_MU.tolist(), "viscous_friction": B_F.tolist(),
                          "refined_k_mu": k2.tolist(), "refined_viscous_friction": b2.tolist()},
@@ -217,7 +222,8 @@ def table(result) -> str:
     fit = result["fit"]
     lines = [
         f"Fitted on the `fit` rows: mu = {fit['k_mu']:.3f} x the twin's mu, "
-        f"b_f = {fit['viscous_friction']:.3f} 1/s (the twin's carriers: 0.1 1/s). "
+        f"b_f = {fit['viscous_friction']:.3f} 1/s (the twin's carriers: 0.1 1/s), footprint "
+        f"{fit['footprint_per_size']:g} x the boxes' half side (not fitted). "
         "Times in s (converged_at / median arrival); errors of the calibrated Coulomb "
         "model against the twin; the paper's viscous model on the same scenario for "
         "comparison.",

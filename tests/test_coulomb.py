@@ -125,6 +125,14 @@ def test_scenario_option_runs_the_coulomb_engine_and_reports_stalls():
     s2 = sc.override(s, {"analytic": {"static_friction": 0.3}})
     r2 = analytic.run(s2).summary
     assert r2["converged_at"] is not None and r2["stalls"] == []
+    # With the half-spheres' footprint (radius 4 cm) they stop in the crease instead, within
+    # their radius of the folds into the reference cell (x = 0.3 and 0.6), as the twin's do.
+    s3 = sc.override(s2, {"analytic": {"footprint": 0.04}})
+    r3 = analytic.run(s3).summary
+    assert r3["converged_at"] is None and r3["footprint"] == 0.04
+    (x1, _), (x2, _) = r3["final_positions"]
+    assert 0.3 - 0.04 < x1 < 0.3 and 0.6 < x2 < 0.6 + 0.04
+    assert [st["cell"] for st in r3["stalls"]] == [[1, 2], [3, 2]]
 
 
 def test_static_below_sliding_friction_is_refused():
@@ -132,3 +140,63 @@ def test_static_below_sliding_friction_is_refused():
         sc.override(sc.load("prototype_t"), {"analytic": {"friction_model": "coulomb",
                                                           "friction": 0.3,
                                                           "static_friction": 0.2}})
+
+
+def _fold_law(tan, bsz=1):
+    """S(2,1) of 1 m cells: cell 1 level, cell 2 sloping down towards it (tan): a valley
+    fold at x = 1."""
+    heights = np.zeros((bsz, 3, 2))
+    heights[:, 2, :] = tan * 1.0
+
+    def law(positions):
+        return Command(dz1=heights[:, :-1, 0] - heights[:, 1:, 0],
+                       dz2=heights[:, :-1, 0] - heights[:, :-1, 1], heights=heights)
+    return law
+
+
+def _fold_run(x0, mu, mu_s=None, *, r=0.05, duration=3.0):
+    return analytic.simulate(
+        Layout.grid(2, 1, cell_size=(1.0, 1.0), stroke=1.0), _fold_law(1 / 3), np.array(
+            [[[x0, 0.5]]]), reference=(0, 0), duration=duration, period=0.05, gravity=G,
+        viscous_friction=B, friction=mu, static_friction=mu_s, footprint=r)
+
+
+# In the band of a valley fold a flat object feels the mean of the two planes: gravity
+# g cos(t) sin(t) / 2 against friction mu g (cos^2(t) + 1) / 2 (tan t = 1/3), so it stays
+# at rest there iff mu_s >= cos(t) sin(t) / (1 + cos^2(t)) = 0.3 / 1.9 = 0.1579.
+CREASE = 0.3 / 1.9
+
+
+@pytest.mark.parametrize("mu_s,sticks", [(CREASE * 1.001, True), (CREASE * 0.999, False)])
+def test_flat_object_straddling_a_valley_fold_sticks_iff_the_mean_plane_holds(mu_s, sticks):
+    out = _fold_run(1.02, 0.5 * CREASE, mu_s)  # 2 cm up the slope, within r = 5 cm
+    x = out.positions[0, :, 0, 0]
+    if sticks:
+        assert (x == 1.02).all()
+    else:
+        assert x[-1] < 1.0 - 0.05  # over the fold and off its band, into the level cell
+        assert out.arrivals.converged_at()[0] < 3.0
+
+
+def test_sliding_box_stops_in_the_crease_where_the_closed_form_says():
+    # From rest at x = 1.2 it slides down the 1/3 slope (mu 0.3 < tan), enters the band at
+    # 1.05 and decelerates there (mu above the crease threshold): a stall before the fold.
+    mu, r, tan = 0.3, 0.05, 1 / 3
+    cos2 = 1 / (1 + tan * tan)
+    a = G * cos2 * (tan - mu)  # down the slope, -x
+    # Time to run 0.15 m from rest: x(t) = a E2(t), solved by bisection.
+    lo_t, hi_t = 0.0, 5.0
+    for _ in range(200):
+        mid = 0.5 * (lo_t + hi_t)
+        lo_t, hi_t = (mid, hi_t) if a * _e2(mid, B) < 0.15 else (lo_t, mid)
+    v = a * (1 - math.exp(-B * lo_t)) / B
+    decel = mu * G * (cos2 + 1) / 2 - G * math.sqrt(cos2) * math.sqrt(1 - cos2) / 2
+    s_stop = math.log1p(B * v / decel) / B
+    x_stop = 1.05 - (v - decel * s_stop) / B
+    out = _fold_run(1.2, mu, r=r, duration=4.0)
+    x = out.positions[0, :, 0, 0]
+    assert 1.0 < x_stop < 1.05
+    np.testing.assert_allclose(x[-1], x_stop, rtol=0, atol=1e-9)
+    assert out.arrivals.converged_at()[0] != out.arrivals.converged_at()[0]  # NaN: never
+    # Point masses (no footprint) cross the fold and are delivered.
+    assert _fold_run(1.2, mu, r=0.0, duration=4.0).arrivals.converged_at()[0] < 4.0

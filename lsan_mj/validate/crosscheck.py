@@ -173,13 +173,16 @@ def _reasons(scenario: Scenario, a, t, stalls) -> list[Reason]:
     cross_t, cross_a = _crossings(tt.positions, lay), _crossings(a.trajectory.positions, lay)
     fold = math.atan(tan_max)  # the steepest cell an object met, onto a level one
     crease = obj.shape in FLAT_SHAPES and tan_max > 0 and math.tan(fold / 2) <= mu
+    footprint = scenario.analytic.footprint if coulomb else 0.0
     reasons.append(Reason(
-        "seams", bool(cross_t.sum() or cross_a.sum()) or crease,
+        "seams", bool(cross_t.sum() or cross_a.sum()) or (crease and footprint <= 0),
         f"fold crossings: twin {int(cross_t.sum())}, analytic {int(cross_a.sum())} "
         f"(each within {100 * SEAM_SPEED_ERROR:.0f} % in speed, docs/seams.md); crease: "
         f"tan(theta/2) = {math.tan(fold / 2):.3f} from the steepest cell under an object "
         f"(tan {tan_max:.3f}) onto a level one vs mu {mu:g}"
-        + (" (a flat object straddling a valley fold stalls)" if crease else ""),
+        + (" (a flat object straddling a valley fold stalls)" if crease else "")
+        + (f"; the analytic engine models the footprint ({footprint:g} m)" if footprint > 0
+           else ""),
         "the point mass crosses a fold in an instant; a body of finite size straddles it "
         "(it rests on both planes; flat ones slide on only while tan(theta/2) > mu)"))
     lag_t = _rms(tt.heights - tt.commands)
