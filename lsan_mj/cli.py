@@ -636,7 +636,7 @@ def _cmd_identify(args) -> int:
     io.check_outputs([("--out", args.out, ())])
     log = identify.read_log(args.log, scenario)
     result = identify.identify(scenario, log)
-    out = {"log": str(args.log), "scenario": scenario.text, **result.to_dict()}
+    out = {"log": str(args.log), "scenario": scenario.to_toml(), **result.to_dict()}
     if args.out is not None:
         _write_json(args.out, out)
     if args.json:
