@@ -883,6 +883,46 @@ def _sweep_commands(sub) -> None:
     _runner_args(p)
     p.set_defaults(func=_cmd_friction_sweep)
 
+    p = sub.add_parser(
+        "validate", help="validation matrix: every law x friction x seed, twin and analytic",
+        description="Run every law x friction level x seed on the twin and on the analytic "
+        "engine from the same starting positions; write matrix.md and matrix.csv (share of "
+        "runs delivering all objects, share stalling, median converged_at), runs.csv and "
+        "results.jsonl into --out.")
+    _scenario_arg(p)
+    p.add_argument("--seeds", type=int, required=True,
+                   help="seeds 0..N-1 (random starting positions off the reference cell)")
+    p.add_argument("--mu", type=float, nargs="+", default=None,
+                   help="twin friction coefficients (default: the scenario's)")
+    p.add_argument("--laws", nargs="+", default=["funnel", "distributed", "wave"],
+                   help="laws (default: all three)")
+    p.add_argument("--contact", default="friction",
+                   help="[twin] contact mode (default: %(default)s)")
+    p.add_argument("--stall-time", type=float, default=10.0,
+                   help="an object at rest outside the reference cell this long is a stall, "
+                   "s (default: %(default)s)")
+    p.add_argument("--duration", type=float, default=None, help="override [run] duration, s")
+    _runner_args(p)
+    p.set_defaults(func=_cmd_validate)
+
+
+def _cmd_validate(args) -> int:
+    from lsan_mj import scenario as sc
+    from lsan_mj.validate import matrix
+    from lsan_mj.validate.sweep import SweepInterrupted
+
+    scenario = sc.load(args.scenario)
+    try:
+        matrix.run_command(scenario, args.out, seeds=args.seeds, mus=args.mu, laws=args.laws,
+                           contact=args.contact, stall_time=args.stall_time,
+                           duration=args.duration, **_runner_kwargs(args))
+    except SweepInterrupted as e:
+        print(f"lsan: {e}", file=sys.stderr)
+        return 130
+    print((args.out / "matrix.md").read_text(), end="")
+    print(f"wrote {args.out}/ (results.jsonl, matrix.md, matrix.csv, runs.csv)")
+    return 0
+
 
 def _runner_args(p) -> None:
     p.add_argument("--out", type=Path, required=True, metavar="DIR",

@@ -1,0 +1,195 @@
+"""The controller validation matrix: every law x friction level x seed on the twin and on
+the analytic engine, from the same starting positions (``lsan validate``).
+
+Points run through the sweep runner (`lsan_mj.validate.sweep`: tasks on a joblib pool or a
+Dask cluster, ``results.jsonl``, ``--resume``). A twin point is one closed-loop
+`lsan_mj.twin.run` (the dm_env runtime, arrival tracking at every physics step, the
+scenario's tracker): the runtime steps one `MjData` with per-step Python hooks, which is
+not a `mujoco.batch` call, so the matrix parallelizes across points (processes), not
+across simulations of one batch (each point is its own task, written to ``results.jsonl``
+as it finishes); `mujoco.batch` serves the open-loop break-away sweep.
+
+Seed ``s`` places the scenario's number of objects uniformly at random over the cells
+other than the reference cell (`numpy.random.default_rng(s)`), each at least its size
+from its cell's edges, drawn again while two objects would overlap; both engines start
+from these positions. Friction levels set the twin's Coulomb coefficient (the analytic
+engine has none: one analytic run per law and seed serves every level).
+
+Per run: ``delivered`` (every object inside the reference cell to the end:
+``converged_at`` not None), ``stalled`` (some object at rest outside the reference cell at
+the end for at least ``stall_time``: `lsan_mj.validate.stall`, rest speed above the twin's
+creep floor), the stalls with where they happened, ``converged_at``.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+
+import numpy as np
+
+from lsan_mj import scenario as sc
+from lsan_mj.validate.stall import DEFAULT_STALL_TIME, stalls_of
+
+__all__ = ["LAWS", "seed_positions", "grid", "matrix_task", "table", "run_command"]
+
+LAWS = ("funnel", "distributed", "wave")
+_MAX_DRAWS = 1000  # redraws of a seed's positions before giving up (crowded surface)
+_OVERLAP = 2.2  # objects closer than this many sizes (centre to centre) are redrawn
+
+
+def seed_positions(scenario: sc.Scenario, seed: int) -> np.ndarray:
+    """``(N, 2)`` starting positions of seed ``seed``, m (module docstring)."""
+    layout, o = scenario.layout, scenario.objects
+    cells = np.array([c for c in layout.cells if tuple(c) != tuple(scenario.reference)])
+    if not len(cells):
+        raise sc.ScenarioError("the surface has no cell besides the reference cell")
+    size = np.array(layout.cell_size)
+    margin = np.minimum(o.size * 1.05, 0.45 * size)
+    rng = np.random.default_rng(seed)
+    n = scenario.n_objects
+    for _ in range(_MAX_DRAWS):
+        c = cells[rng.integers(len(cells), size=n)]
+        p = c * size + margin + rng.uniform(size=(n, 2)) * (size - 2 * margin)
+        d = np.linalg.norm(p[:, None] - p[None], axis=-1) + np.eye(n) * 1e9
+        if (d >= _OVERLAP * o.size).all():
+            return p
+    raise sc.ScenarioError(f"seed {seed}: {n} objects of size {o.size:g} m do not fit "
+                           "apart on the cells outside the reference cell")
+
+
+def grid(laws: Sequence[str], mus: Sequence[float], seeds: int) -> list[dict]:
+    """Twin points law x mu x seed, then analytic points law x seed."""
+    twin = [{"engine": "mujoco", "law": law, "mu": float(mu), "seed": s}
+            for law in laws for mu in mus for s in range(seeds)]
+    return twin + [{"engine": "analytic", "law": law, "seed": s}
+                   for law in laws for s in range(seeds)]
+
+
+def _point_scenario(scenario: sc.Scenario, p: dict) -> sc.Scenario:
+    s = scenario.with_controller(name=p["law"]).with_objects(
+        positions=seed_positions(scenario, p["seed"]))
+    if "mu" in p:
+        s = s.with_objects(friction=p["mu"])
+    return s
+
+
+def matrix_task(scenario_toml: str, contact: str, stall_time: float, points: list[dict],
+                nthread: int) -> list[dict]:
+    """Run matrix points one after the other (the sweep runner's task; ``nthread`` unused:
+    the twin's runtime is single-threaded)."""
+    from lsan_mj import analytic, twin
+    from lsan_mj.errors import TwinDivergence
+
+    base = sc.parse(scenario_toml).with_contact(contact)
+    out = []
+    for p in points:
+        s = _point_scenario(base, p)
+        try:
+            result = (twin.run(s) if p["engine"] == "mujoco" else analytic.run(s))
+        except TwinDivergence as e:
+            out.append({"status": "diverged", "error": str(e), "time": e.time})
+            continue
+        stalls = stalls_of(result, s, stall_time=stall_time)
+        summary = result.summary
+        arrivals = [a for a in summary["arrival_times"] if a is not None]
+        out.append({
+            "converged_at": summary["converged_at"],
+            "delivered": summary["converged_at"] is not None,
+            "stalled": any(st.ongoing for st in stalls),
+            "stalled_objects": sorted({st.object for st in stalls if st.ongoing}),
+            "stalls": [st.to_dict() for st in stalls],
+            "median_arrival": float(np.median(arrivals)) if arrivals else None,
+            "objects_lost": summary.get("objects_lost", 0),
+            "creep_floor": summary.get("creep_floor"),
+            "sim_time": summary["sim_time"], "wall_time": summary["wall_time"],
+        })
+    return out
+
+
+def table(records: Sequence[dict], laws: Sequence[str], mus: Sequence[float]) -> list[dict]:
+    """One row per law x mu: the twin's shares and median beside the analytic engine's."""
+
+    def stats(rs):
+        ok = [r for r in rs if r["status"] == "ok"]
+        conv = [r["converged_at"] for r in ok if r["delivered"]]
+        return {"runs": len(rs), "delivered": (sum(r["delivered"] for r in ok) / len(ok))
+                if ok else None,
+                "stalled": (sum(r["stalled"] for r in ok) / len(ok)) if ok else None,
+                "median_converged_at": float(np.median(conv)) if conv else None,
+                "diverged": sum(r["status"] == "diverged" for r in rs)}
+
+    rows = []
+    for law in laws:
+        an = stats([r for r in records if r["engine"] == "analytic" and r["law"] == law])
+        for mu in mus:
+            tw = stats([r for r in records if r["engine"] == "mujoco" and r["law"] == law
+                        and r["mu"] == mu])
+            rows.append({"law": law, "mu": mu, "seeds": tw["runs"],
+                         "twin_delivered": tw["delivered"], "twin_stalled": tw["stalled"],
+                         "twin_median_converged_at": tw["median_converged_at"],
+                         "twin_diverged": tw["diverged"],
+                         "analytic_delivered": an["delivered"],
+                         "analytic_stalled": an["stalled"],
+                         "analytic_median_converged_at": an["median_converged_at"]})
+    return rows
+
+
+COLUMNS = ("law", "mu", "seeds", "twin_delivered", "twin_stalled", "twin_median_converged_at",
+           "twin_diverged", "analytic_delivered", "analytic_stalled",
+           "analytic_median_converged_at")
+HEADERS = ("law", "mu", "seeds", "twin: share delivering all", "twin: share stalling",
+           "twin: median converged_at (s)", "twin: diverged", "analytic: share delivering",
+           "analytic: share stalling", "analytic: median converged_at (s)")
+
+
+def run_command(scenario: sc.Scenario, out, *, seeds: int, mus: Sequence[float] | None = None,
+                laws: Sequence[str] = LAWS, contact: str = "friction",
+                stall_time: float = DEFAULT_STALL_TIME, duration: float | None = None,
+                **runner) -> dict:
+    """``lsan validate``: run the matrix, write ``matrix.md``, ``matrix.csv``,
+    ``runs.csv`` and ``summary.json`` (plus ``results.jsonl``) into ``out``."""
+    from pathlib import Path
+
+    from lsan_mj.errors import UserError
+    from lsan_mj.io import write_json
+    from lsan_mj.validate import checks, tables
+    from lsan_mj.validate.sweep import run_sweep
+
+    if seeds < 1:
+        raise UserError(f"--seeds {seeds}: must be >= 1 (the grid would be empty)")
+    mus = list(mus) if mus is not None else [scenario.objects.friction]
+    checks.positive("--mu", mus)
+    checks.choices("--laws", laws, LAWS)
+    checks.choices("--contact", [contact], tuple(sc.CONTACT_MODES))
+    if not stall_time > 0:
+        raise UserError(f"--stall-time {stall_time:g}: must be > 0 s")
+    if duration is not None:
+        if not duration > 0:
+            raise UserError(f"--duration {duration:g}: must be > 0 s")
+        scenario = scenario.replace(duration=duration)
+    for s in range(seeds):  # a seed that cannot be placed is bad input, before any run
+        seed_positions(scenario, s)
+    out = Path(out)
+    toml = scenario.to_toml()
+    settings = {"command": "validate", "scenario": toml, "contact": contact,
+                "stall_time": stall_time}
+    records = run_sweep(functools.partial(matrix_task, toml, contact, stall_time),
+                        grid(laws, mus, seeds), out, settings=settings,
+                        group=lambda p: p,  # one run per task: on disk as it finishes
+                        desc="validate", **runner)
+    rows = table(records, laws, mus)
+    tables.write_csv(out / "matrix.csv", rows, COLUMNS)
+    tables.write_csv(out / "runs.csv", records, (
+        "engine", "law", "mu", "seed", "status", "delivered", "stalled", "converged_at",
+        "median_arrival", "stalled_objects", "objects_lost", "creep_floor", "wall_time",
+        "error"))
+    text = (f"# Validation matrix: {scenario.name}\n\n{seeds} seeds, contact {contact!r}, "
+            f"{scenario.duration:g} s per run, stall = at rest outside the reference cell "
+            f"for >= {stall_time:g} s at the end.\n\n" + tables.markdown(rows, COLUMNS, HEADERS))
+    tables.write_markdown(out / "matrix.md", text)
+    summary = {"scenario": scenario.name, "seeds": seeds, "mus": mus, "laws": list(laws),
+               "contact": contact, "stall_time": stall_time, "duration": scenario.duration,
+               "rows": rows}
+    write_json(out / "summary.json", summary)
+    return summary
