@@ -63,6 +63,10 @@ def test_prototype_t_in_the_friction_mode_stalls_at_the_reference_cells_edges():
     s = s.with_contact("friction")
     result = twin.run(s)
     assert result.summary["converged_at"] is None
+    # The result names its contact settings and their creep floor (item 1).
+    assert result.summary["contact"] == "friction"
+    assert result.summary["contact_settings"]["noslip_iterations"] == 10
+    assert 0 <= result.summary["creep_floor"] < 2e-5
     stalls = stalls_of(result, s, stall_time=5.0)
     assert sorted(st.object for st in stalls) == [0, 1]
     for st in stalls:
