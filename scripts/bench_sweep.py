@@ -29,24 +29,28 @@ def friction_mode_cost() -> None:
               f"friction {f:.2f} s wall -> {f / d:.2f} x")
 
 
-def batch_speedup(nsim: int = 64) -> None:
-    """One break-away batch (prototype_t's half-sphere, mu 0.3, 1 s each, friction mode) at
-    1 and 2 mujoco.batch threads; model build included in neither (built per call: same)."""
+def batch_speedup(nsim: int = 64, repeats: int = 3) -> None:
+    """One break-away batch (prototype_t's half-sphere, mu 0.3, 1 s each) at 1 and 2
+    mujoco.batch threads, both contact modes, interleaved ``repeats`` times; the best of
+    each (the least disturbed by other jobs on a shared machine). The model is built in
+    every call alike."""
     from lsan_mj.validate import friction_sweep as fs
 
     s = sc.load("prototype_t")
     ratios = [0.5 + k / nsim for k in range(nsim)]
     points = [{"shape": "half-sphere", "mu": 0.3, "a": 1.0, "slope": 0.3 * r} for r in ratios]
     fs.break_away_task(s.to_toml(), "friction", points[:2], 1)  # warm-up
-    rates = {}
-    for contact in ("friction", "default"):
-        for nthread in (1, 2):
-            t0 = time.perf_counter()
-            recs = fs.break_away_task(s.to_toml(), contact, points, nthread)
-            rates[contact, nthread] = nsim / (time.perf_counter() - t0)
-            assert all(r["status"] == "ok" for r in recs)
+    rates: dict[tuple[str, int], float] = {}
+    for _ in range(repeats):
+        for contact in ("friction", "default"):
+            for nthread in (1, 2):
+                t0 = time.perf_counter()
+                recs = fs.break_away_task(s.to_toml(), contact, points, nthread)
+                rate = nsim / (time.perf_counter() - t0)
+                rates[contact, nthread] = max(rates.get((contact, nthread), 0.0), rate)
+                assert all(r["status"] == "ok" for r in recs)
     print(f"break-away batch, {nsim} simulations of {fs.duration(s):g} s "
-          f"({round(fs.duration(s) / s.twin.timestep)} steps) each:")
+          f"({round(fs.duration(s) / s.twin.timestep)} steps) each, best of {repeats}:")
     for contact in ("friction", "default"):
         r1, r2 = rates[contact, 1], rates[contact, 2]
         print(f"  {contact:<8}: {r1:6.1f} simulations/s at 1 thread, {r2:6.1f} at 2 threads "
