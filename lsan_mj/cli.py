@@ -434,7 +434,8 @@ def _cmd_demo(args) -> int:
         print(f"lsan demo: filming {twin_sc.duration:g} s of the MuJoCo twin on "
               f"{twin_sc.name} at {config.width}x{config.height}, {config.fps:g} fps, the "
               f"analytic model of the same scenario as ghost markers -> {out / 'demo.mp4'}")
-        twin_result = film(twin_sc, "mujoco", out / "demo.mp4", config, progress=True)
+        twin_result = film(twin_sc, "mujoco", out / "demo.mp4", config, progress=True,
+                           log=_say)
         twin_result.trajectory.save(out / "twin.npz")
         _write_json(out / "twin.json", twin_result.summary)
         rows.append((twin_result.summary, twin_sc))
@@ -510,7 +511,8 @@ def _run_and_report(scenario, engine: str, args) -> int:
         from lsan_mj.render import VideoConfig
         from lsan_mj.render.film import film
 
-        result = film(scenario, engine, video, VideoConfig(**config), progress=progress)
+        result = film(scenario, engine, video, VideoConfig(**config), progress=progress,
+                      log=_say)
     else:
         result = _run_engine(scenario, engine, progress=progress)
     if args.trajectory is not None:
@@ -789,7 +791,12 @@ def _check_twin_size(scenario) -> None:
 def _start_gl(args) -> int | None:
     from lsan_mj import offscreen
 
-    return offscreen.start(args.argv, may_fall_back=_GL_DEFAULTED)
+    return offscreen.start(args.argv, may_fall_back=_GL_DEFAULTED, log=_say)
+
+
+def _say(line: str) -> None:
+    """A line for the user on stderr (what the library reports through ``log=``)."""
+    print(line, file=sys.stderr)
 
 
 def _run_engine(scenario, engine: str, *, progress: bool):

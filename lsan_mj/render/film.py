@@ -8,7 +8,7 @@ interruption or an error midway leaves a playable video of the frames written.
 
 from __future__ import annotations
 
-import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from lsan_mj import progress as _progress
@@ -19,15 +19,17 @@ __all__ = ["film"]
 
 
 def film(scenario, engine: str, path: str | Path, config: VideoConfig, *,
-         progress: bool = False, analytic_traj=None):
+         progress: bool = False, analytic_traj=None,
+         log: Callable[[str], None] | None = None):
     """Run ``engine`` (``"analytic"`` or ``"mujoco"``) on ``scenario``, film it to ``path``
     and return the `RunResult`.
 
     mujoco: the twin's state filmed as it runs, the analytic model's prediction (run
     first, or ``analytic_traj``) as ghost markers. analytic: the run, then its trajectory
     filmed through the visual-only scene (panels posed from the paper's kinematics).
-    ``progress``: a bar of frames on stderr. What was filmed is said on stderr, also when
-    the run stops midway (then the file holds a playable video of the frames written).
+    ``progress``: a bar of frames on stderr. ``log`` is given one line saying what was
+    filmed, also when the run stops midway (then the file holds a playable video of the
+    frames written); None: nothing said.
     """
     from lsan_mj import analytic
 
@@ -65,11 +67,12 @@ def film(scenario, engine: str, path: str | Path, config: VideoConfig, *,
                     scenario, result.trajectory, path, config=config, on_frame=on_frame,
                     label=f"analytic model (paper's kinematics) | {where}")
         except BaseException:
-            if path.exists():
-                print(f"\nlsan: stopped; {path} holds the {done[0]} frames written "
-                      f"({done[0] / config.fps:.1f} s of video)", file=sys.stderr)
+            if path.exists() and log is not None:
+                log(f"\nlsan: stopped; {path} holds the {done[0]} frames written "
+                    f"({done[0] / config.fps:.1f} s of video)")
             raise
-    print(f"wrote {path}: {info['frames']} frames, {info['duration']:.1f} s at "
-          f"{config.fps:g} fps, {config.width}x{config.height}, {config.camera} camera "
-          f"({engine} engine)", file=sys.stderr)
+    if log is not None:
+        log(f"wrote {path}: {info['frames']} frames, {info['duration']:.1f} s at "
+            f"{config.fps:g} fps, {config.width}x{config.height}, {config.camera} camera "
+            f"({engine} engine)")
     return result
