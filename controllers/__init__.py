@@ -1,21 +1,26 @@
 """Control laws of the paper, pure numpy, vectorized over a leading batch axis.
 
-Every law maps object positions ``(B, N, 2)`` (metres) to a `Command`: the per-column
-drops ``DZ1`` ``(B, n)``, the per-row drops ``DZ2`` ``(B, m)`` and the actuator heights
-``(B, n+1, m+1)`` (metres) from the length update law: the `Controller` protocol. The
-same code drives the analytic engine, the MuJoCo twin and the hardware.
+Every law maps object positions ``(B, N, 2)`` (metres) to a `Command`: the drops ``DZ1``
+and ``DZ2`` and the actuator heights ``(B, n+1, m+1)`` (metres): the `Controller`
+protocol. The paper's laws give per-column and per-row drops and the heights from the
+length update law; the path law (any mask) gives per-cell drops and the heights from a
+least-squares fit. The same code drives the analytic engine, the MuJoCo twin and the
+hardware.
 """
 
 from controllers.command import Command
 from controllers.controller import Controller
 from controllers.distributed import Distributed
 from controllers.funnel import Funnel
+from controllers.path import Path
 from controllers.single_cell import SingleCell
 from controllers.wave import Wave
 
-__all__ = ["Command", "Controller", "Distributed", "Funnel", "SingleCell", "Wave", "make", "LAWS"]
+__all__ = ["Command", "Controller", "Distributed", "Funnel", "Path", "SingleCell", "Wave",
+           "make", "LAWS"]
 
-LAWS = {"funnel": Funnel, "distributed": Distributed, "wave": Wave, "single-cell": SingleCell}
+LAWS = {"funnel": Funnel, "distributed": Distributed, "wave": Wave, "single-cell": SingleCell,
+        "path": Path}
 
 
 def make(scenario) -> Controller:

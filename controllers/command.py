@@ -15,8 +15,9 @@ class Command:
     """A control law's output for a batch of surfaces.
 
     Attributes:
-      dz1: ``(B, n)`` drop ``Z1 - Z2`` of every column, metres.
-      dz2: ``(B, m)`` drop ``Z1 - Z4`` of every row, metres.
+      dz1: ``(B, n)`` drop ``Z1 - Z2`` of every column, metres (the path law: ``(B, n, m)``,
+        of every cell, 0 in holes).
+      dz2: ``(B, m)`` drop ``Z1 - Z4`` of every row, metres (the path law: ``(B, n, m)``).
       heights: ``(B, n+1, m+1)`` actuator height commands, metres.
     """
 

@@ -184,7 +184,8 @@ def _build_parser() -> argparse.ArgumentParser:
                    help="analytic: the paper's point-mass model, exact; mujoco: the contact "
                    "physics twin (default: %(default)s)")
     p.add_argument("--controller", default=None,
-                   help="override [controller] name: funnel, distributed, wave, single-cell")
+                   help="override [controller] name: funnel, distributed, wave, single-cell, "
+                   "path")
     p.add_argument("--duration", type=_number(**_DURATION), default=None,
                    help="override [run] duration, s")
     p.add_argument("--out", type=_output, default=None, help="write the result as JSON here")

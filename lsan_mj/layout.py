@@ -20,6 +20,7 @@ cell uses are not actuators (``actuator_mask`` is False there) and are kept at 0
 from __future__ import annotations
 
 import dataclasses
+from collections import deque
 from functools import cached_property
 
 import numpy as np
@@ -275,6 +276,25 @@ class Layout:
     def contains(self, xy: np.ndarray) -> np.ndarray:
         """True where a point lies on a cell of the surface, ``(...,)`` bool."""
         return (self.cell_of(xy) >= 0).all(-1)
+
+    def cell_distances(self, cell: tuple[int, int], *, along_x: bool = True,
+                       along_y: bool = True) -> np.ndarray:
+        """Steps through shared sides from every cell to ``cell`` (breadth-first search on
+        the cell graph), ``(n, m)`` int; -1 in holes and where ``cell`` cannot be reached.
+        ``along_x=False`` (``along_y=False``) forbids steps along x (y)."""
+        steps = [s for s, ok in (((-1, 0), along_x), ((1, 0), along_x), ((0, -1), along_y),
+                                 ((0, 1), along_y)) if ok]
+        dist = -np.ones((self.n, self.m), int)
+        dist[cell] = 0
+        queue = deque([tuple(cell)])
+        while queue:
+            i, j = queue.popleft()
+            for di, dj in steps:
+                p, q = i + di, j + dj
+                if 0 <= p < self.n and 0 <= q < self.m and self.mask[p, q] and dist[p, q] < 0:
+                    dist[p, q] = dist[i, j] + 1
+                    queue.append((p, q))
+        return dist
 
     def check_heights(self, heights: np.ndarray, *, atol: float = 1e-9) -> None:
         """Raise `ValueError` if an actuator height leaves the stroke ``[0, l]``."""

@@ -37,7 +37,7 @@ __all__ = [
     "override",
 ]
 
-CONTROLLERS = ("funnel", "distributed", "wave", "single-cell")
+CONTROLLERS = ("funnel", "distributed", "wave", "single-cell", "path")
 CONTACT_MODES: dict[str, dict[str, Any]] = {
     # Today's settings: MuJoCo's defaults (elliptic cone, impratio 1, no noslip, solref
     # (0.02 s, 1)). Creep below the friction angle up to ~1.4 mm/s (issue 7, measured).
@@ -536,6 +536,13 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     if ctl["name"] == "single-cell" and (layout.n, layout.m) != (1, 1):
         raise fail("[controller] name", "single-cell",
                    f"needs a surface of one cell, this one is S({layout.n},{layout.m})")
+    if ctl["name"] == "path":
+        dist = layout.cell_distances(ref0, along_x=a > 0, along_y=b > 0)
+        if (layout.mask & (dist < 0)).any():
+            i, j = np.argwhere(layout.mask & (dist < 0))[0]
+            raise fail("[controller] name", "path", f"cannot reach the reference cell "
+                       f"C[{ref[0]},{ref[1]}] from C[{i + 1},{j + 1}] (a = {a:g}, b = {b:g}: "
+                       "a share of 0 forbids moves along that axis)")
     controller = ControllerConfig(
         name=ctl["name"], a=a, b=b, period=ctl["period"], target=ctl["target"],
         gain=ctl["gain"], saturation=ctl["saturation"],
