@@ -23,7 +23,9 @@ graph instead:
    problem is then separable: each run's drop is the mean desired drop of the objects
    on it (runs without objects: level, through a weight ``EPS`` per cell that makes the
    solution unique), followed by the weighted projection onto ``E r = 0`` (a system of
-   one equation per hole). The heights are ``G r``, ``G`` a fixed linear map; they are
+   one equation per hole). The heights are ``G r``, ``G`` a fixed linear map (on a full
+   grid, where the runs are the columns and rows, two cumulative sums as in the paper's
+   length update, without its level reference column and row); they are
    shifted so the lowest actuator is at 0 and, when their range exceeds the stroke
    ``l``, scaled by ``l / range``: the stroke bounds ``[0, l]`` by a projection that keeps
    every slope's direction and the planarity (scaling and shifting map legal surfaces to
@@ -158,13 +160,15 @@ class Path:
         nr = nc + len(lay.row_runs)
         length = np.bincount(np.concatenate([col_of[lay.mask], row_of[lay.mask]]),
                              minlength=nr).astype(float)
-        # Run drops as a linear map of the actuator heights (one representative cell each).
+        # Run drops as a linear map of the actuator heights: the mean over the run's cells
+        # (on a legal surface they are all equal).
         index = -np.ones(lay.actuator_mask.shape, int)
         index[lay.actuator_mask] = np.arange(len(lay.actuators))
         p = np.zeros((nr, len(lay.actuators)))
         for (i, j) in lay.cells:
-            p[col_of[i, j], index[i, j]], p[col_of[i, j], index[i + 1, j]] = 1.0, -1.0
-            p[row_of[i, j], index[i, j]], p[row_of[i, j], index[i, j + 1]] = 1.0, -1.0
+            for run, corner in ((col_of[i, j], (i + 1, j)), (row_of[i, j], (i, j + 1))):
+                p[run, index[i, j]] += 1.0 / length[run]
+                p[run, index[corner]] -= 1.0 / length[run]
         # Legal surfaces: the null space of the planarity constraints (eq. 4-1).
         c = lay.constraint_matrix
         _, s, vt = np.linalg.svd(c)
@@ -175,25 +179,44 @@ class Path:
         rank2 = int((s2 > s2.max() * 1e-10).sum())
         closure = u[:, rank2:].T  # (H, R): E r = 0 iff r are the drops of a legal surface
         g = null @ (vt2[:rank2].T / s2[:rank2]) @ u[:, :rank2].T  # (A, R)
-        return col_of, row_of, length, closure, g
+        return col_of, row_of, length, closure, np.ascontiguousarray(g.T)  # G^T, (R, A)
+
+    @cached_property
+    def _tables(self):
+        """Per cell of the grid padded by one cell all round, flattened (holes and the
+        margin: no run, no drop): the full drop along each axis with its sign, the
+        centre-line target, the centering gain (m per half cell), the column and row run;
+        objects off the cells count on run ``R`` (a spare slot dropped after the sums).
+        Then the cell size, the extent and ``(n, m)`` as arrays."""
+        lay = self.layout
+        sign, centre, gain = self._cells
+        col_of, row_of, length, _, _ = self._runs
+        spare = len(length)
+
+        def pad(a, value):
+            width = ((1, 1), (1, 1)) + ((0, 0),) * (a.ndim - 2)
+            return np.pad(np.where(lay.mask.reshape(lay.mask.shape + (1,) * (a.ndim - 2)),
+                                   a, value), width, constant_values=value)
+
+        full = np.array([self.a, self.b]) * lay.stroke
+        return (full * pad(sign, 0.0).reshape(-1, 2), pad(centre, 0.0).reshape(-1, 2),
+                full * pad(gain, 0.0).reshape(-1, 2),
+                np.stack([pad(col_of, spare), pad(row_of, spare)], -1).reshape(-1, 2),
+                np.array(lay.cell_size), np.array(lay.extent), np.array([lay.n, lay.m]))
 
     # -- per call ----------------------------------------------------------------------
 
     def desired(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Desired drops ``(DZ1, DZ2)`` ``(B, N, 2)`` of every object (metres) and its cell
-        ``(B, N, 2)`` (-1 for objects off the surface or out of play)."""
-        lay = self.layout
-        size = np.array(lay.cell_size)
-        live = np.isfinite(positions).all(-1)
-        ij = lay.cell_of(np.where(live[..., None], positions, -1.0))
-        on = (ij >= 0).all(-1)
-        i, j = np.where(on, ij[..., 0], 0), np.where(on, ij[..., 1], 0)
-        sign, centre, gain = self._cells
-        full = np.array([self.a, self.b]) * lay.stroke
-        pull = np.clip(2.0 * (centre[i, j] - np.where(on[..., None], positions, 0.0)) / size,
-                       -1.0, 1.0)
-        d = full * (sign[i, j] + gain[i, j] * pull)
-        return np.where(on[..., None], d, 0.0), np.where(on[..., None], ij, -1)
+        """Desired drops ``(DZ1, DZ2)`` ``(B, N, 2)`` of every object (metres) and its
+        column and row run ``(B, N, 2)`` (``R``, no run, for objects off the cells or out
+        of play: positions that are not finite)."""
+        drop, centre, gain, runs, size, extent, last = self._tables
+        x = np.where(np.isfinite(positions), positions, -1.0)
+        ij = np.maximum(np.minimum((x // size).astype(int), last), -1) + 1
+        ij -= x == extent  # the east and north margins close the last cell
+        f = ij[..., 0] * (self.layout.m + 2) + ij[..., 1]
+        pull = np.maximum(np.minimum(2.0 * (centre[f] - x) / size, 1.0), -1.0)
+        return drop[f] + gain[f] * pull, runs[f]
 
     def __call__(self, positions: np.ndarray) -> Command:
         positions = np.asarray(positions, float)
@@ -201,26 +224,32 @@ class Path:
             raise ValueError(f"positions must be (B, N, 2), got {positions.shape}")
         lay = self.layout
         bsz = positions.shape[0]
-        col_of, row_of, length, closure, g = self._runs
-        nr = len(length)
-        d, ij = self.desired(positions)
-        on = ij[..., 0] >= 0
-        i, j = np.where(on, ij[..., 0], 0), np.where(on, ij[..., 1], 0)
-        offset = (np.arange(bsz) * nr)[:, None]
-        runs = np.concatenate([col_of[i, j] + offset, row_of[i, j] + offset], -1).ravel()
-        w = np.concatenate([on, on], -1).ravel().astype(float)
-        wd = np.concatenate([d[..., 0], d[..., 1]], -1).ravel() * w
-        weight = np.bincount(runs, w, bsz * nr).reshape(bsz, nr) + EPS * length
-        r = np.bincount(runs, wd, bsz * nr).reshape(bsz, nr) / weight
+        _, _, length, closure, g = self._runs
+        slots = len(length) + 1
+        d, runs = self.desired(positions)
+        runs = (runs + (np.arange(bsz) * slots)[:, None, None]).ravel()
+        count = np.bincount(runs, minlength=bsz * slots).reshape(bsz, slots)[:, :-1]
+        total = np.bincount(runs, d.ravel(), bsz * slots).reshape(bsz, slots)[:, :-1]
+        weight = count + EPS * length
+        r = total / weight
         if len(closure):  # holes: weighted projection onto E r = 0
             ew = closure[None] / weight[:, None, :]  # (B, H, R) = E W^-1
-            lam = np.linalg.solve(ew @ closure.T, (closure @ r[..., None]))  # (B, H, 1)
+            lam = np.linalg.solve(ew @ closure.T, closure @ r[..., None])  # (B, H, 1)
             r = r - (ew.transpose(0, 2, 1) @ lam)[..., 0]
-        h = r @ g.T  # (B, A)
+        if lay.is_full:  # runs are the columns and rows: h[ia, ja] = u[ia] + v[ja]
+            uv = np.zeros((bsz, lay.n + lay.m + 2))
+            np.cumsum(-r[:, :lay.n], -1, out=uv[:, 1 : lay.n + 1])
+            np.cumsum(-r[:, lay.n:], -1, out=uv[:, lay.n + 2 :])
+            h = (uv[:, : lay.n + 1, None] + uv[:, None, lay.n + 1 :]).reshape(bsz, -1)
+        else:
+            h = r @ g  # (B, A)
         h -= h.min(-1, keepdims=True)
         span = h.max(-1, keepdims=True)
         h *= np.minimum(1.0, lay.stroke / np.maximum(span, 1e-300))
-        heights = np.zeros((bsz, lay.n + 1, lay.m + 1))
-        heights[:, lay.actuator_mask] = h
+        if lay.is_full:
+            heights = h.reshape(bsz, lay.n + 1, lay.m + 1)
+        else:
+            heights = np.zeros((bsz, lay.n + 1, lay.m + 1))
+            heights[:, lay.actuator_mask] = h
         dz1, dz2 = drops(heights)
         return Command(dz1 * lay.mask, dz2 * lay.mask, heights)
