@@ -24,6 +24,6 @@ class Controller(Protocol):
     """
 
     def __call__(self, positions: np.ndarray) -> Command:
-        """``positions (B, N, 2)`` metres -> `Command` (``dz1``, ``dz2`` (per column and row, or per cell),
-        ``heights (B, n+1, m+1)``, metres)."""
+        """``positions (B, N, 2)`` metres -> `Command` (``dz1``, ``dz2`` per column and row,
+        or per cell; ``heights (B, n+1, m+1)``, metres)."""
         ...

@@ -104,6 +104,9 @@ def test_every_law_is_a_controller_with_the_protocols_shapes(name):
     pos = np.stack([sc.objects.positions, sc.objects.positions[::-1]])  # a batch of 2
     cmd = law(pos)
     assert isinstance(cmd, controllers.Command)
-    assert cmd.dz1.shape == (2, n) and cmd.dz2.shape == (2, m)
+    if name == "path":  # per-cell drops: on a mask a column has no single drop
+        assert cmd.dz1.shape == cmd.dz2.shape == (2, n, m)
+    else:
+        assert cmd.dz1.shape == (2, n) and cmd.dz2.shape == (2, m)
     assert cmd.heights.shape == (2, n + 1, m + 1)
     assert isinstance(getattr(law, "cell_based", False), bool)
