@@ -116,3 +116,22 @@ def test_identify_says_when_the_sysid_extra_is_missing(slide_log, monkeypatch, c
     assert main(["identify", str(path), "prototype_t"]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and 'pip install "mujoco[sysid]"' in err
+
+
+def test_a_bridge_style_log_with_one_signal_per_row_reads_the_same(slide_log, tmp_path):
+    # The hardware bridge logs commands on tx rows and heights and positions on their own
+    # rx rows; identification takes each signal from the rows that carry it.
+    scenario, path, traj = slide_log
+    split = tmp_path / "bridge.csv"
+    mask = scenario.layout.actuator_mask
+    with runlog.RunLog(split, scenario.layout, scenario.n_objects) as log:
+        for k, t in enumerate(traj.time):
+            log.row(t, "tx:SET", commands=traj.commands[k])
+            log.row(t, "rx:STATE", heights=traj.heights[k])
+            log.row(t, "rx:POSITIONS", positions=traj.observed[k])
+            log.row(t, "rx:HEARTBEAT")
+    a, b = identify.read_log(path, scenario), identify.read_log(split, scenario)
+    for f in dataclasses.fields(a):
+        np.testing.assert_array_equal(getattr(a, f.name), getattr(b, f.name), err_msg=f.name)
+    np.testing.assert_array_equal(b.commands, traj.commands[:, mask])
+    np.testing.assert_array_equal(b.position_time, traj.time)

@@ -62,12 +62,20 @@ own variance)."""
 
 @dataclasses.dataclass(frozen=True)
 class LogData:
-    """The step rows of a run log, as arrays (``T`` rows, ``A`` actuators, ``N`` objects)."""
+    """A run log's signals, each with its own times (``A`` actuators, ``N`` objects): an
+    engine's log has all three on every ``step`` row, the bridge's on separate frames."""
 
-    time: np.ndarray  # (T,) s
-    commands: np.ndarray  # (T, A) m, in layout.actuators order
-    heights: np.ndarray  # (T, A) m
-    positions: np.ndarray  # (T, N, 2) m
+    command_time: np.ndarray  # (Tc,) s, since the start of the run
+    commands: np.ndarray  # (Tc, A) m, in layout.actuators order, held until the next
+    height_time: np.ndarray  # (Th,) s
+    heights: np.ndarray  # (Th, A) m, measured
+    position_time: np.ndarray  # (Tp,) s
+    positions: np.ndarray  # (Tp, N, 2) m, tracked
+
+    @property
+    def end(self) -> float:
+        """The last measurement's time, s."""
+        return float(max(self.height_time[-1], self.position_time[-1]))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -82,7 +90,7 @@ class Estimate:
 @dataclasses.dataclass(frozen=True)
 class Identification:
     estimates: dict[str, Estimate]
-    rows: int  # log rows used
+    rows: int  # log rows of tracked positions used
     duration: float  # s of log replayed
     rms_height: float  # m, residual after stage 1
     rms_position: float  # m, residual after stage 2
@@ -107,8 +115,9 @@ def require_sysid():
 
 
 def read_log(path: str | Path, scenario: Scenario) -> LogData:
-    """The log's rows that carry commands, heights and positions; `UserError` if its
-    columns do not match the scenario's actuators and objects."""
+    """The log's commands, heights and positions (each from the rows that carry all of its
+    fields); `UserError` if its columns do not match the scenario's actuators and objects
+    or a signal has fewer than 3 rows."""
     path = Path(path)
     try:
         header, _events, values = runlog.read(path)
@@ -123,18 +132,23 @@ def read_log(path: str | Path, scenario: Scenario) -> LogData:
             f"{path}: its columns do not match {scenario.name} (the log has {got_act} "
             f"actuator and {got_obj} object columns, the scenario {n_act} actuators and "
             f"{scenario.n_objects} objects, header as lsan_mj.runlog.columns)")
-    data = values[:, 1:]
     n_act = len(scenario.layout.actuators)
-    full = np.isfinite(data).all(1)
-    if full.sum() < 3:
-        raise UserError(f"{path}: needs at least 3 rows with commands, heights and positions "
-                        f"(it has {int(full.sum())})")
-    t = values[full, 0]
-    if not (np.diff(t) > 0).all():
-        raise UserError(f"{path}: times must increase from row to row")
-    d = data[full]
-    return LogData(time=t - t[0], commands=d[:, :n_act], heights=d[:, n_act:2 * n_act],
-                   positions=d[:, 2 * n_act:].reshape(len(t), -1, 2))
+    t = values[:, 0]
+    if not (np.diff(t) >= 0).all():
+        raise UserError(f"{path}: times must not decrease from row to row")
+    blocks = {"commands": values[:, 1:1 + n_act], "heights": values[:, 1 + n_act:1 + 2 * n_act],
+              "positions": values[:, 1 + 2 * n_act:]}
+    got = {}
+    for name, block in blocks.items():
+        rows = np.isfinite(block).all(1)
+        if rows.sum() < 3:
+            raise UserError(f"{path}: needs at least 3 rows with every {name} field (it has "
+                            f"{int(rows.sum())})")
+        got[name] = (t[rows], block[rows])
+    return LogData(command_time=got["commands"][0], commands=got["commands"][1],
+                   height_time=got["heights"][0], heights=got["heights"][1],
+                   position_time=got["positions"][0],
+                   positions=got["positions"][1].reshape(-1, scenario.n_objects, 2))
 
 
 def identify(scenario: Scenario, log: LogData, *, max_iters: int = 25,
@@ -165,13 +179,14 @@ def identify(scenario: Scenario, log: LogData, *, max_iters: int = 25,
     mass = scenario.objects.mass
 
     # Controls at every physics step: the logged command held until the next row.
-    steps = int(round(log.time[-1] / dt))
+    steps = int(round(log.end / dt))
     t_ctrl = np.arange(steps + 1) * dt
-    row = np.clip(np.searchsorted(log.time, t_ctrl + 1e-9, side="right") - 1, 0, None)
+    row = np.searchsorted(log.command_time, t_ctrl + 1e-9, side="right") - 1
     addresses = Addresses(model, lay, n_obj)
     act_ids = addresses.actuators
     ctrl = np.zeros((steps + 1, model.nu))
-    ctrl[:, act_ids] = log.commands[row]
+    # Before the first command: the level start.
+    ctrl[:, act_ids] = np.where(row[:, None] >= 0, log.commands[np.maximum(row, 0)], 0.0)
     control = sysid.TimeSeries.from_control_names(t_ctrl, ctrl, model)
 
     key = model.key("home")
@@ -183,22 +198,23 @@ def identify(scenario: Scenario, log: LogData, *, max_iters: int = 25,
     h_cols = 1 + slide_q
 
     measured = {
-        "heights": (log.heights, h_cols),
-        "positions": (log.positions.reshape(len(log.time), -1), pos_cols),
+        "heights": (log.height_time, log.heights, h_cols),
+        "positions": (log.position_time, log.positions.reshape(len(log.position_time), -1),
+                      pos_cols),
     }
 
     def residual_for(signal):
-        meas, cols = measured[signal]
+        times_m, meas, cols = measured[signal]
         mapping = [(signal, meas.shape[1], sysid.SignalType.CustomObs)]
-        meas_ts = sysid.TimeSeries.from_custom_map(log.time, meas, mapping)
+        meas_ts = sysid.TimeSeries.from_custom_map(times_m, meas, mapping)
 
         def modify(_params, _pred, _meas, _model, _return_all, state=None, **_):
             times = np.concatenate([[0.0], state[:, 0]])
             sim = np.concatenate([initial[None, cols], state[:, cols]])
-            pred = np.stack([np.interp(log.time, times, sim[:, c]) for c in range(len(cols))],
+            pred = np.stack([np.interp(times_m, times, sim[:, c]) for c in range(len(cols))],
                             -1)
             # The same mapping object: sysid compares mappings (dicts of arrays) with !=.
-            pred_ts = sysid.TimeSeries(log.time, pred, meas_ts.signal_mapping)
+            pred_ts = sysid.TimeSeries(times_m, pred, meas_ts.signal_mapping)
             return ((pred - meas) / _SCALE).reshape(-1), pred_ts, meas_ts
 
         seq = sysid.ModelSequences("lsan", spec, "log", initial, control, meas_ts,
@@ -292,5 +308,5 @@ def identify(scenario: Scenario, log: LogData, *, max_iters: int = 25,
     stage("positions", ["friction", "viscous_friction"])
     return Identification(
         estimates={k: estimates[k] for k in ("friction", "viscous_friction", "time_constant")},
-        rows=len(log.time), duration=float(log.time[-1]), rms_height=rms["heights"],
+        rows=len(log.position_time), duration=log.end, rms_height=rms["heights"],
         rms_position=rms["positions"], rollouts=rollouts[0])
