@@ -511,3 +511,35 @@ def test_start_positions_is_computed_once_per_twin_run(monkeypatch):
     twin.run(sc)
     assert len(calls) == 1
 
+
+
+def test_to_dict_holds_every_setting():
+    # A field that to_dict leaves out would be lost by every saved run and rerun: each
+    # setting of a scenario, changed alone, changes its TOML.
+    sc = load("paper_s56")
+    base = sc.to_toml()
+    top = {f.name for f in dataclasses.fields(sc)} - {"text"}
+    changed = {"gravity": sc.replace(gravity=1.0), "duration": sc.replace(duration=1.0),
+               "max_step": sc.replace(max_step=0.01), "name": sc.replace(name="other"),
+               "reference": sc.replace(reference=(0, 0)),
+               "layout": sc.replace(layout=Layout.grid(5, 6, cell_size=(2.0, 2.5)))}
+    for name in top - set(changed):
+        cfg = getattr(sc, name)
+        for f in dataclasses.fields(cfg):
+            value = getattr(cfg, f.name)
+            if f.name == "positions":
+                new = value + 0.5
+            elif isinstance(value, bool):
+                new = not value
+            elif isinstance(value, int | float):
+                new = value + 1
+            elif isinstance(value, str):
+                new = value + "x"
+            elif isinstance(value, tuple):
+                new = tuple(v + 1 for v in value)
+            else:  # None: an optional setting
+                new = (1.0, 1.0)
+            other = sc.replace(**{name: dataclasses.replace(cfg, **{f.name: new})})
+            assert other.to_toml() != base, (name, f.name)
+        changed[name] = True
+    assert set(changed) == top
