@@ -2,8 +2,9 @@
 
 Two plants with one interface (``advance(t, setpoints)``, ``positions``, ``heights``):
 
-* `AnalyticPlant`: the paper's point-mass model (`lsan_mj.analytic`'s exact stepper), the
-  actuators at their setpoints (the device's actuator loop already limits their speed);
+* `AnalyticPlant`: the paper's point-mass model (`lsan_mj.analytic`'s exact stepper, or its
+  Coulomb option), the actuators at their setpoints (the device's actuator loop already
+  limits their speed); positions exact, at the rate the host asks for;
 * `TwinPlant`: the MuJoCo twin (`lsan_mj.twin.make_environment`), its servos driven to the
   setpoints once per control period; positions as its tracker sees them.
 
@@ -35,11 +36,19 @@ class AnalyticPlant:
         self.layout = scenario.layout
         self.t = 0.0
         self._grid = np.zeros((self.layout.n + 1, self.layout.m + 1))
-        b = np.array([scenario.objects.viscous_friction], float)
-        # The engine's batch stepper (a batch of one run), see lsan_mj.analytic.
-        self._stepper = analytic._Stepper(self.layout, scenario.gravity, b,
-                                          scenario.objects.positions[None],
-                                          scenario.reference, scenario.controller.period)
+        # The engine's batch stepper (a batch of one run), see lsan_mj.analytic: the
+        # paper's viscous model, or the Coulomb option ([analytic] friction_model).
+        mu, mu_s, b_f = scenario.analytic.coefficients(scenario.objects)
+        args = (self.layout, scenario.gravity, np.array([b_f], float),
+                scenario.objects.positions[None], scenario.reference,
+                scenario.controller.period)
+        if mu is None:
+            self._stepper = analytic._Stepper(*args)
+        else:
+            from lsan_mj.coulomb import CoulombStepper
+
+            self._stepper = CoulombStepper(*args, friction=np.array([mu], float),
+                                           static_friction=np.array([mu_s], float))
         self.heights = np.zeros(len(self.layout.actuators))
 
     def _surface(self, h: np.ndarray) -> None:
