@@ -217,3 +217,11 @@ def test_positions_from_a_tracker_feed(tmp_path):
     np.testing.assert_allclose(r["final_positions"], [[0.4, 0.42], [0.5, 0.48]], atol=1e-9)
     assert r["converged_at"] is not None
     assert r["positions_frames"] > 5
+
+
+def test_emulate_on_a_pty_prints_its_device_and_ends(capsys):
+    """`lsan hw emulate --pty` prints the pty to open and serves until --for runs out."""
+    code = cli.main(["hw", "emulate", SCENARIO, "--pty", "--for", "0.2"])
+    out = capsys.readouterr().out
+    assert code == 0
+    assert re.search(r"on /dev/pts/\d+$", out.strip())

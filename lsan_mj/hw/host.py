@@ -137,13 +137,17 @@ class _Session:
         return out
 
 
-def run(scenario, config: HostConfig, *, report: Callable[[str], None] = print) -> RunResult:
+def run(scenario, config: HostConfig, *, report: Callable[[str], None] | None = None
+        ) -> RunResult:
     """Run ``scenario``'s law against the device at ``config.port``.
 
     ``report`` gets one line per event worth a human's attention (connected, link lost,
     restored, a refused command, the watchdog). Raises `UserError` when the device cannot
     be reached at all, speaks another protocol version or is another surface.
     """
+    if report is None:
+        def report(_line: str) -> None:
+            pass
     layout = scenario.layout
     law = controllers.make(scenario)
     n_obj = scenario.n_objects
