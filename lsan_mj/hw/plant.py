@@ -48,7 +48,8 @@ class AnalyticPlant:
             from lsan_mj.coulomb import CoulombStepper
 
             self._stepper = CoulombStepper(*args, friction=np.array([mu], float),
-                                           static_friction=np.array([mu_s], float))
+                                           static_friction=np.array([mu_s], float),
+                                           footprint=scenario.analytic.footprint)
         self.heights = np.zeros(len(self.layout.actuators))
 
     def _surface(self, h: np.ndarray) -> None:
