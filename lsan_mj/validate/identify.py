@@ -73,6 +73,11 @@ class LogData:
     positions: np.ndarray  # (Tp, N, 2) m, tracked
 
     @property
+    def time(self) -> np.ndarray:
+        """The tracked positions' times, s (an engine's log: every step row's)."""
+        return self.position_time
+
+    @property
     def end(self) -> float:
         """The last measurement's time, s."""
         return float(max(self.height_time[-1], self.position_time[-1]))
