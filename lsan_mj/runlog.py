@@ -8,7 +8,8 @@ column           unit   meaning
 ===============  =====  =================================================================
 ``time``         s      time since the start of the run
 ``event``               what the row records: ``step`` (a control step of an engine), or
-                        ``tx:TYPE`` / ``rx:TYPE`` (a frame sent / received on the line)
+                        ``tx:TYPE`` / ``rx:TYPE`` (a frame sent / received on the line),
+                        ``sim:POSITIONS`` (the hardware host's stand-in camera)
 ``cmd_I_J``      m      commanded height of actuator (I, J), 1-based as in the paper
                         (column I along x, row J along y); one per present actuator
 ``z_I_J``        m      measured height of actuator (I, J)

@@ -58,11 +58,11 @@ def _delivered(r: dict) -> None:
     assert r["engine"] == "hardware" and r["controller"] == "wave"
     assert r["converged_at"] is not None and all(a is not None for a in r["arrival_times"])
     assert r["bad_frames"] == 0 and r["refused"] == 0 and r["link_losses"] == 0
-    # Every frame sent and received is one row of the run log, and every control step.
+    # Every frame sent and received is one row of the run log.
     tx = sum(e.startswith("tx:") for e in r["_events"])
     rx = sum(e.startswith("rx:") for e in r["_events"])
     assert tx == r["frames_sent"] and rx >= r["frames_received"]
-    assert 0 < r["_events"].count("step") <= r["_events"].count("tx:SET_HEIGHTS")
+    assert tx + rx + r["_events"].count("sim:POSITIONS") == len(r["_events"])
     assert r["acks"] > 10
 
 
@@ -119,11 +119,12 @@ def test_delivery_against_the_firmware(kind, tmp_path):
         proc.kill()
         proc.wait()
     _delivered(r)
-    # The log holds the full rows the identification fits (command, heights, positions).
+    # The identification reads the log: commands, measured heights and positions.
     from lsan_mj.validate import identify
 
     data = identify.read_log(tmp_path / "log.csv", sc.load(SCENARIO))
-    assert len(data.time) > 10 and data.heights.max() > 0.01
+    assert len(data.command_time) == r["_events"].count("tx:SET_HEIGHTS")
+    assert len(data.height_time) > 10 and data.heights.max() > 0.01
     # The firmware reports heights that move at the L12-I's speed, not jumps (the first
     # sample holds the command: no heights were reported yet).
     t = Trajectory.load(tmp_path / "t.npz")

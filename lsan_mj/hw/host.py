@@ -12,9 +12,10 @@ host then sends a safe stop (level the surface) in case the line still carries i
 the port, reopens it every ``RETRY`` s and resumes the law after a new HELLO/INFO
 handshake. Bad frames, duplicates and frames out of order are counted and dropped, never
 acted on. Every frame sent and received is a row of the run log (`lsan_mj.runlog`, event
-``tx:TYPE`` / ``rx:TYPE``, ``rx:bad`` for a frame that failed its checks), and every control
-step one more (``step``: the command sent, the last heights reported and the positions the
-law saw), the rows the identification (``lsan identify``) reads.
+``tx:TYPE`` / ``rx:TYPE``, ``rx:bad`` for a frame that failed its checks): SET_HEIGHTS rows
+carry the commands, HEIGHTS rows the measured heights, POSITIONS rows the positions, which
+is what the identification (``lsan identify``) reads from them. The stand-in camera's
+samples are rows ``sim:POSITIONS``.
 
 Times in the result and the log are seconds of the run clock: wall time since the start
 times ``time_scale`` (1 against a real board; an emulator may run its physics faster).
@@ -353,6 +354,7 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] | None = 
                     next_sample = t + 1.0 / config.positions_rate
                     observed = stand_in.positions
                     arrivals.observe(t, observed[None])
+                    log(t, "sim:POSITIONS", positions=observed)
             # -- the law ---------------------------------------------------------------
             t, wall = clock()
             if t < t_next:
@@ -370,11 +372,6 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] | None = 
                                  commands=grid(command))
                 except LinkDown as e:
                     lose(str(e), t)
-                if measured is not None:
-                    # One full row per control step (command, last heights, positions the
-                    # law saw): the rows `lsan identify` fits.
-                    log(t, "step", commands=grid(command), heights=grid(measured),
-                        positions=observed)
                 rec["time"].append(t)
                 rec["observed"].append(observed.copy())
                 rec["commands"].append(grid(command))
