@@ -941,8 +941,8 @@ def _runner_args(p) -> None:
                    help="mujoco.batch threads inside one task (default: %(default)s)")
     p.add_argument("--jobs", type=int, default=1,
                    help="joblib processes across tasks, -1: every core (default: %(default)s)")
-    p.add_argument("--batch", type=int, default=32,
-                   help="simulations per task (default: %(default)s)")
+    p.add_argument("--batch", type=int, default=128,
+                   help="simulations per task, one mujoco.batch (default: %(default)s)")
     p.add_argument("--scheduler", default=None, metavar="tcp://HOST:PORT",
                    help="run the tasks on this Dask cluster instead of joblib")
     p.add_argument("--quiet", action="store_true", help="no progress bar")

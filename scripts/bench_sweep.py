@@ -29,11 +29,11 @@ def friction_mode_cost() -> None:
               f"friction {f:.2f} s wall -> {f / d:.2f} x")
 
 
-def batch_speedup(nsim: int = 64, repeats: int = 3) -> None:
+def batch_speedup(nsim: int = 128, repeats: int = 3) -> None:
     """One break-away batch (prototype_t's half-sphere, mu 0.3, 1 s each) at 1 and 2
     mujoco.batch threads, both contact modes, interleaved ``repeats`` times; the best of
-    each (the least disturbed by other jobs on a shared machine). The model is built in
-    every call alike."""
+    each (the least disturbed by other jobs on a shared machine). The rig model is built
+    once per process (cached, as in a sweep's worker)."""
     from lsan_mj.validate import friction_sweep as fs
 
     s = sc.load("prototype_t")
@@ -59,8 +59,32 @@ def batch_speedup(nsim: int = 64, repeats: int = 3) -> None:
           "at 1 thread")
 
 
+def bare_batch_speedup(nsim: int = 128, repeats: int = 5) -> None:
+    """The physics alone: `Batch.step(nstep=500)` of the same rig (no model build, no
+    analysis), 1 against 2 threads, interleaved, best of ``repeats``."""
+    import mujoco.batch
+    import numpy as np
+
+    from lsan_mj.twin.model import build_model
+    from lsan_mj.validate import friction_sweep as fs
+
+    s = sc.load("prototype_t").with_contact("friction")
+    m = build_model(fs.rig_scenario(s, "half-sphere"))
+    best = {1: 0.0, 2: 0.0}
+    for _ in range(repeats):
+        for nthread in (1, 2):
+            b = mujoco.batch.Batch(m, nsim=nsim, nthread=nthread)
+            b.reset(keyframe=np.zeros(nsim, int))
+            t0 = time.perf_counter()
+            b.step(nstep=500)
+            best[nthread] = max(best[nthread], nsim / (time.perf_counter() - t0))
+    print(f"  bare Batch.step, {nsim} x 500 steps, best of {repeats}: {best[1]:.1f} "
+          f"simulations/s at 1 thread, {best[2]:.1f} at 2 -> speed-up {best[2] / best[1]:.2f}")
+
+
 def main() -> None:
     batch_speedup()
+    bare_batch_speedup()
     friction_mode_cost()
 
 

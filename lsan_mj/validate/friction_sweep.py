@@ -121,27 +121,35 @@ def _direction(a: float, w: float, l_: float) -> np.ndarray:
     return v / np.linalg.norm(v)
 
 
+@functools.lru_cache(maxsize=8)
+def _rig_model(scenario_text: str, contact: str, shape: str):
+    """``(compiled rig, its layout)``, once per process and settings (`mujoco.batch.Batch`
+    copies the model)."""
+    from lsan_mj.twin.model import build_model
+
+    rig = rig_scenario(sc.parse(scenario_text).with_contact(contact), shape)
+    return build_model(rig), rig.layout
+
+
 def break_away_task(scenario_text: str, contact: str, points: list[dict], nthread: int
                     ) -> list[dict]:
     """Run points of one shape as one `mujoco.batch.Batch` (the sweep runner's task), the
     scenario (TOML text) with the contact preset ``contact``."""
     import mujoco.batch
 
-    from lsan_mj.twin.model import build_model
     from lsan_mj.twin.names import Addresses
 
     scenario = sc.parse(scenario_text).with_contact(contact)
     shapes = {p["shape"] for p in points}
     if len(shapes) != 1:
         raise ValueError(f"a task runs one shape, got {sorted(shapes)}")
-    rig = rig_scenario(scenario, shapes.pop())
-    model = build_model(rig)
+    model, rig_layout = _rig_model(scenario_text, contact, shapes.pop())
     w, l_ = scenario.layout.cell_size
     g = scenario.gravity
     n = len(points)
     batch = mujoco.batch.Batch(model, nsim=n, nthread=nthread)
     friction = batch.expand("geom_friction")
-    names = Addresses(model, rig.layout, 1)
+    names = Addresses(model, rig_layout, 1)
     gid = int(names.object_geoms[0])
     grav = batch.expand("opt.gravity")
     u = np.array([_direction(p["a"], w, l_) for p in points])
