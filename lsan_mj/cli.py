@@ -777,6 +777,10 @@ def _check_run(scenario, engine: str, video: dict | None = None) -> None:
                          fps=video["fps"] if video else 30.0)
     except limits.OutOfBounds as e:
         raise UserError(f"{scenario.name}: {e}") from None
+    if engine == "mujoco":
+        from lsan_mj import twin
+
+        twin.check_scenario(scenario)  # one ScenarioError line, before any header
 
 
 def _check_twin_size(scenario) -> None:

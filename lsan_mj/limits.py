@@ -81,9 +81,11 @@ def _fmt(x: float) -> str:
 
 def check_number(value, *, lo: float = -math.inf, hi: float = math.inf,
                  lo_open: bool = False, integer: bool = False, unit: str = "",
-                 why: str = "") -> float | int:
+                 why: str = "", or_zero: bool = False) -> float | int:
     """``value`` as a float (or an int with ``integer``) if it is a finite number in
-    ``[lo, hi]`` (``(lo, hi]`` with ``lo_open``), else `OutOfBounds`.
+    ``[lo, hi]`` (``(lo, hi]`` with ``lo_open``), or 0 with ``or_zero`` (a key where 0
+    means "none": then a tiny positive value such as 5e-324 is refused, not squared into
+    a division by zero), else `OutOfBounds`.
 
     Safe on anything: a bool, a string, an int of 400 digits (compared exactly, never
     converted before it is known to fit), NaN and infinities are refused.
@@ -100,6 +102,10 @@ def check_number(value, *, lo: float = -math.inf, hi: float = math.inf,
     else:
         rng = f"in {'(' if lo_open else '['}{_fmt(lo)}, {_fmt(hi)}]"
     allowed = f"{what} {rng}" + (f" {unit}" if unit else "") + (f" ({why})" if why else "")
+    if or_zero:
+        allowed = "0 (none) or " + allowed
+        if value == 0:
+            return 0 if integer else 0.0
     # Exact comparisons: Python compares an int with a float without converting it.
     if isinstance(value, float) and not math.isfinite(value):
         raise OutOfBounds(allowed)

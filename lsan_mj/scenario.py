@@ -302,12 +302,13 @@ class _Bad(Exception):
     pass
 
 
-def _num(lo=-math.inf, hi=math.inf, *, lo_open=False, integer=False, unit="", why=""):
+def _num(lo=-math.inf, hi=math.inf, *, lo_open=False, integer=False, unit="", why="",
+         or_zero=False):
     """A checker of one number against explicit bounds (`limits.check_number`)."""
     def check(v):
         try:
             return limits.check_number(v, lo=lo, hi=hi, lo_open=lo_open, integer=integer,
-                                       unit=unit, why=why)
+                                       unit=unit, why=why, or_zero=or_zero)
         except limits.OutOfBounds as e:
             raise _Bad(str(e)) from None
 
@@ -404,15 +405,18 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
                      _num(0.0, 10.0, why="Coulomb coefficients of real pairs are below about 1.5")),
     },
     "actuators": {
-        "time_constant": (_default(ActuatorConfig, "time_constant"), _TIME),
+        # 0 (none) or 1 us (the shortest timestep) to 10^4 s.
+        "time_constant": (_default(ActuatorConfig, "time_constant"),
+                          _num(1e-6, 1e4, unit="s", or_zero=True)),
         "speed_limit": (_default(ActuatorConfig, "speed_limit"),  # Firgelli L12-I: 0.023
-                        _num(0.0, 1e3, unit="m/s")),
+                        _num(1e-6, 1e3, unit="m/s", or_zero=True)),
         "force_limit": (_default(ActuatorConfig, "force_limit"),  # Firgelli L12-I: 43
-                        _num(0.0, 1e9, unit="N")),
+                        _num(1e-6, 1e9, unit="N", or_zero=True)),
         "start": (_default(ActuatorConfig, "start"), _choice(START_STATES)),
     },
     # 0 to 1000 m/s^2: Jupiter's surface gravity is 24.8 m/s^2.
-    "physics": {"gravity": (_default(Scenario, "gravity"), _num(0.0, 1e3, unit="m/s^2"))},
+    "physics": {"gravity": (_default(Scenario, "gravity"),
+                            _num(1e-4, 1e3, unit="m/s^2", or_zero=True))},
     "run": {
         # The run's steps and memory are bounded in `lsan_mj.limits`.
         "duration": (_default(Scenario, "duration"),
@@ -429,7 +433,8 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "noslip_iterations": (None, _num(0, 1000, integer=True)),
         "solref": (None, _pair(_num(0.0, 1e3, lo_open=True))),
         "wall_restitution": (_default(TwinConfig, "wall_restitution"), _num(0.0, 1.0)),
-        "wall_height": (_default(TwinConfig, "wall_height"), _num(0.0, 1e3, unit="m")),
+        "wall_height": (_default(TwinConfig, "wall_height"),
+                        _num(1e-4, 1e3, unit="m", or_zero=True)),
     },
     "analytic": {
         "friction_model": (_default(AnalyticConfig, "friction_model"), _choice(FRICTION_MODELS)),
@@ -439,7 +444,8 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "footprint": (0.0, _num(0.0, 1e2, unit="m")),
     },
     "tracker": {
-        "rate": (_default(TrackerConfig, "rate"), _num(0.0, 1e6, unit="Hz")),
+        # 0 (every control step) or one frame in 1000 s to 1 MHz.
+        "rate": (_default(TrackerConfig, "rate"), _num(1e-3, 1e6, unit="Hz", or_zero=True)),
         "delay": (_default(TrackerConfig, "delay"), _TIME),
         "noise": (_default(TrackerConfig, "noise"), _num(0.0, 1e3, unit="m")),
         "seed": (_default(TrackerConfig, "seed"), _INT_SEED),

@@ -22,6 +22,7 @@ SEED = 20261216
 SCENARIOS = 400
 COMMAND_LINES = 200
 TRAJECTORIES = 60
+TWIN_RUNS = 12
 
 BASE = {
     "surface": {"columns": 3, "rows": 2, "cell": [1.0, 1.0], "stroke": 0.5},
@@ -152,14 +153,18 @@ def _command_case(rng: random.Random, tmp) -> list[str]:
     return args
 
 
-def _check(args, code, err, elapsed):
-    lines = err.splitlines()
+def _check(args, code, err, elapsed, *, twin=False):
+    """Exit 0 and no error line, or exit 2 and exactly one line ``lsan: error: ...``. A
+    twin run may also end in 3 (a divergence, one error line) and say what it runs (its
+    actuator header, warnings: lines that are not errors) before its error line."""
+    lines = [ln for ln in err.splitlines() if ln.strip()]
     if code == 0:
         assert not any(ln.startswith("lsan: error") for ln in lines), (args, err)
     else:
-        assert code == 2, (args, code, err)
-        errors = [ln for ln in lines if ln.strip()]
-        assert len(errors) == 1 and errors[0].startswith("lsan: error: "), (args, err)
+        assert code in ((2, 3) if twin else (2,)), (args, code, err)
+        errors = [ln for ln in lines if ln.startswith("lsan: error: ")]
+        notes = [ln for ln in lines if not ln.startswith("lsan: error")]
+        assert len(errors) == 1 and (twin or not notes), (args, err)
     assert "Traceback" not in err, (args, err)
     assert elapsed < 5.0, (args, elapsed)  # a hang shows as a slow case
 
@@ -169,13 +174,13 @@ def small_limits(monkeypatch):
     """Limits small enough that any accepted run takes milliseconds."""
     for name, value in (("MAX_CONTROL_STEPS", 400), ("MAX_PIECES", 4000),
                         ("MAX_TRAJECTORY_BYTES", 4 * 2**20), ("MAX_TWIN_CELLS", 6),
-                        ("MAX_TWIN_STEPS", 0), ("MAX_VIDEO_FRAMES", 0)):
+                        ("MAX_TWIN_STEPS", 2000), ("MAX_VIDEO_FRAMES", 0)):
         monkeypatch.setattr(limits, name, value)
 
 
 def test_fuzzed_scenarios_end_in_one_line_or_a_run(tmp_path, capsys, small_limits):
     rng = random.Random(SEED)
-    outcomes, models = {0: 0, 2: 0}, 0
+    outcomes, models, twins = {0: 0, 2: 0}, 0, 0
     path = tmp_path / "f.toml"
     for _ in range(SCENARIOS):
         data = _scenario_case(rng)
@@ -202,8 +207,21 @@ def test_fuzzed_scenarios_end_in_one_line_or_a_run(tmp_path, capsys, small_limit
             _check(["model", data[:2000]], code, capsys.readouterr().err,
                    time.monotonic() - t0)
             models += code == 0
+            if twins < TWIN_RUNS:  # the first few also run on the twin, briefly
+                twins += 1
+                t0 = time.monotonic()
+                args = ["run", str(path), "--quiet", "--engine", "mujoco", "--duration", "0.1"]
+                with warnings.catch_warnings():
+                    warnings.simplefilter("error")
+                    try:
+                        code = main(args)
+                    except BaseException as e:  # noqa: BLE001
+                        pytest.fail(f"twin: {type(e).__name__}: {e} on\n{data[:2000]!r}")
+                _check(["twin", data[:2000]], code, capsys.readouterr().err,
+                       time.monotonic() - t0, twin=True)
     # The generator makes both kinds (a fuzz that only ever errs tests little).
     assert outcomes[0] >= 20 and outcomes[2] >= 150 and models >= 10, (outcomes, models)
+    assert twins == TWIN_RUNS
 
 
 def test_fuzzed_command_lines_end_in_one_line_or_a_run(tmp_path, capsys, small_limits,

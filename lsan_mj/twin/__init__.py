@@ -5,11 +5,12 @@ from lsan_mj.twin.environment import (
     ConveyorTask,
     Tracker,
     TwinPhysics,
+    check_scenario,
     make_environment,
     make_physics,
     n_sub_steps,
     run,
 )
 
-__all__ = ["ConveyorTask", "Tracker", "TwinPhysics", "make_environment", "make_physics",
-           "n_sub_steps", "run"]
+__all__ = ["ConveyorTask", "Tracker", "TwinPhysics", "check_scenario", "make_environment",
+           "make_physics", "n_sub_steps", "run"]

@@ -44,6 +44,7 @@ from lsan_mj.tracker import Tracker
 from lsan_mj.twin.names import Addresses
 
 __all__ = [
+    "check_scenario",
     "TwinDivergence",
     "Tracker",
     "TwinPhysics",
@@ -256,6 +257,26 @@ def make_physics(scenario: Scenario) -> TwinPhysics:
     # The twin owns the timestep (scenario [twin] timestep, seconds).
     m.opt.timestep = scenario.twin.timestep
     return TwinPhysics.from_model(wrapper.MjModel(m))
+
+
+def check_scenario(scenario: Scenario) -> None:
+    """Refuse, before any work, a scenario the twin cannot run: one `ScenarioError` for a
+    timestep that does not divide the control period, a start other than level, objects
+    larger than a cell or that would start overlapping. `make_environment` refuses the
+    same when it builds the twin; the CLI calls this before it starts anything."""
+    from lsan_mj.twin.model import start_positions
+
+    n_sub_steps(scenario)
+    if scenario.actuators.start != "level":
+        raise ScenarioError(f"[actuators] start = {scenario.actuators.start!r}: the twin starts "
+                            "level (its objects rest on the flat surface); use \"level\" to "
+                            "compare the engines")
+    size, side = scenario.objects.size, min(scenario.layout.cell_size)
+    if 2 * size > side:
+        raise ScenarioError(f"[objects] size = {size:g}: the twin's objects must fit on a cell "
+                            f"(radius or half side at most half the smaller cell side, "
+                            f"{side / 2:g} m)")
+    start_positions(scenario)
 
 
 def make_environment(scenario: Scenario, *, physics: TwinPhysics | None = None

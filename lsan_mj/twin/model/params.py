@@ -355,6 +355,9 @@ def launch_warning(scenario: Scenario) -> str | None:
     decel, g = surface_deceleration(scenario), scenario.gravity
     if decel <= g:
         return None
+    if g <= 0:
+        return ("the actuators can launch objects: with gravity 0 nothing holds them on "
+                "the panels, any motion of the surface throws them")
     tau_min = math.sqrt(scenario.layout.stroke / g)
     return (f"the actuators can launch objects: a tip that stops rising decelerates at up to "
             f"{decel:.3g} m/s^2 > g = {g:.3g} m/s^2 ([actuators] time_constant >= "
