@@ -69,7 +69,7 @@ def _toml(tmp_path, text, name="s.toml"):
     (lambda s: s.replace("viscous_friction = 0.5", "viscous_friction = 0.5\nmass = nan"),
      "[objects] mass = nan"),
     (lambda s: s.replace("stroke = 0.5", "stroke = inf"), "[surface] stroke = inf"),
-    (lambda s: s + "[physics]\ngravity = 1e300\n", "must be a number in [0, 1000] m/s^2"),
+    (lambda s: s + "[physics]\ngravity = 1e300\n", "must be 0 (none) or a number in [0.0001, 1000] m/s^2"),
     (lambda s: s.replace("cell = [1.0, 1.0]", "cell = [1e-320, 1e-320]"),
      "[surface] cell = [1e-320, 1e-320]: must be a number in [0.001, 1000] m"),
     (lambda s: s.replace("columns = 3", "columns = 1000000000"), "must be an integer in [1, 500]"),
