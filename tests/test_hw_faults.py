@@ -33,9 +33,11 @@ class Proxy:
 
     ``faults``: per frame, the chance of a flipped byte, a truncation, a duplicate and a
     swap with the next frame (out of order), device -> host; host -> device frames get
-    flipped bytes only. ``cut``: ``(start, length)`` wall seconds during which the relay
-    drops every connection. ``mute_after``: wall seconds after which the device's frames
-    stop reaching the host (a silent device on a live line).
+    flipped bytes only. ``cut``: ``(frames, seconds)``: once that many device frames have
+    passed, the relay drops every connection for that many wall seconds. ``mute_after``:
+    device frames after which the device's frames stop reaching the host (a silent device
+    on a live line). Counted in frames, so the faults come mid-run however loaded the
+    machine is.
     """
 
     def __init__(self, target: str, *, faults: float = 0.0, cut=None, mute_after=None,
@@ -46,7 +48,8 @@ class Proxy:
         self.rng = np.random.default_rng(seed)
         self.srv = socket.create_server(("127.0.0.1", 0))
         self.url = f"socket://127.0.0.1:{self.srv.getsockname()[1]}"
-        self.t0 = time.monotonic()
+        self.passed = 0  # device frames relayed
+        self.cut_at: float | None = None  # wall time the cut began
         self.to_device: list[int] = []  # types of the host's frames passed on
         self.muted_types: list[int] = []  # types the host sent after the device went mute
         self.stop = threading.Event()
@@ -56,8 +59,11 @@ class Proxy:
     def _in_cut(self) -> bool:
         if self.cut is None:
             return False
-        dt = time.monotonic() - self.t0
-        return self.cut[0] <= dt < self.cut[0] + self.cut[1]
+        if self.cut_at is None:
+            if self.passed < self.cut[0]:
+                return False
+            self.cut_at = time.monotonic()
+        return time.monotonic() - self.cut_at < self.cut[1]
 
     def _mangle(self, frames: list[bytes], *, full: bool) -> list[bytes]:
         # A frame held back for a swap waits for the next one, across reads.
@@ -128,6 +134,8 @@ class Proxy:
                                 self.muted_types.append(t)
                     if from_device and self._muted():
                         continue
+                    if from_device:
+                        self.passed += len(frames)
                     frames = self._mangle(frames, full=from_device)
                     (conn if from_device else dev).sendall(
                         b"".join(f + b"\x00" for f in frames))
@@ -138,7 +146,7 @@ class Proxy:
             dev.close()
 
     def _muted(self) -> bool:
-        return self.mute_after is not None and time.monotonic() - self.t0 > self.mute_after
+        return self.mute_after is not None and self.passed >= self.mute_after
 
     def close(self) -> None:
         self.stop.set()
@@ -181,7 +189,7 @@ def test_corrupt_truncated_duplicated_reordered_frames(emulator):
 
 
 def test_dropped_and_reopened_port(emulator):
-    proxy = Proxy(emulator.endpoint.address, cut=(0.15, 1.0))
+    proxy = Proxy(emulator.endpoint.address, cut=(8, 1.0))
     lines: list[str] = []
     try:
         r = _run(proxy.url, lines, timeout=0.3, hold=2.0)
@@ -195,7 +203,7 @@ def test_dropped_and_reopened_port(emulator):
 
 
 def test_silent_device_mid_run_gets_a_safe_stop(emulator):
-    proxy = Proxy(emulator.endpoint.address, mute_after=0.6)
+    proxy = Proxy(emulator.endpoint.address, mute_after=20)
     lines: list[str] = []
     try:
         r = _run(proxy.url, lines, timeout=0.3, duration=6.0, hold=None)
@@ -203,8 +211,7 @@ def test_silent_device_mid_run_gets_a_safe_stop(emulator):
         proxy.close()
     assert r["link_losses"] >= 1
     assert any("no frame for 0.3 s" in ln for ln in lines)
-    # The first thing the host sent once the device fell silent (after heartbeats and
-    # commands in flight) includes STOP: level the surface.
+    # Among what the host sent once the device fell silent: STOP, level the surface.
     assert p.MsgType.STOP in proxy.muted_types
 
 
