@@ -30,4 +30,5 @@ def make(scenario) -> Controller:
         return SingleCell.from_layout(
             scenario.layout, target=c.target, gain=c.gain, saturation=c.saturation
         )
-    return LAWS[c.name](layout=scenario.layout, reference=scenario.reference, a=c.a, b=c.b)
+    return LAWS[c.name](layout=scenario.layout, reference=scenario.reference, a=c.a, b=c.b,
+                        exit=scenario.exit)

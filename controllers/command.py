@@ -34,12 +34,17 @@ class MultiCellLaw:
       layout: the surface.
       reference: ``(ir, jr)``, 0-based reference cell.
       a, b: shares of the stroke along x and y, ``a + b = 1``.
+      exit: a point ``(x, y)`` (metres) on a wall side of the reference cell, or None.
+        With an exit the reference cell is not held level: it tilts towards the exit with
+        the stroke the law leaves unused (our variant of the paper's single-cell law, see
+        `exit_tilt`).
     """
 
     layout: Layout
     reference: tuple[int, int]
     a: float = 0.5
     b: float = 0.5
+    exit: tuple[float, float] | None = None
 
     cell_based = True
     """The command depends on the positions only through the occupied cells."""
@@ -54,9 +59,37 @@ class MultiCellLaw:
             raise ValueError(f"positions must be (B, N, 2), got {positions.shape}")
         dz1, dz2 = self.drops(positions)
         heights = length_update(dz1, dz2, self.reference)
+        if self.exit is not None:
+            heights = self.exit_tilt(heights)
         if not self.layout.is_full:
             heights = heights * self.layout.actuator_mask
         return Command(dz1, dz2, heights)
+
+    def exit_tilt(self, heights: np.ndarray) -> np.ndarray:
+        """Tilt the reference cell towards the exit by the stroke left unused.
+
+        The paper's length update holds the reference cell level at height 0. With an
+        exit, every actuator on the far side of the reference cell's column (exit west or
+        east) or row (exit south or north) from the exit is raised by ``l - range``, the
+        stroke the law's own surface leaves free (``range``: its highest minus its lowest
+        actuator): a step ``u[ia]`` or ``v[ja]`` added to every height keeps every cell
+        flat (eq. ``4-1``). The reference cell then drops ``l - range`` towards the exit
+        (the single-cell law's saturated tilt, at most ``l``), and so does the rest of its
+        column or row; with objects still out on the surface the law keeps its slopes.
+        """
+        lay = self.layout
+        size = np.array(lay.cell_size)
+        ref = np.array(self.reference)
+        ex = np.asarray(self.exit, float)
+        axis = int(np.argmin(np.minimum(np.abs(ex - ref * size), np.abs(ex - (ref + 1) * size))
+                             / size))
+        east = bool(np.isclose(ex[axis], (ref[axis] + 1) * size[axis]))
+        live = heights[..., lay.actuator_mask]
+        spare = lay.stroke - (live.max(-1) - live.min(-1))  # (B,)
+        line = np.arange((lay.n, lay.m)[axis] + 1)
+        raised = line <= ref[axis] if east else line > ref[axis]
+        step = spare[:, None] * raised  # (B, n+1) or (B, m+1)
+        return heights + (step[:, :, None] if axis == 0 else step[:, None, :])
 
     def drops(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         raise NotImplementedError
@@ -64,9 +97,13 @@ class MultiCellLaw:
     def columns_rows(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Column ``i`` and row ``j`` of every object, two ``(B, N)`` int arrays."""
         lay = self.layout
-        i = np.clip((positions[..., 0] // lay.width).astype(int), 0, lay.n - 1)
-        j = np.clip((positions[..., 1] // lay.length).astype(int), 0, lay.m - 1)
-        return i, j
+        # Objects out of play (positions not finite: delivered through an exit) count as
+        # in the reference cell, whose column and row every law ignores.
+        live = np.isfinite(positions).all(-1)
+        p = np.where(live[..., None], positions, 0.0)
+        i = np.clip((p[..., 0] // lay.width).astype(int), 0, lay.n - 1)
+        j = np.clip((p[..., 1] // lay.length).astype(int), 0, lay.m - 1)
+        return np.where(live, i, self.reference[0]), np.where(live, j, self.reference[1])
 
     def occupied(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Columns ``(B, n)`` and rows ``(B, m)`` holding at least one object (the sets

@@ -34,6 +34,7 @@ import numpy as np
 import controllers
 from lsan_mj import kinematics
 from lsan_mj.errors import Interrupted
+from lsan_mj.exits import Exit, exit_summary
 from lsan_mj.layout import Layout
 from lsan_mj.metrics import ArrivalTracker
 from lsan_mj.scenario import START_STATES, TrackerConfig
@@ -63,6 +64,7 @@ class BatchRollout:
     final_positions: np.ndarray  # (B, N, 2) m
     final_velocities: np.ndarray  # (B, N, 2) m/s
     arrivals: ArrivalTracker
+    exit_times: np.ndarray  # (B, N) s, when each object left through the exit; NaN: never
     events: int  # cell crossings and wall hits located, all runs
     event_overflows: int
     steps: int  # control periods simulated
@@ -113,6 +115,7 @@ def simulate(
     friction: float | np.ndarray | None = None,
     static_friction: float | np.ndarray | None = None,
     footprint: float = 0.0,
+    exit: Exit | None = None,
     record: bool = True,
     progress: Callable[[float], None] | None = None,
 ) -> BatchRollout:
@@ -142,6 +145,10 @@ def simulate(
       static_friction: Coulomb engine: mu_s >= mu, scalar or ``(B,)``; default mu.
       footprint: Coulomb engine: half length of the objects' flat face, m; within it of a
         valley fold an object rests on both planes (`lsan_mj.coulomb`); 0: point masses.
+      exit: the reference cell's exit (`lsan_mj.exits.Exit`), or None. An object whose
+        path meets the exit side inside the opening leaves at that instant (an event,
+        like a wall hit): its exit time is kept, and from then on its position is NaN
+        (out of play: the laws ignore it) and its velocity 0.
       record: keep the sampled time series.
       progress: called with the simulated time now and then.
     """
@@ -170,6 +177,7 @@ def simulate(
             np.asarray(static_friction, float), (bsz,))
         stepper = CoulombStepper(layout, gravity, b, x0, reference, period, friction=mu,
                                  static_friction=mu_s, footprint=footprint)
+    stepper.exit = exit
     x, v = stepper.x.reshape(bsz, nobj, 2), stepper.v.reshape(bsz, nobj, 2)  # views
     arrivals = ArrivalTracker(layout, reference, (bsz, nobj))
     arrivals.observe(0.0, x)
@@ -280,8 +288,8 @@ def simulate(
             time=time, positions=rec_p[:, cut], velocities=rec_v[:, cut],
             observed=rec_o[:, cut], commands=rec_c[:, cut], heights=rec_h[:, cut],
             final_positions=rec_p[:, done].copy(), final_velocities=rec_v[:, done].copy(),
-            arrivals=arrivals, events=stepper.events, event_overflows=stepper.overflows,
-            steps=done)
+            arrivals=arrivals, exit_times=stepper.exit_time.reshape(bsz, nobj).copy(),
+            events=stepper.events, event_overflows=stepper.overflows, steps=done)
         raise Interrupted(f"interrupted at t = {time[-1]:.2f} s", time=float(time[-1]),
                           partial=partial) from None
     if progress is not None:
@@ -291,8 +299,8 @@ def simulate(
     return BatchRollout(
         time=time, positions=rec_p, velocities=rec_v, observed=rec_o,
         commands=rec_c, heights=rec_h, final_positions=x.copy(), final_velocities=v.copy(),
-        arrivals=arrivals, events=stepper.events, event_overflows=stepper.overflows,
-        steps=steps,
+        arrivals=arrivals, exit_times=stepper.exit_time.reshape(bsz, nobj).copy(),
+        events=stepper.events, event_overflows=stepper.overflows, steps=steps,
     )
 
 
@@ -317,6 +325,7 @@ def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResu
             time_constant=act.time_constant, speed_limit=act.speed_limit,
             max_step=scenario.max_step, start=act.start, tracker=scenario.tracker,
             friction=mu, static_friction=mu_s, footprint=scenario.analytic.footprint,
+            exit=scenario.exit_opening(),
         progress=progress,
         )
     except Interrupted as e:
@@ -336,7 +345,9 @@ def _result(scenario, out: BatchRollout, wall: float, mu, mu_s, b) -> RunResult:
         "scenario": scenario.name,
         "controller": scenario.controller.name,
         **out.arrivals.summary(0),
-        "final_positions": out.final_positions[0].tolist(),
+        "final_positions": [None if np.isnan(p).any() else p.tolist()
+                            for p in out.final_positions[0]],
+        **exit_summary(out.exit_times[0], float(out.time[-1])),
         "sim_time": float(out.time[-1]),
         "wall_time": wall,
         "events": out.events,
@@ -409,6 +420,8 @@ class _Stepper:
         self.slope = np.zeros((bsz * n * m, 2))  # (DZ1/W, DZ2/L) per cell of every run
         self.stale = np.zeros(len(self.b), bool)  # anchor may not match the surface
         self.period = period
+        self.exit: Exit | None = None  # the reference cell's exit (`simulate` sets it)
+        self.exit_time = np.full(len(self.b), np.nan)  # s, when each object left; NaN: not
 
     def set_surface(self, heights: np.ndarray, rows: np.ndarray | None = None) -> None:
         """Hold the surface ``heights (B, n+1, m+1)`` (only runs ``rows`` if given)."""
@@ -461,6 +474,13 @@ class _Stepper:
         less the viscous term: gravity on the cell's plane (eq. ``eom``). The Coulomb
         engine (`lsan_mj.coulomb`) adds its friction here."""
         return self.accel[self._cell(idx)]
+
+    def _leaving(self, ij, axis, side, xy):
+        """Wall hits ``(ij, axis, side)`` at points ``xy`` that pass through the exit."""
+        ex = self.exit
+        other = xy[np.arange(len(xy)), 1 - axis]
+        return ((ij == self.ref).all(-1) & (axis == ex.axis) & (side == ex.side)
+                & (other >= ex.span[0]) & (other <= ex.span[1]))
 
     def _set_bounds(self, idx):
         """Set the region objects ``idx`` move in, ``self.lo``/``self.hi``: their cell (the
@@ -540,6 +560,22 @@ class _Stepper:
             # A region's side that is not a cell edge (the Coulomb footprint) is passed.
             edge = bound == (ij[h, ax] + sd) * self.size[ax]
             crossing = self.open[ij[h, 0], ij[h, 1], ax, sd] & wall & edge
+            if self.exit is not None:
+                gone = wall & edge & ~crossing & self._leaving(ij[h], ax, sd, xq)
+                if gone.any():
+                    # Out through the exit: delivered at the event, then out of play.
+                    out = q[gone]
+                    self.exit_time[out] = t_ev[gone]
+                    self.x[out], self.v[out] = np.nan, 0.0
+                    self.xa[out], self.va[out], self.aa[out] = np.nan, 0.0, 0.0
+                    self.crossed[self.run_of[out]] = True
+                    self.events += len(out)
+                    keep = ~gone
+                    h, q, ax, sd, t_ev = h[keep], q[keep], ax[keep], sd[keep], t_ev[keep]
+                    xq, vq, crossing = xq[keep], vq[keep], crossing[keep]
+                    wall, edge = wall[keep], edge[keep]
+                    if not len(q):
+                        return entered, inside
             new_ij = ij[h].copy()
             new_ij[crossing, ax[crossing]] += 2 * sd[crossing] - 1
             bounce = wall & ~crossing & edge

@@ -746,7 +746,8 @@ def _plot(traj, scenario, path: Path) -> None:
 
     engine = traj.meta.get("engine", "?")
     fig = plots.run_figure(traj, scenario.layout, scenario.reference,
-                           title=f"{_describe(scenario)} ({engine} engine)")
+                           title=f"{_describe(scenario)} ({engine} engine)",
+                           exit=scenario.exit_opening())
     plots.save(fig, path)
     print(f"wrote {path}")
 

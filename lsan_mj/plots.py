@@ -23,6 +23,7 @@ from lsan_mj.trajectory import Trajectory  # noqa: E402
 __all__ = ["positions_vs_time", "surface", "active_time", "run_figure", "save"]
 
 BAND = "#f4b183"  # the reference cell's band
+EXIT = "#2e8b57"  # the exit's opening and line
 SNAPSHOT_FRACTIONS = (0.0, 1 / 3, 1.0)  # of the time axis shown
 
 
@@ -44,8 +45,9 @@ def positions_vs_time(axes, traj: Trajectory, layout: Layout, reference, *, titl
 
 
 def surface(ax, layout: Layout, heights: np.ndarray, positions: np.ndarray, reference,
-            *, title=None):
-    """The cells as flat polygons through their actuator tips, objects on top, in 3-D."""
+            *, title=None, exit=None):
+    """The cells as flat polygons through their actuator tips, objects on top, in 3-D;
+    the exit's opening (`lsan_mj.exits.Exit`, if given) as a thick green segment."""
     w, l_ = layout.cell_size
     polys, colors = [], []
     for i, j in layout.cells:
@@ -55,7 +57,14 @@ def surface(ax, layout: Layout, heights: np.ndarray, positions: np.ndarray, refe
         colors.append(BAND if (i, j) == tuple(reference) else "#9dc3e6")
     ax.add_collection3d(Poly3DCollection(polys, facecolors=colors, edgecolors="#404040",
                                          linewidths=0.5, alpha=0.85))
-    ij = layout.cell_of(positions)
+    if exit is not None:
+        ends = np.array([exit.point, exit.point], float)
+        ends[:, 1 - exit.axis] = exit.span
+        ref = np.array([reference, reference])
+        z = kinematics.height_at(heights, ref, ends - 1e-9 * exit.outward, layout.cell_size)
+        ax.plot(ends[:, 0], ends[:, 1], z + 0.02 * max(w, l_), color=EXIT, lw=3, zorder=11)
+    live = np.isfinite(positions).all(-1)  # delivered objects are NaN: out of play
+    ij = layout.cell_of(np.where(live[:, None], positions, -1.0))
     ok = (ij >= 0).all(-1)
     z = kinematics.height_at(heights, ij[ok], positions[ok], layout.cell_size)
     ax.scatter(positions[ok, 0], positions[ok, 1], z + 0.02 * max(w, l_), c="#c00000", s=14,
@@ -75,18 +84,26 @@ def surface(ax, layout: Layout, heights: np.ndarray, positions: np.ndarray, refe
 def active_time(traj: Trajectory, layout: Layout, reference) -> float:
     """The last sample time at which some object is outside the reference cell (or the
     first sample's time if none ever is); inside as `Layout.in_cell` decides."""
-    outside = ~layout.in_cell(traj.positions, reference).all(-1)
+    live = np.isfinite(traj.positions).all(-1)  # delivered through an exit: done
+    inside = layout.in_cell(np.where(live[..., None], traj.positions, -1.0), reference)
+    outside = ~(inside | ~live).all(-1)
     return float(traj.time[np.flatnonzero(outside)[-1]]) if outside.any() else 0.0
 
 
-def run_figure(traj: Trajectory, layout: Layout, reference, *, title: str = ""):
+def run_figure(traj: Trajectory, layout: Layout, reference, *, title: str = "", exit=None):
     """x(t), y(t) on top (up to a little after the last object settles), three snapshots
-    of the surface below (start, a third of the way, settled)."""
+    of the surface below (start, a third of the way, settled). With an exit
+    (`lsan_mj.exits.Exit`): its side as a green line on the x or y axes (a delivered
+    object's curve ends there) and its opening on the snapshots."""
     fig = plt.figure(figsize=(11, 8), layout="constrained")
     grid = fig.add_gridspec(3, 3, height_ratios=(1, 1, 1.3))
     ax_x = fig.add_subplot(grid[0, :])
     ax_y = fig.add_subplot(grid[1, :], sharex=ax_x)
     positions_vs_time((ax_x, ax_y), traj, layout, reference, title=title)
+    if exit is not None:
+        (ax_x, ax_y)[exit.axis].axhline(exit.edge, color=EXIT, lw=1.5, ls="--",
+                                        label=f"exit ({exit.name})")
+        (ax_x, ax_y)[exit.axis].legend(loc="upper right", fontsize=8)
     end = float(traj.time[-1])
     shown = min(end, max(1.25 * active_time(traj, layout, reference), 0.1 * end))
     ax_x.set_xlim(0, shown)
@@ -95,7 +112,7 @@ def run_figure(traj: Trajectory, layout: Layout, reference, *, title: str = ""):
         k = min(k, len(traj) - 1)
         ax = fig.add_subplot(grid[2, c], projection="3d")
         surface(ax, layout, traj.heights[k], traj.positions[k], reference,
-                title=f"t = {traj.time[k]:.1f} s")
+                title=f"t = {traj.time[k]:.1f} s", exit=exit)
     return fig
 
 

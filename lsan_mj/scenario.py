@@ -199,6 +199,9 @@ class Scenario:
     reference: tuple[int, int]
     """0-based ``(i, j)`` of the reference cell (the file holds the paper's 1-based (I, J))."""
     controller: ControllerConfig
+    exit: tuple[float, float] | None = None
+    """``[reference] exit``: a point on a wall side of the reference cell, metres, where
+    objects leave the surface (`lsan_mj.exits`); None: no exit (objects stay)."""
     objects: ObjectsConfig
     actuators: ActuatorConfig = ActuatorConfig()
     twin: TwinConfig = TwinConfig()
@@ -267,7 +270,8 @@ class Scenario:
         return {
             "scenario": {"name": self.name},
             "surface": surface,
-            "reference": {"cell": [self.reference[0] + 1, self.reference[1] + 1]},
+            "reference": {"cell": [self.reference[0] + 1, self.reference[1] + 1],
+                          **({} if self.exit is None else {"exit": list(self.exit)})},
             "controller": table(self.controller),
             "objects": objects,
             "actuators": table(self.actuators),
@@ -283,6 +287,14 @@ class Scenario:
         import tomli_w
 
         return tomli_w.dumps(self.to_dict(), multiline_strings=True)
+
+    def exit_opening(self):
+        """The `lsan_mj.exits.Exit` of ``[reference] exit``, or None."""
+        if self.exit is None:
+            return None
+        from lsan_mj.exits import resolve
+
+        return resolve(self.layout, self.reference, self.exit)
 
     def with_contact(self, mode: str) -> Scenario:
         """A copy whose twin runs the contact preset ``mode`` (`CONTACT_MODES`), all four
@@ -377,7 +389,8 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "stroke": (_default(Layout, "stroke"),
                    _num(1e-4, 1e3, unit="m", why="0.1 mm to 1 km")),
     },
-    "reference": {"cell": (_REQUIRED, _pair(_num(1, limits.MAX_GRID, integer=True)))},
+    "reference": {"cell": (_REQUIRED, _pair(_num(1, limits.MAX_GRID, integer=True))),
+                  "exit": (None, None)},  # checked in parse (lsan_mj.exits.resolve)
     "controller": {
         "name": (_default(ControllerConfig, "name"), _choice(CONTROLLERS)),
         "a": (None, _num(0.0, 1.0)),
@@ -530,6 +543,25 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     if not layout.mask[ref0]:
         raise fail("[reference] cell", list(ref), "is a hole in the mask; pick a cell marked '#'")
 
+    exit_point = None
+    if cfg["reference"]["exit"] is not None:
+        from lsan_mj.exits import resolve
+
+        value = cfg["reference"]["exit"]
+        ok = isinstance(value, str) or (isinstance(value, list) and len(value) == 2 and all(
+            isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+            for v in value))
+        if not ok:
+            raise fail("[reference] exit", value, "must be \"south\", \"east\", \"north\", "
+                       "\"west\" or a point [x, y] in metres")
+        try:
+            exit_point = resolve(layout, ref0, value).point
+        except ValueError as e:
+            raise fail("[reference] exit", value, str(e)) from None
+        if ctl["name"] == "single-cell":
+            raise fail("[reference] exit", value, "the single-cell law holds its object at a "
+                       "point; exits need a multi-cell law (funnel, distributed, wave, path)")
+
     a, b = ctl["a"], ctl["b"]
     if a is None and b is None:
         a = b = 0.5
@@ -567,8 +599,8 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     # (`lsan_mj.analytic.control_steps`, the same in both engines).
     duration = cfg["run"]["duration"]
     scenario = Scenario(
-        layout=layout, reference=ref0, controller=controller, objects=objects,
-        actuators=ActuatorConfig(**cfg["actuators"]),
+        layout=layout, reference=ref0, controller=controller, exit=exit_point,
+        objects=objects, actuators=ActuatorConfig(**cfg["actuators"]),
         twin=_twin(cfg["twin"]),
         tracker=TrackerConfig(**cfg["tracker"]),
         analytic=_analytic(cfg["analytic"], cfg["objects"], fail),

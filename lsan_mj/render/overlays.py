@@ -162,12 +162,14 @@ class Renderer:
 
     def _ghosts(self, mscene, xy: np.ndarray) -> None:
         sc = self.scene
-        z, _, _ = sc.surface_height(xy)
+        z, _, _ = sc.surface_height(np.nan_to_num(xy))
         r = GHOST_SCALE * self._size
         size = np.array([r, r, r])
         eye = np.eye(3).ravel()
         rgba = np.array(GHOST_RGBA, np.float32)
         for p, zk in zip(xy, z, strict=True):
+            if not np.isfinite(p).all():
+                continue  # delivered through the exit
             g = self._add(mscene)
             if g is None:
                 return

@@ -120,11 +120,16 @@ class Scene:
             q[self._shoe_q[:, c - 1] + 1] = local[:, 1] - dj * l_
         xy = np.asarray(positions, float)
         if len(xy):
+            gone = ~np.isfinite(xy).all(-1)  # delivered through an exit: parked as the twin
+            from lsan_mj.twin.environment import park_spot
+
+            spot = park_spot(self.layout)
+            xy = np.where(gone[:, None], spot[:2], xy)
             z, ij, ok = self.surface_height(xy, heights=h)
             adr = self._obj_q
             q[adr] = xy[:, 0]
             q[adr + 1] = xy[:, 1]
-            q[adr + 2] = z + self.rest + self._lift
+            q[adr + 2] = np.where(gone, spot[2], z + self.rest + self._lift)
             quat = np.tile([1.0, 0.0, 0.0, 0.0], (len(xy), 1))
             cell_index = {tuple(c): k for k, c in enumerate(self._cells)}
             for k in np.flatnonzero(ok):

@@ -83,6 +83,13 @@ def n_sub_steps(scenario: Scenario) -> int:
     return int(k)
 
 
+def park_spot(layout) -> list[float]:
+    """Where delivered objects are held out of play (twin and videos): off the footprint
+    (a cell's extent south-west of the surface) and under it, metres."""
+    ex, ey = layout.extent
+    return [-ex, -ey, -2.0 * layout.stroke]
+
+
 class TwinPhysics(dm_mujoco.Physics):
     """`dm_control.mujoco.Physics` that calls ``substep_hook()`` after every ``mj_step``.
 
@@ -134,6 +141,14 @@ class ConveyorTask(control.Task):
         if scenario.n_objects:
             self._object_of_geom[adr.object_geoms] = np.arange(scenario.n_objects)
         self.reference = np.array(scenario.reference)
+        # Exit (`lsan_mj.exits`): objects past the opening are delivered, then parked.
+        self.exit = scenario.exit_opening()
+        self._object_geoms = adr.object_geoms if scenario.n_objects else np.zeros(0, int)
+        self._contype = m.geom_contype[self._object_geoms].copy()
+        self._conaffinity = m.geom_conaffinity[self._object_geoms].copy()
+        self.delivered = np.zeros(scenario.n_objects, bool)
+        self.parked = np.zeros(scenario.n_objects, bool)
+        self.exit_time = np.full(scenario.n_objects, np.nan)
         self.on_substep: Callable[[float, np.ndarray], None] | None = None
         self._physics = physics
         physics.substep_hook = self._substep
@@ -170,7 +185,7 @@ class ConveyorTask(control.Task):
         x, y = xyz[:, 0], xyz[:, 1]
         outside = (x < -size) | (x > lx + size) | (y < -size) | (y > ly + size)
         outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
-        return outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP))
+        return (outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP))) & ~self.delivered
 
     def on_surface(self, physics) -> np.ndarray:
         """``(N,)`` bool, objects touching a panel's plate now (MuJoCo's contact list)."""
@@ -199,6 +214,11 @@ class ConveyorTask(control.Task):
         if key >= 0:
             physics.reset(key)
         self._z0 = self.object_xyz(physics)[:, 2].copy()
+        m = physics.model
+        m.geom_contype[self._object_geoms] = self._contype  # parking changed them
+        m.geom_conaffinity[self._object_geoms] = self._conaffinity
+        self.delivered[:] = self.parked[:] = False
+        self.exit_time[:] = np.nan
         self.tracker.reset(physics.data.time, self.object_xyz(physics)[:, :2])
         self.lost_ever = np.zeros(self.scenario.n_objects, bool)
         self.lost_at: dict[int, tuple[float, list[float]]] = {}
@@ -224,9 +244,41 @@ class ConveyorTask(control.Task):
         physics = self._physics
         d = physics.data
         xy = d.qpos[self._obj_q[:, :2]]
-        self.tracker.capture(d.time, xy)
+        if self.exit is None:
+            self.tracker.capture(d.time, xy)
+            if self.on_substep is not None:
+                self.on_substep(d.time, xy)
+            return
+        self._exits(physics)
+        # Delivered objects are out of play: the laws see NaN (they ignore them), the
+        # arrival bookkeeping sees them at the exit (they made it).
+        gone = self.delivered[:, None]
+        self.tracker.capture(d.time, np.where(gone, np.nan, xy))
         if self.on_substep is not None:
-            self.on_substep(d.time, xy)
+            self.on_substep(d.time, np.where(gone, np.asarray(self.exit.point), xy))
+
+    def _exits(self, physics) -> None:
+        """Deliver objects whose centre crossed the exit; park those past the chute's
+        start (no contacts, held still under the surface)."""
+        from lsan_mj.twin.model.params import PARK_DISTANCE
+
+        d, m, ex = physics.data, physics.model, self.exit
+        xyz = d.qpos[self._obj_q]
+        new = ~self.delivered & ex.crossed(xyz[:, :2])
+        if new.any():
+            self.delivered |= new
+            self.exit_time[new] = d.time
+        past = (xyz[:, ex.axis] - ex.edge) * (1.0 if ex.side else -1.0)
+        park = self.delivered & ~self.parked & (past > PARK_DISTANCE
+                                                * self.scenario.objects.size)
+        if park.any():
+            self.parked |= park
+            m.geom_contype[self._object_geoms[park]] = 0
+            m.geom_conaffinity[self._object_geoms[park]] = 0
+        if self.parked.any():
+            k = np.flatnonzero(self.parked)
+            d.qpos[self._obj_q[k]] = park_spot(self.layout)
+            d.qvel[self.addresses.object_qvel[k, None] + np.arange(6)] = 0.0
 
     def action_spec(self, physics) -> specs.BoundedArray:
         return self._action_spec
@@ -243,7 +295,8 @@ class ConveyorTask(control.Task):
             heights=self.actuator_heights(physics).copy())
 
     def get_reward(self, physics) -> float:
-        return float(self.inside_reference(self.object_xyz(physics)[:, :2]).mean())
+        inside = self.inside_reference(self.object_xyz(physics)[:, :2]) | self.delivered
+        return float(inside.mean())
 
     def get_termination(self, physics) -> float | None:
         return 0.0 if self.lost_ever.all() else None
@@ -441,6 +494,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
     """
     import controllers
     from lsan_mj import limits
+    from lsan_mj.exits import exit_summary
     from lsan_mj.trajectory import RunResult, Trajectory
     from lsan_mj.twin.creep import creep_floor
     from lsan_mj.twin.model import twin_actuators
@@ -471,13 +525,15 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         h = grid.copy()
         h[layout.actuator_mask] = ts.observation["heights"]
         rec["time"].append(physics.data.time)
-        rec["positions"].append(task.object_xyz(physics)[:, :2].copy())
+        rec["positions"].append(np.where(task.delivered[:, None], np.nan,
+                                         task.object_xyz(physics)[:, :2]))
         rec["velocities"].append(task.object_velocity(physics).copy())
         rec["observed"].append(obs)
         rec["commands"].append(cmd)
         rec["heights"].append(h)
         airborne.update(float(physics.data.time), task.on_surface(physics),
-                        task.lost_ever if hasattr(task, "lost_ever") else None)
+                        (task.lost_ever if hasattr(task, "lost_ever") else
+                         np.zeros(scenario.n_objects, bool)) | task.delivered)
         return cmd[layout.actuator_mask]
 
     tw = scenario.twin
@@ -496,7 +552,9 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         warn = physics.data.warning.number
         lost = getattr(task, "lost_at", {})
         summary.update(
-            final_positions=np.asarray(final).tolist(),
+            final_positions=[None if np.isnan(p).any() else p.tolist()
+                             for p in np.asarray(final, float)],
+            **exit_summary(task.exit_time, float(traj.time[-1]) if len(traj.time) else 0.0),
             sim_time=float(traj.time[-1]) if len(traj.time) else 0.0,
             wall_time=_time.perf_counter() - wall0,
             peak_actuator_force=monitor.peak_force if monitor else 0.0,

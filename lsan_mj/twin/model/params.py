@@ -69,6 +69,12 @@ EQ_SOLIMP = (0.95, 0.99, 0.001)  # near-rigid connects (MuJoCo docs, "solimp")
 WALL_PERIOD = 0.1
 WALL_PERIOD_MIN_STEPS = 20.0
 WALL_SOLIMP = (0.99, 0.99, 0.001)
+# Exit chute (ours, `lsan_mj.twin.model.walls._chute`): a frictionless ramp half a cell side
+# long, as wide as the opening, falling away at tan = 0.5 from z = 0 at the side; an object
+# that has left is parked (out of play) once its centre is PARK_DISTANCE past the side.
+CHUTE_LENGTH = 0.5  # share of the cell side
+CHUTE_SLOPE = 0.5  # tan of the ramp's fall
+PARK_DISTANCE = 2.0  # object sizes past the side
 # Puck (cylinder) half-height as a fraction of its radius: a puck 2 r wide, r/2 tall.
 PUCK_HALF_HEIGHT = 0.25
 # Share of an object's mass on its spinning shell; the rest sits on the damped carrier.
