@@ -848,7 +848,15 @@ def _summary_table(rows: list[tuple[dict, object]]) -> str:
             if s["objects_lost"] == len(s["arrival_times"]):
                 lines.append(f"twin: every object was lost by t = {s['sim_time']:.2f} s; the "
                              "run stopped there")
-    lines.append("inside: objects inside the reference cell at the end")
+    for s, scenario in rows:
+        if scenario.exit is not None and "delivered" in s:
+            times = [t for t in s["exit_times"] if t is not None]
+            last = f", last at {max(times):.2f} s" if times else ""
+            lines.append(f"exit: {s['delivered']}/{len(s['exit_times'])} objects delivered "
+                         f"through the exit{last}, {s['throughput']:.2f} objects/min")
+    lines.append("inside: objects inside the reference cell at the end (delivered ones "
+                 "count as inside)" if any(sc.exit is not None for _, sc in rows)
+                 else "inside: objects inside the reference cell at the end")
     return "\n".join(lines)
 
 
