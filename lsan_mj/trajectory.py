@@ -146,10 +146,17 @@ def _check_shapes(a: dict[str, np.ndarray]) -> None:
     if a["heights"].shape != c.shape:
         raise ValueError(f"its heights have shape {a['heights'].shape}, not {c.shape}")
     # Lengths in metres: finite and within the bound on scenario coordinates (velocities
-    # and observed may be NaN where unknown, e.g. a hardware log).
+    # and observed may be NaN where unknown, e.g. a hardware log; positions are NaN, both
+    # x and y, once an object has left through an exit, `lsan_mj.exits`).
     for key in ("positions", "commands", "heights"):
-        if not (np.abs(a[key]) <= 1e6).all():
-            raise ValueError(f"its {key} are not all finite and within 1e6 m")
+        v = a[key]
+        if key == "positions":
+            gone = np.isnan(v).all(-1, keepdims=True)
+            v = np.where(gone, 0.0, v)
+        if not (np.abs(v) <= 1e6).all():
+            raise ValueError(f"its {key} are not all finite and within 1e6 m"
+                             + (" (NaN, both x and y: out through an exit)"
+                                if key == "positions" else ""))
 
 
 @dataclasses.dataclass

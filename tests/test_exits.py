@@ -200,9 +200,18 @@ def test_the_path_law_takes_the_u_turn_out_through_the_exit(engine, tmp_path):
     out = tmp_path / "r.json"
     p = subprocess.run([sys.executable, "-m", "lsan_mj.cli", "run", str(tmp_path / "u.toml"),
                         "--engine", engine, "--out", str(out), "--quiet",
-                        "--plot", str(tmp_path / "p.png")], capture_output=True, text=True)
+                        "--plot", str(tmp_path / "p.png"), "--trajectory",
+                        str(tmp_path / "t.npz")], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     r = json.loads(out.read_text())
     assert r["delivered"] == 5 and all(t is not None and t < 14.0 for t in r["exit_times"])
     assert r["throughput"] == pytest.approx(5 / (14.0 / 60))
     assert (tmp_path / "p.png").stat().st_size > 10_000
+    # The saved trajectory (NaN after each exit) reads back and plots.
+    from lsan_mj.trajectory import Trajectory
+
+    traj = Trajectory.load(tmp_path / "t.npz")
+    assert np.isnan(traj.positions[-1]).all()
+    p = subprocess.run([sys.executable, "-m", "lsan_mj.cli", "plot", str(tmp_path / "t.npz"),
+                        "-o", str(tmp_path / "q.png")], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
