@@ -118,8 +118,9 @@ def exit_summary(exit_times: np.ndarray, sim_time: float) -> dict:
     objects per minute of the run). Without an exit: 0, all None, 0."""
     t = np.asarray(exit_times, float)
     done = np.isfinite(t)
+    n = int(done.sum())
     return {
-        "delivered": int(done.sum()),
+        "delivered": n,
         "exit_times": [float(v) if ok else None for v, ok in zip(t, done, strict=True)],
-        "throughput": float(done.sum() / (sim_time / 60.0)) if sim_time > 0 else 0.0,
+        "throughput": 60.0 * n / sim_time if n else 0.0,  # n > 0 needs sim_time > 0
     }

@@ -522,7 +522,10 @@ def test_to_dict_holds_every_setting():
     changed = {"gravity": sc.replace(gravity=1.0), "duration": sc.replace(duration=1.0),
                "max_step": sc.replace(max_step=0.01), "name": sc.replace(name="other"),
                "reference": sc.replace(reference=(0, 0)),
+               "exit": sc.replace(exit=(5.0, 0.0)),
                "layout": sc.replace(layout=Layout.grid(5, 6, cell_size=(2.0, 2.5)))}
+    for name, other in list(changed.items()):
+        assert other.to_toml() != base, name
     for name in top - set(changed):
         cfg = getattr(sc, name)
         for f in dataclasses.fields(cfg):

@@ -32,6 +32,7 @@ import numpy as np
 
 import controllers
 from lsan_mj.errors import UserError
+from lsan_mj.exits import exit_summary
 from lsan_mj.hw import protocol as p
 from lsan_mj.hw.link import Link, LinkDown
 from lsan_mj.metrics import ArrivalTracker
@@ -419,6 +420,8 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] | None = 
         "controller": scenario.controller.name,
         **arrivals.summary(0),
         "final_positions": obs[-1].tolist(),
+        # No exit sensing on the bridge: nothing counts as delivered (lsan_mj.exits).
+        **exit_summary(np.full(len(obs[-1]), np.nan), float(t_end)),
         "sim_time": float(t_end),
         "wall_time": float(wall_end),
         "port": config.port,

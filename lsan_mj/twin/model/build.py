@@ -123,7 +123,6 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     spec.add_material(name="panel", rgba=[0.85, 0.85, 0.8, 1.0])
     spec.add_material(name="rod", rgba=[0.3, 0.3, 0.35, 1.0])
     spec.add_material(name="wall", rgba=[0.6, 0.4, 0.3, 0.3])
-    spec.add_material(name="chute", rgba=[0.2, 0.7, 0.3, 0.8])
     spec.add_material(name="object", rgba=list(OBJECT_RGBA))
     world = spec.worldbody
     world.add_light(name="sun", pos=[layout.extent[0] / 2, layout.extent[1] / 2,

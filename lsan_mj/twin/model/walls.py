@@ -88,6 +88,7 @@ def _chute(spec: mujoco.MjSpec, scenario: Scenario, ex, thick: float) -> None:
     axis = [0.0, 1.0, 0.0] if ex.axis == 0 else [1.0, 0.0, 0.0]
     quat = [math.cos(tilt / 2)] + [math.sin(tilt / 2) * a for a in axis]
     wall_def, vis = spec.find_default("wall"), spec.find_default("visual")
+    spec.add_material(name="chute", rgba=[0.2, 0.7, 0.3, 0.8])
     spec.worldbody.add_geom(name="chute", default=wall_def, type=mujoco.mjtGeom.mjGEOM_BOX,
                             pos=centre, size=size, quat=quat)
     spec.worldbody.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX, pos=centre,
