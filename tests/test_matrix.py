@@ -74,6 +74,7 @@ def test_matrix_counts_a_stall_above_the_friction_angle_and_a_delivery_below(tmp
     (["--seeds", "1", "--mu", "-0.1"], "--mu -0.1: must be > 0"),
     (["--seeds", "1", "--laws", "single-cell"], "--laws 'single-cell': unknown"),
     (["--seeds", "1", "--stall-time", "0"], "--stall-time 0: must be > 0"),
+    (["--seeds", "999999999"], "at most 1000000 in one sweep"),
 ])
 def test_bad_input_is_one_line_and_exit_2(tmp_path, capsys, args, message):
     rc = cli.main(["validate", "prototype_t", "--out", str(tmp_path), "--quiet", *args])

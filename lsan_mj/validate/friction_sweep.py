@@ -414,7 +414,7 @@ def run_command(scenario: sc.Scenario, out, *, mus: Sequence[float] | None = Non
 
     from lsan_mj.io import write_json
     from lsan_mj.validate import checks, tables
-    from lsan_mj.validate.sweep import run_sweep
+    from lsan_mj.validate.sweep import check_size, run_sweep
 
     mus = list(mus) if mus is not None else [scenario.objects.friction]
     shapes = list(shapes) if shapes is not None else [scenario.objects.shape]
@@ -426,6 +426,8 @@ def run_command(scenario: sc.Scenario, out, *, mus: Sequence[float] | None = Non
         checks.positive("--slopes", slopes)
     checks.choices("--laws", laws, ("funnel", "distributed", "wave"))
     checks.choices("--contact", [contact], tuple(sc.CONTACT_MODES))
+    check_size(len(mus) * len(shapes) * len(splits) * len(slopes or DEFAULT_RATIOS),
+               "--mu x --shapes x --splits x --slopes")
     out = Path(out)
     points = grid(mus, shapes, splits, slopes)
     settings = {"command": "friction-sweep", "scenario": scenario.to_toml(), "contact": contact,

@@ -154,11 +154,12 @@ def run_command(scenario: sc.Scenario, out, *, seeds: int, mus: Sequence[float] 
     from lsan_mj.errors import UserError
     from lsan_mj.io import write_json
     from lsan_mj.validate import checks, tables
-    from lsan_mj.validate.sweep import run_sweep
+    from lsan_mj.validate.sweep import check_size, run_sweep
 
     if seeds < 1:
         raise UserError(f"--seeds {seeds}: must be >= 1 (the grid would be empty)")
     mus = list(mus) if mus is not None else [scenario.objects.friction]
+    check_size(seeds * len(laws) * (len(mus) + 1), "--laws x (--mu + analytic) x --seeds")
     checks.positive("--mu", mus)
     checks.choices("--laws", laws, LAWS)
     checks.choices("--contact", [contact], tuple(sc.CONTACT_MODES))

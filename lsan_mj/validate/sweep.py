@@ -36,12 +36,16 @@ from typing import Any
 from lsan_mj.errors import UserError
 from lsan_mj.io import atomic_open
 
-__all__ = ["RESULTS", "MANIFEST", "point_key", "read_results", "run_sweep", "SweepInterrupted"]
+__all__ = ["RESULTS", "MANIFEST", "MAX_POINTS", "check_size", "point_key", "read_results",
+           "run_sweep", "SweepInterrupted"]
 
 RESULTS = "results.jsonl"
 MANIFEST = "sweep.json"
 _MANIFEST_VERSION = 1
 
+MAX_POINTS = 1_000_000
+"""Points in one sweep: a results.jsonl line is about 0.5 kB, so 0.5 GB of results, and a
+break-away point costs about 10 ms of a core (README "Benchmarks"): three core-hours."""
 CONNECT_TIMEOUT = "10s"
 """How long `run_sweep` waits for a Dask scheduler (distributed's time string)."""
 
@@ -55,6 +59,13 @@ class SweepInterrupted(KeyboardInterrupt):
         super().__init__(f"interrupted: {done} of {total} points done in {out / RESULTS}; "
                          "run the same command with --resume to finish")
         self.done, self.total, self.out = done, total, out
+
+
+def check_size(n: int, what: str) -> None:
+    """`UserError` when a sweep of ``n`` points (``what``: how it is made) is too big."""
+    if n > MAX_POINTS:
+        raise UserError(f"the sweep has {n} points ({what}); at most {MAX_POINTS} in one "
+                        "sweep: split it into several --out folders")
 
 
 def point_key(point: dict) -> str:
@@ -168,6 +179,7 @@ def run_sweep(fn: TaskFn, points: Sequence[dict], out: str | Path, *, settings: 
       SweepInterrupted: on Ctrl-C, after the finished points are written.
     """
     out = Path(out)
+    check_size(len(points), "as given")
     unique = {point_key(p): p for p in points}
     if not unique:
         raise UserError("the sweep's grid is empty: give at least one value on every axis")
