@@ -226,3 +226,63 @@ def test_emulate_on_a_pty_prints_its_device_and_ends(capsys):
     out = capsys.readouterr().out
     assert code == 0
     assert re.search(r"on /dev/pts/\d+$", out.strip())
+
+
+def test_delivery_over_rfc2217():
+    """rfc2217:// (a serial port shared over the network, RFC 2217): pyserial's own
+    PortManager serves the emulator's line; the host reaches it through serial_for_url."""
+    import socket
+
+    import serial
+    from serial import rfc2217
+
+    from lsan_mj.hw import host
+    from lsan_mj.hw.endpoint import SocketEndpoint
+
+    scenario = sc.load(SCENARIO)
+    ep = SocketEndpoint("127.0.0.1", 0)
+    emu = Emulator(scenario, ep, time_scale=float(SCALE))
+    done = threading.Event()
+    th = threading.Thread(target=emu.serve, kwargs={"until": done.is_set}, daemon=True)
+    th.start()
+    srv = socket.create_server(("127.0.0.1", 0))
+
+    def bridge():
+        conn, _ = srv.accept()
+        line = serial.serial_for_url(ep.address, timeout=0.01)
+        manager = rfc2217.PortManager(line, type("W", (), {"write": conn.sendall})())
+
+        def device_to_host():
+            try:
+                while not done.is_set():
+                    data = line.read(4096)
+                    if data:
+                        conn.sendall(b"".join(manager.escape(data)))
+            except (OSError, serial.SerialException):  # either end closed
+                pass
+
+        threading.Thread(target=device_to_host, daemon=True).start()
+        conn.settimeout(0.05)
+        try:
+            while not done.is_set():
+                try:
+                    data = conn.recv(4096)
+                except TimeoutError:
+                    continue
+                if not data:
+                    break
+                line.write(b"".join(manager.filter(data)))
+        except (OSError, serial.SerialException):
+            pass
+
+    threading.Thread(target=bridge, daemon=True).start()
+    url = f"rfc2217://127.0.0.1:{srv.getsockname()[1]}"
+    try:
+        r = host.run(scenario, host.HostConfig(port=url, time_scale=float(SCALE), duration=20,
+                                               stop_when_converged=1.0)).summary
+    finally:
+        done.set()
+        th.join(5)
+        srv.close()
+        ep.close()
+    assert r["converged_at"] is not None and r["bad_frames"] == 0 and r["acks"] > 10

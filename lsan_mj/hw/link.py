@@ -9,6 +9,9 @@ caller handles them all one way.
 from __future__ import annotations
 
 import contextlib
+import io
+import select
+import time
 
 import serial
 
@@ -18,6 +21,12 @@ BAUDRATE = 115200
 """bit/s on a real UART. The Uno's 16 MHz clock makes 115200 baud with U2X = 1, UBRR = 16 at
 +2.1 % error (ATmega328P datasheet, "Examples of Baud Rate Setting"), within 8N1's
 tolerance; the Arduino core picks exactly that setting."""
+
+
+POLL = 0.001
+"""s between polls of a port without a file to wait on (socket://, rfc2217://, loop://)."""
+WRITE_TIMEOUT = 1.0
+"""s. A write that blocks this long (a line that stopped draining) counts as a lost line."""
 
 
 class LinkDown(Exception):
@@ -31,6 +40,7 @@ class Link:
         self.url = url
         self.baudrate = baudrate
         self._port: serial.SerialBase | None = None
+        self._fd: int | None = None
 
     @property
     def is_open(self) -> bool:
@@ -42,13 +52,22 @@ class Link:
         self.close()
         try:
             port = serial.serial_for_url(self.url, baudrate=self.baudrate, timeout=0,
-                                         write_timeout=1.0)
+                                         do_not_open=True)
+            if not self.url.startswith("rfc2217://"):  # pyserial's rfc2217 has none
+                port.write_timeout = WRITE_TIMEOUT
+            port.open()
         except serial.SerialException as e:
             raise LinkDown(str(e)) from None
         except OSError as e:
             raise LinkDown(f"{e.strerror or e}") from None
+        except NotImplementedError as e:
+            raise LinkDown(f"this kind of port cannot be used here ({e})") from None
         with contextlib.suppress(serial.SerialException, OSError, NotImplementedError):
             port.reset_input_buffer()
+        try:
+            self._fd = port.fileno()
+        except (AttributeError, OSError, ValueError, io.UnsupportedOperation):
+            self._fd = None
         self._port = port
 
     def close(self) -> None:
@@ -58,15 +77,24 @@ class Link:
         self._port = None
 
     def read(self, timeout: float) -> bytes:
-        """Bytes that arrive within ``timeout`` s (returns as soon as some do)."""
+        """Bytes that arrive within ``timeout`` s (returns as soon as some do).
+
+        The port stays non-blocking (changing pyserial's timeout reconfigures the port, which
+        rfc2217:// does over the network); the wait is a select on the port's file where it
+        has one (a tty or pty), else a poll every `POLL` s.
+        """
         port = self._require()
+        deadline = time.monotonic() + max(0.0, timeout)
         try:
-            port.timeout = max(0.0, timeout)
-            first = port.read(1)
-            if not first:
-                return b""
-            port.timeout = 0
-            return first + port.read(65536)
+            while True:
+                data = port.read(65536)
+                left = deadline - time.monotonic()
+                if data or left <= 0:
+                    return data
+                if self._fd is not None:
+                    select.select([self._fd], [], [], left)
+                else:
+                    time.sleep(min(POLL, left))
         except (serial.SerialException, OSError) as e:
             self.close()
             raise LinkDown(f"read failed: {e}") from None
