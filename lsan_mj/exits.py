@@ -2,8 +2,9 @@
 
 ``[reference] exit`` names a point on a side of the reference cell that no other cell
 shares ("south", "east", "north", "west": that side's midpoint; or ``[x, y]`` metres).
-The wall there has an opening `OPENING` of the side long, centred on the point (clipped
-to the side). An object whose centre crosses the side inside the opening has left the
+The wall there has an opening `OPENING` of the side long, centred on the point (shifted
+to stay on the side): today the whole side, so the point only says where the path law
+aims. An object whose centre crosses the side inside the opening has left the
 surface: it is delivered, at that instant, and out of play (both engines).
 Pure numpy; shared by the scenario checks, both engines, the laws' callers and the plots.
 """
@@ -18,9 +19,10 @@ from lsan_mj.layout import Layout
 
 __all__ = ["Exit", "OPENING", "SIDES", "exit_summary", "resolve"]
 
-OPENING = 0.5
-"""Length of the opening as a share of the cell side (ours: wide enough for objects of
-up to a quarter of the cell, narrow enough that the point matters)."""
+OPENING = 1.0
+"""Length of the opening as a share of the cell side (ours: the whole side; measured on
+prototype_t_exit's twin, an opening of half the side left both objects pressed against
+the wall beside it, since the paper's laws do not steer along the side)."""
 
 SIDES = {"west": (0, 0), "east": (0, 1), "south": (1, 0), "north": (1, 1)}
 """Side name -> ``(axis, side)``: axis 0 = x, 1 = y; side 0 = the low edge, 1 = the high."""
@@ -99,7 +101,8 @@ def resolve(layout: Layout, reference: tuple[int, int], value) -> Exit:
                          + allowed)
     other = 1 - axis
     half = OPENING * size[other] / 2
-    span = (max(lo[other], point[other] - half), min(hi[other], point[other] + half))
+    centre = min(max(point[other], lo[other] + half), hi[other] - half)  # kept on the side
+    span = (centre - half, centre + half)
     return Exit(point=(float(point[0]), float(point[1])), axis=axis, side=side,
                 edge=float(point[axis]), span=(float(span[0]), float(span[1])))
 

@@ -254,6 +254,7 @@ class Layout:
         east and north margins belong to the last cell.
         """
         xy = np.asarray(xy, float)
+        xy = np.where(np.isfinite(xy), xy, -1.0)  # NaN (out of play): on no cell
         ij = np.floor(xy / np.array(self.cell_size)).astype(int)
         ij -= xy == np.array(self.extent)  # the east and north margins close the last cell
         inside = (ij >= 0).all(-1) & (ij < np.array([self.n, self.m])).all(-1)

@@ -47,9 +47,9 @@ def test_exit_names_and_points():
     lay = Layout.from_text("#.#\n#.#\n###")
     ex = resolve(lay, (2, 2), "north")
     assert ex.point == (5.0, 6.0) and (ex.axis, ex.side) == (1, 1)
-    assert ex.span == (4.5, 5.5)  # half the side, centred
+    assert ex.span == (4.0, 6.0)  # the whole side (OPENING = 1)
     ex = resolve(lay, (2, 2), [4.2, 6.0])
-    assert ex.point == (4.2, 6.0) and ex.span == (4.0, 4.7)  # clipped to the side
+    assert ex.point == (4.2, 6.0) and ex.span == (4.0, 6.0)  # kept on the side
     ex = resolve(lay, (2, 2), "west")  # the hole's side is a wall too
     assert ex.point == (4.0, 5.0) and (ex.axis, ex.side) == (0, 0)
 
@@ -93,7 +93,7 @@ def test_the_analytic_engine_removes_an_object_at_the_exact_crossing():
     """One cell, exit east: the law's surface is level, so the cell tilts by the whole
     stroke towards the exit (theta = atan(l / W)); a box at rest at x0 then follows
     x = x0 + a E2(t), a = g cos(theta) sin(theta) (eq. eom), and leaves at x = W."""
-    s = _one_cell(positions="[[1.0, 1.0], [1.0, 0.2]]")  # the second: beside the opening
+    s = _one_cell(positions="[[1.0, 1.0], [1.0, 0.2]]")  # the second: near the SE corner
     out = analytic.run(s)
     w, l_ = s.layout.width, s.layout.stroke
     theta = math.atan(l_ / w)
@@ -108,14 +108,13 @@ def test_the_analytic_engine_removes_an_object_at_the_exact_crossing():
         mid = (lo + hi) / 2
         lo, hi = (mid, hi) if x(mid) < w else (lo, mid)
     summary = out.summary
-    assert summary["delivered"] == 1
+    assert summary["delivered"] == 2
     assert abs(summary["exit_times"][0] - lo) < 1e-9
-    assert summary["exit_times"][1] is None  # bounced off the wall beside the opening
-    assert summary["throughput"] == pytest.approx(1 / (3.0 / 60))
+    assert summary["exit_times"][1] == summary["exit_times"][0]  # the whole side is open
+    assert summary["throughput"] == pytest.approx(2 / (3.0 / 60))
     traj = out.trajectory
     after = traj.time > summary["exit_times"][0]
-    assert np.isnan(traj.positions[after, 0]).all()
-    assert np.isfinite(traj.positions[:, 1]).all()
+    assert np.isnan(traj.positions[after]).all() and np.isfinite(traj.positions[~after]).all()
     assert summary["final_positions"][0] is None
     assert summary["arrival_times"][0] == 0.0  # delivered objects count as arrived
 
@@ -126,7 +125,7 @@ def test_the_twin_delivers_through_the_opening_and_parks(tmp_path):
     s = _one_cell(positions="[[1.0, 1.0], [1.0, 0.2]]", tau=0.5, duration=3.0)
     twin = environment.run(s).summary
     ana = analytic.run(s).summary
-    assert twin["delivered"] == 1 and twin["exit_times"][1] is None
+    assert twin["delivered"] == 2
     # A frictionless box slides like the paper's point mass; the lag is in both engines
     # (0.5 s: the tip decelerates at most l / tau^2 = 4 m/s^2 < g, the box stays on).
     # Measured 5.7 % later on the twin, whose panel turns under the box while the lag
@@ -215,3 +214,19 @@ def test_the_path_law_takes_the_u_turn_out_through_the_exit(engine, tmp_path):
     p = subprocess.run([sys.executable, "-m", "lsan_mj.cli", "plot", str(tmp_path / "t.npz"),
                         "-o", str(tmp_path / "q.png")], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
+
+
+def test_the_coulomb_engine_delivers_through_the_exit_too():
+    """prototype_t_coulomb with an exit and one object at home: no stall on the exit tilt
+    (tan 0.33 > mu 0.3), and out-of-play objects raise no warning (NaN handled)."""
+    import warnings
+
+    text = sc.load("prototype_t_coulomb").text.replace(
+        "cell = [2, 2]         # the bar's middle cell", 'cell = [2, 2]\nexit = "north"')
+    text = text.replace("positions = [[0.15, 0.45], [0.75, 0.45]]", "positions = [[0.45, 0.45]]")
+    s = sc.parse(text).replace(duration=8.0)
+    assert s.exit is not None and s.n_objects == 1
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        out = analytic.run(s).summary
+    assert out["delivered"] == 1 and 0 < out["exit_times"][0] < 8.0
