@@ -230,3 +230,15 @@ def test_the_coulomb_engine_delivers_through_the_exit_too():
         warnings.simplefilter("error")
         out = analytic.run(s).summary
     assert out["delivered"] == 1 and 0 < out["exit_times"][0] < 8.0
+
+
+def test_prototype_t_exit_delivers_on_the_twin_in_friction_mode():
+    """The issue's done-when: every object out through the exit, creep-free contacts,
+    and no alert (the drop off the edge onto the chute is not an airborne fault)."""
+    from lsan_mj.twin import environment
+
+    s = sc.load("prototype_t_exit").replace(duration=8.0)
+    assert s.twin.contact == "friction"
+    out = environment.run(s).summary
+    assert out["delivered"] == 2 and all(t < 8.0 for t in out["exit_times"])
+    assert out["objects_lost"] == 0 and out["alerts"] == [] and out["airborne"] == []

@@ -412,9 +412,14 @@ class _Airborne:
         self.long: list[dict[str, float | int]] = []
         self.t = 0.0
 
-    def update(self, t: float, touching: np.ndarray, lost: np.ndarray | None) -> None:
+    def update(self, t: float, touching: np.ndarray, lost: np.ndarray | None,
+               delivered: np.ndarray | None = None) -> None:
         self.t = t
+        if delivered is not None:  # left through the exit: its drop off the edge is no fault
+            self.since[delivered] = np.nan
         off = ~touching if lost is None else ~touching & ~lost  # lost ones are counted lost
+        if delivered is not None:
+            off &= ~delivered
         start = off & np.isnan(self.since)
         self.since[start] = t
         for k in np.flatnonzero(~off & ~np.isnan(self.since)):
@@ -532,8 +537,8 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         rec["commands"].append(cmd)
         rec["heights"].append(h)
         airborne.update(float(physics.data.time), task.on_surface(physics),
-                        (task.lost_ever if hasattr(task, "lost_ever") else
-                         np.zeros(scenario.n_objects, bool)) | task.delivered)
+                        task.lost_ever if hasattr(task, "lost_ever") else None,
+                        task.delivered)
         return cmd[layout.actuator_mask]
 
     tw = scenario.twin
