@@ -220,12 +220,12 @@ def test_silent_device_at_start_is_one_line_exit_2(capsys):
     url = f"socket://127.0.0.1:{srv.getsockname()[1]}"
     try:
         code = cli.main(["hw", "run", str(DATA / "hw_prototype.toml"), "--port", url,
-                         "--connect-timeout", "0.5"])
+                         "--connect-timeout", "1.2", "--timeout", "0.3"])
     finally:
         srv.close()
     assert code == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "no answer to HELLO within 0.5 s" in err[0]
+    assert len(err) == 1 and "no answer to HELLO within 1.2 s" in err[0]
 
 
 def test_other_protocol_version_is_refused_by_name():

@@ -337,7 +337,8 @@ def run(scenario, config: HostConfig, *, report: Callable[[str], None] | None = 
                 t, wall = clock()
                 for item in items:
                     on_message(item, t, wall)
-                if state != "down" and wall - last_rx > config.timeout:
+                # (Before the first handshake the HELLO retries and connect_timeout rule.)
+                if state != "down" and ever_ready and wall - last_rx > config.timeout:
                     lose(f"no frame for {config.timeout:g} s", t)
             else:
                 time.sleep(wait)
