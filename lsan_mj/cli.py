@@ -922,7 +922,8 @@ def _sweep_commands(sub) -> None:
     p.add_argument("--stall-time", type=float, default=10.0,
                    help="an object at rest outside the reference cell this long is a stall, "
                    "s (default: %(default)s)")
-    p.add_argument("--duration", type=float, default=None, help="override [run] duration, s")
+    p.add_argument("--duration", type=_number(**_DURATION), default=None,
+                   help="override [run] duration, s")
     _runner_args(p)
     p.set_defaults(func=_cmd_validate)
 
@@ -933,6 +934,11 @@ def _cmd_validate(args) -> int:
     from lsan_mj.validate.sweep import SweepInterrupted
 
     scenario = sc.load(args.scenario)
+    if args.seeds > 10_000:  # each seed is a twin run per law and friction level
+        from lsan_mj.errors import UserError
+
+        raise UserError(f"--seeds {args.seeds}: at most 10000 (each seed runs the twin once "
+                        "per law and friction level)")
     try:
         matrix.run_command(scenario, args.out, seeds=args.seeds, mus=args.mu, laws=args.laws,
                            contact=args.contact, stall_time=args.stall_time,
@@ -969,6 +975,9 @@ def _runner_kwargs(args) -> dict:
             raise UserError(f"{flag} {v}: must be >= 1")
     if args.jobs == 0 or args.jobs < -1:
         raise UserError(f"--jobs {args.jobs}: must be >= 1, or -1 for every core")
+    from lsan_mj import io
+
+    io.check_output_dir(args.out, "--out")  # before any work
     return dict(nthread=args.threads, n_jobs=args.jobs, batch=args.batch,
                 scheduler=args.scheduler, resume=args.resume, progress=not args.quiet)
 
