@@ -934,11 +934,6 @@ def _cmd_validate(args) -> int:
     from lsan_mj.validate.sweep import SweepInterrupted
 
     scenario = sc.load(args.scenario)
-    if args.seeds > 10_000:  # each seed is a twin run per law and friction level
-        from lsan_mj.errors import UserError
-
-        raise UserError(f"--seeds {args.seeds}: at most 10000 (each seed runs the twin once "
-                        "per law and friction level)")
     try:
         matrix.run_command(scenario, args.out, seeds=args.seeds, mus=args.mu, laws=args.laws,
                            contact=args.contact, stall_time=args.stall_time,
