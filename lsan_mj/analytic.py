@@ -116,6 +116,7 @@ def simulate(
     static_friction: float | np.ndarray | None = None,
     footprint: float = 0.0,
     exit: Exit | None = None,
+    spawn_times: np.ndarray | None = None,
     record: bool = True,
     progress: Callable[[float], None] | None = None,
 ) -> BatchRollout:
@@ -149,6 +150,11 @@ def simulate(
         path meets the exit side inside the opening leaves at that instant (an event,
         like a wall hit): its exit time is kept, and from then on its position is NaN
         (out of play: the laws ignore it) and its velocity 0.
+      spawn_times: ``(N,)`` s, shared by the batch: object ``k`` is out of play (NaN
+        position, ignored by the laws) until ``spawn_times[k]``, then put at rest at its
+        ``positions`` entry at exactly that time (a continuous feed, `lsan_mj.feed`; the
+        integration is cut there, which changes no other trajectory). None: every
+        object from t = 0.
       record: keep the sampled time series.
       progress: called with the simulated time now and then.
     """
@@ -178,6 +184,16 @@ def simulate(
         stepper = CoulombStepper(layout, gravity, b, x0, reference, period, friction=mu,
                                  static_friction=mu_s, footprint=footprint)
     stepper.exit = exit
+    # Continuous feed: objects not yet in play, in spawn order (`spawn`).
+    spawn_at = np.zeros(nobj) if spawn_times is None else np.asarray(spawn_times, float)
+    if spawn_at.shape != (nobj,):
+        raise ValueError(f"spawn_times must be ({nobj},), got {spawn_at.shape}")
+    order = np.argsort(spawn_at, kind="stable")
+    order = order[spawn_at[order] > 0]
+    spawn_xy = x0.copy()
+    if len(order):
+        stepper.hold_out(_every_run(order, bsz, nobj))
+    queue = [0]  # next entry of `order` to spawn
     x, v = stepper.x.reshape(bsz, nobj, 2), stepper.v.reshape(bsz, nobj, 2)  # views
     arrivals = ArrivalTracker(layout, reference, (bsz, nobj))
     arrivals.observe(0.0, x)
@@ -205,7 +221,37 @@ def simulate(
     rows_none, unchanged = np.zeros(0, int), np.zeros(bsz, bool)
     done = -1  # the last control instant recorded
 
+    def spawn(t: float) -> None:
+        """Put in play every object whose spawn time is at or before ``t``."""
+        q = queue[0]
+        stop = q
+        while stop < len(order) and spawn_at[order[stop]] <= t + TIME_EPS:
+            stop += 1
+        if stop == q:
+            return
+        objs = order[q:stop]
+        queue[0] = stop
+        stepper.spawn(_every_run(objs, bsz, nobj), spawn_xy[:, objs].reshape(-1, 2), t)
+        inside = arrivals.inside.copy()
+        now = arrivals.is_inside(spawn_xy[:, objs])
+        inside[:, objs] = now
+        entered = np.zeros_like(inside)
+        entered[:, objs] = now
+        arrivals.update(t, inside, entered=entered)
+
+    def next_spawn() -> float:
+        return spawn_at[order[queue[0]]] if queue[0] < len(order) else math.inf
+
     def advance(ta: float, tb: float, t_end: float) -> None:
+        # Cut at the feed's spawn instants: the objects enter at exactly their time.
+        while next_spawn() < tb - TIME_EPS:
+            ts = max(next_spawn(), ta)
+            advance_cut(ta, ts, t_end)
+            spawn(ts)
+            ta = ts
+        advance_cut(ta, tb, t_end)
+
+    def advance_cut(ta: float, tb: float, t_end: float) -> None:
         # Cut at the tracker's sample instants (closed forms: the cut changes nothing).
         while seeing and camera.next_capture < tb - TIME_EPS:
             tc = max(camera.next_capture, ta)
@@ -225,6 +271,8 @@ def simulate(
     try:
         for k in range(steps + 1):
             t0 = k * period if k < steps else t_final
+            if k < steps:
+                spawn(t0)  # at a control instant: before the law looks
             if seeing:
                 camera.capture(t0, x)
                 seen = camera.observe(t0)
@@ -317,28 +365,34 @@ def run(scenario, *, progress: Callable[[float], None] | None = None) -> RunResu
     start = _time.perf_counter()
     c, act = scenario.controller, scenario.actuators
     mu, mu_s, b = scenario.analytic.coefficients(scenario.objects)
+    from lsan_mj.feed import pool
+
+    spawn_times, positions = pool(scenario)
     try:
         out = simulate(
-            scenario.layout, controllers.make(scenario), scenario.objects.positions[None],
+            scenario.layout, controllers.make(scenario), positions[None],
             reference=scenario.reference, duration=scenario.duration, period=c.period,
             gravity=scenario.gravity, viscous_friction=b,
             time_constant=act.time_constant, speed_limit=act.speed_limit,
             max_step=scenario.max_step, start=act.start, tracker=scenario.tracker,
             friction=mu, static_friction=mu_s, footprint=scenario.analytic.footprint,
             exit=scenario.exit_opening(),
-        progress=progress,
+            spawn_times=spawn_times if scenario.feed is not None else None,
+            progress=progress,
         )
     except Interrupted as e:
         if e.partial is None:
             raise
-        result = _result(scenario, e.partial, _time.perf_counter() - start, mu, mu_s, b)
+        result = _result(scenario, e.partial, _time.perf_counter() - start, mu, mu_s, b,
+                         spawn_times)
         result.summary["interrupted"] = str(e)
         raise Interrupted(str(e), time=e.time, trajectory=result.trajectory,
                           summary=result.summary) from None
-    return _result(scenario, out, _time.perf_counter() - start, mu, mu_s, b)
+    return _result(scenario, out, _time.perf_counter() - start, mu, mu_s, b, spawn_times)
 
 
-def _result(scenario, out: BatchRollout, wall: float, mu, mu_s, b) -> RunResult:
+def _result(scenario, out: BatchRollout, wall: float, mu, mu_s, b,
+            spawn_times=None) -> RunResult:
     """The trajectory and the result summary of a rollout of ``scenario``."""
     summary = {
         "engine": "analytic",
@@ -359,13 +413,25 @@ def _result(scenario, out: BatchRollout, wall: float, mu, mu_s, b) -> RunResult:
     meta = {"engine": "analytic", "name": scenario.name, "scenario": scenario.to_toml(),
             "summary": summary}
     result = RunResult(out.trajectory(0, meta=meta), summary)
-    if mu is not None:
+    stalls = None
+    if mu is not None or scenario.feed is not None:
         # An object stuck by static friction outside the reference cell is a stall, not a
         # slow delivery (the one definition every report uses).
         from lsan_mj.validate.stall import stalls_of
 
-        summary["stalls"] = [st.to_dict() for st in stalls_of(result, scenario)]
+        stalls = stalls_of(result, scenario)
+        summary["stalls"] = [st.to_dict() for st in stalls]
+    if scenario.feed is not None:
+        from lsan_mj.feed import feed_summary
+
+        summary.update(feed_summary(spawn_times, out.exit_times[0], float(out.time[-1]),
+                                    out.time, stalls=stalls))
     return result
+
+
+def _every_run(objs: np.ndarray, bsz: int, nobj: int) -> np.ndarray:
+    """Flat stepper indices ``(B * len(objs),)`` of objects ``objs`` in every run."""
+    return (np.arange(bsz)[:, None] * nobj + np.asarray(objs)[None]).reshape(-1)
 
 
 def _actuate(h, command, dt, tau, vmax):
@@ -423,6 +489,23 @@ class _Stepper:
         self.exit: Exit | None = None  # the reference cell's exit (`simulate` sets it)
         self.exit_time = np.full(len(self.b), np.nan)  # s, when each object left; NaN: not
 
+    def hold_out(self, idx: np.ndarray) -> None:
+        """Take objects ``idx`` out of play (not yet fed): NaN position, no motion, as
+        after an exit; the laws ignore them."""
+        self.x[idx], self.v[idx] = np.nan, 0.0
+        self.xa[idx], self.va[idx], self.aa[idx] = np.nan, 0.0, 0.0
+
+    def spawn(self, idx: np.ndarray, xy: np.ndarray, t: float) -> None:
+        """Put objects ``idx`` in play at rest at ``xy (len(idx), 2)`` at time ``t``; they
+        are anchored on the surface under them at their first advance (from ``t``)."""
+        self.x[idx], self.v[idx] = xy, 0.0
+        self.ij[idx] = self.layout.cell_of(xy)
+        self.xa[idx], self.va[idx], self.aa[idx] = xy, 0.0, np.nan
+        self.ta[idx] = t
+        self._set_bounds(idx)
+        self.stale[idx] = True
+        self.crossed[self.run_of[idx]] = True  # the laws look again
+
     def set_surface(self, heights: np.ndarray, rows: np.ndarray | None = None) -> None:
         """Hold the surface ``heights (B, n+1, m+1)`` (only runs ``rows`` if given)."""
         lay = self.layout
@@ -456,6 +539,7 @@ class _Stepper:
         """
         a = self._forcing(idx)
         x, v, ij = self.x[idx], self.v[idx], self.ij[idx]
+        a = np.where(np.isnan(x), 0.0, a)  # out of play (not yet fed, or gone): no motion
         lo, hi = ij * self.size, (ij + 1) * self.size
         open_ = self.open[ij[:, 0], ij[:, 1]]
         rest = (((x <= lo) & ~open_[..., 0] & (v <= REST_SPEED) & (a < 0))

@@ -203,6 +203,9 @@ class Scenario:
     """``[reference] exit``: a point on a wall side of the reference cell, metres, where
     objects leave the surface (`lsan_mj.exits`); None: no exit (objects stay)."""
     objects: ObjectsConfig
+    feed: Any = None
+    """``[feed]``: a `lsan_mj.feed.FeedConfig` (objects put on the surface during the run),
+    or None."""
     actuators: ActuatorConfig = ActuatorConfig()
     twin: TwinConfig = TwinConfig()
     tracker: TrackerConfig = TrackerConfig()
@@ -274,6 +277,7 @@ class Scenario:
                           **({} if self.exit is None else {"exit": list(self.exit)})},
             "controller": table(self.controller),
             "objects": objects,
+            **({} if self.feed is None else {"feed": self.feed.to_dict()}),
             "actuators": table(self.actuators),
             "physics": {"gravity": self.gravity},
             "run": run,
@@ -404,7 +408,7 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
     },
     "objects": {
         "positions": (None, None),  # checked in _positions
-        "count": (None, _num(1, limits.MAX_OBJECTS, integer=True)),
+        "count": (None, _num(0, limits.MAX_OBJECTS, integer=True)),
         "seed": (0, _INT_SEED),
         # b_f 1/s (paper: 0.1); 1000/s stops an object within a millisecond.
         "viscous_friction": (_default(ObjectsConfig, "viscous_friction"),
@@ -426,6 +430,13 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "force_limit": (_default(ActuatorConfig, "force_limit"),  # Firgelli L12-I: 43
                         _num(1e-6, 1e9, unit="N", or_zero=True)),
         "start": (_default(ActuatorConfig, "start"), _choice(START_STATES)),
+    },
+    # Continuous feed (lsan_mj.feed); inlets checked in parse.
+    "feed": {
+        "rate": (None, _num(0.0, 1e3, lo_open=True, unit="objects/s")),
+        "inlets": (None, None),
+        "until": (None, _num(0.0, limits.MAX_DURATION, lo_open=True, unit="s")),
+        "seed": (0, _INT_SEED),
     },
     # 0 to 1000 m/s^2: Jupiter's surface gravity is 24.8 m/s^2.
     "physics": {"gravity": (_default(Scenario, "gravity"),
@@ -588,7 +599,8 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     if controller.target is not None and not layout.contains(np.array(controller.target)):
         raise fail("[controller] target", list(controller.target), "must lie on the cell")
 
-    positions = _positions(obj, layout, fail)
+    feed = _feed(cfg["feed"], "feed" in raw, layout, fail)
+    positions = _positions(obj, layout, fail, feed=feed is not None)
     if ctl["name"] == "single-cell" and len(positions) != 1:
         raise fail("[objects] count", len(positions), "single-cell drives exactly one object")
     objects = ObjectsConfig(
@@ -600,7 +612,7 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     duration = cfg["run"]["duration"]
     scenario = Scenario(
         layout=layout, reference=ref0, controller=controller, exit=exit_point,
-        objects=objects, actuators=ActuatorConfig(**cfg["actuators"]),
+        objects=objects, feed=feed, actuators=ActuatorConfig(**cfg["actuators"]),
         twin=_twin(cfg["twin"]),
         tracker=TrackerConfig(**cfg["tracker"]),
         analytic=_analytic(cfg["analytic"], cfg["objects"], fail),
@@ -686,9 +698,47 @@ def _layout(s, source, fail) -> Layout:
         raise ScenarioError(f"{source}: [surface]: {e}") from None
 
 
-def _positions(obj, layout, fail) -> np.ndarray:
+def _feed(f, given: bool, layout, fail):
+    """The `lsan_mj.feed.FeedConfig` of ``[feed]``, or None when the table is absent."""
+    if not given:
+        return None
+    from lsan_mj.feed import FeedConfig
+
+    for key in ("rate", "inlets", "until"):
+        if f[key] is None:
+            raise fail(f"[feed] {key}", "missing", "a [feed] needs rate (objects/s), inlets "
+                       "([[x, y], ...] m or \"random\") and until (s)")
+    inlets = f["inlets"]
+    if inlets != "random":
+        ok = (isinstance(inlets, list) and 0 < len(inlets) <= limits.MAX_OBJECTS and all(
+            isinstance(q, list) and len(q) == 2 and all(
+                isinstance(v, int | float) and not isinstance(v, bool) and math.isfinite(v)
+                for v in q) for q in inlets))
+        if not ok:
+            raise fail("[feed] inlets", inlets, "must be \"random\" or a list of [x, y] "
+                       "points in metres")
+        pos = np.array(inlets, float)
+        off = ~layout.contains(pos)
+        if off.any():
+            k = int(np.argmax(off))
+            ex, ey = layout.extent
+            raise fail(f"[feed] inlets[{k}]", inlets[k], f"lies off the surface or in a hole "
+                       f"(cells cover x in [0, {ex:g}], y in [0, {ey:g}] m, holes excluded)")
+        inlets = tuple((float(x), float(y)) for x, y in pos)
+    spawns = math.ceil(min(f["until"], limits.MAX_DURATION) * f["rate"])
+    if spawns > limits.MAX_OBJECTS:
+        raise fail("[feed] rate * until", spawns, f"objects fed; at most "
+                   f"{limits.MAX_OBJECTS:,} per run")
+    return FeedConfig(rate=f["rate"], inlets=inlets, until=f["until"], seed=f["seed"])
+
+
+def _positions(obj, layout, fail, *, feed: bool = False) -> np.ndarray:
     if obj["positions"] is not None and obj["count"] is not None:
         raise fail("[objects] positions and count", "both given", "give one of them")
+    if obj["count"] == 0 or (feed and obj["positions"] == []):
+        if not feed:
+            raise fail("[objects] count", 0, "must be at least 1 (0 only with a [feed])")
+        return np.zeros((0, 2))
     if obj["positions"] is not None:
         p = obj["positions"]
         if not (isinstance(p, list) and 0 < len(p) <= limits.MAX_OBJECTS and all(
