@@ -26,6 +26,7 @@ MuJoCo warning) raises `TwinDivergence`, which carries the partial trajectory an
 from __future__ import annotations
 
 import collections
+import dataclasses
 import time as _time
 from collections.abc import Callable
 from typing import Any
@@ -42,6 +43,7 @@ from lsan_mj.errors import Interrupted, TwinDivergence
 from lsan_mj.scenario import Scenario, ScenarioError
 from lsan_mj.tracker import Tracker
 from lsan_mj.twin.names import Addresses
+from lsan_mj.twin.names import name as _name
 
 __all__ = [
     "check_scenario",
@@ -81,6 +83,11 @@ def n_sub_steps(scenario: Scenario) -> int:
             f"[twin] timestep = {dt:g}: the control period ([controller] period = {period:g} s) "
             f"must be a whole multiple of it (period / timestep = {ratio:.6g})")
     return int(k)
+
+
+SPAWN_DROP = 1e-3
+"""m: a fed object is put this far above its resting height on the plate (ours: clear of
+the contact margin, a fall of 14 ms that lands at 0.14 m/s)."""
 
 
 def park_spot(layout) -> list[float]:
@@ -149,9 +156,32 @@ class ConveyorTask(control.Task):
         self.delivered = np.zeros(scenario.n_objects, bool)
         self.parked = np.zeros(scenario.n_objects, bool)
         self.exit_time = np.full(scenario.n_objects, np.nan)
+        # Continuous feed (`lsan_mj.feed`, `set_feed`): objects parked until their time.
+        self.spawn_time = np.zeros(scenario.n_objects)  # s, planned
+        self.spawn_xy = np.zeros((scenario.n_objects, 2))  # m, the inlet of each
+        self.spawned_at = np.zeros(scenario.n_objects)  # s, when each went on (NaN: not yet)
+        self.spawned = np.ones(scenario.n_objects, bool)
+        self._feeding = False
         self.on_substep: Callable[[float, np.ndarray], None] | None = None
         self._physics = physics
         physics.substep_hook = self._substep
+
+    def set_feed(self, spawn_time: np.ndarray, spawn_xy: np.ndarray) -> None:
+        """Feed object ``k`` at ``spawn_xy[k]`` (m) at ``spawn_time[k]`` (s); objects with a
+        time > 0 stay parked (no contacts, under the surface) until then (before reset)."""
+        self.spawn_time = np.asarray(spawn_time, float).copy()
+        self.spawn_xy = np.asarray(spawn_xy, float).copy()
+        self._feeding = bool((self.spawn_time > 0).any())
+        m = self._physics.model
+        # The free joint's quaternion and the shell's ball joint (`model.objects`): reset
+        # to upright and still when an object goes on.
+        n = self.scenario.n_objects
+        spin = [m.joint(_name("obj", k, "spin")) for k in range(n)]
+        self._spin_q = np.array([j.qposadr[0] for j in spin], int)
+        self._spin_v = np.array([j.dofadr[0] for j in spin], int)
+        from lsan_mj.twin.model.params import object_geometry
+
+        self._rest, _ = object_geometry(self.scenario.objects.shape, self.scenario.objects.size)
 
     # -- state views -------------------------------------------------------------------
 
@@ -185,7 +215,8 @@ class ConveyorTask(control.Task):
         x, y = xyz[:, 0], xyz[:, 1]
         outside = (x < -size) | (x > lx + size) | (y < -size) | (y > ly + size)
         outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
-        return (outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP))) & ~self.delivered
+        return ((outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP)))
+                & ~self.delivered & self.spawned)
 
     def on_surface(self, physics) -> np.ndarray:
         """``(N,)`` bool, objects touching a panel's plate now (MuJoCo's contact list)."""
@@ -219,7 +250,16 @@ class ConveyorTask(control.Task):
         m.geom_conaffinity[self._object_geoms] = self._conaffinity
         self.delivered[:] = self.parked[:] = False
         self.exit_time[:] = np.nan
-        self.tracker.reset(physics.data.time, self.object_xyz(physics)[:, :2])
+        pending = self.spawn_time > 0  # not yet fed: parked, NaN to the tracker
+        self.spawned = ~pending
+        self.spawned_at = np.where(pending, np.nan, 0.0)
+        if pending.any():
+            self.parked |= pending
+            m.geom_contype[self._object_geoms[pending]] = 0
+            m.geom_conaffinity[self._object_geoms[pending]] = 0
+            self._z0[pending] = self._rest
+        self.tracker.reset(physics.data.time, np.where(
+            pending[:, None], np.nan, self.object_xyz(physics)[:, :2]))
         self.lost_ever = np.zeros(self.scenario.n_objects, bool)
         self.lost_at: dict[int, tuple[float, list[float]]] = {}
 
@@ -244,18 +284,64 @@ class ConveyorTask(control.Task):
         physics = self._physics
         d = physics.data
         xy = d.qpos[self._obj_q[:, :2]]
-        if self.exit is None:
+        if self._feeding:
+            self._feed(physics)
+            xy = d.qpos[self._obj_q[:, :2]]
+        if self.exit is None and not self._feeding:
             self.tracker.capture(d.time, xy)
             if self.on_substep is not None:
                 self.on_substep(d.time, xy)
             return
-        self._exits(physics)
+        if self.exit is not None:
+            self._exits(physics)
         # Delivered objects are out of play: the laws see NaN (they ignore them), the
-        # arrival bookkeeping sees them at the exit (they made it).
+        # arrival bookkeeping sees them at the exit (they made it); objects not yet fed
+        # too (NaN for the laws; where they are parked, off the surface, for the rest).
         gone = self.delivered[:, None]
-        self.tracker.capture(d.time, np.where(gone, np.nan, xy))
+        self.tracker.capture(d.time, np.where(gone | ~self.spawned[:, None], np.nan, xy))
         if self.on_substep is not None:
-            self.on_substep(d.time, np.where(gone, np.asarray(self.exit.point), xy))
+            self.on_substep(d.time, xy if self.exit is None else
+                            np.where(gone, np.asarray(self.exit.point), xy))
+
+    def _feed(self, physics) -> None:
+        """Put on the plate the parked objects whose spawn time has come and whose inlet
+        is clear (no object in play within two sizes of it)."""
+        d, m = physics.data, physics.model
+        due = ~self.spawned & (self.spawn_time <= d.time + 1e-12)
+        waiting = np.flatnonzero(~self.spawned)
+        if len(waiting):  # held still off the surface (as `_exits` holds delivered ones)
+            d.qpos[self._obj_q[waiting]] = park_spot(self.layout)
+            d.qvel[self.addresses.object_qvel[waiting, None] + np.arange(6)] = 0.0
+        if not due.any():
+            return
+        r = self.scenario.objects.size
+        live = self.spawned & ~self.parked
+        xy = d.qpos[self._obj_q[:, :2]]
+        lay = self.layout
+        grid = np.zeros((lay.n + 1, lay.m + 1))
+        grid[lay.actuator_mask] = self.actuator_heights(physics)
+        for k in np.flatnonzero(due):
+            p = self.spawn_xy[k]
+            if live.any() and (np.linalg.norm(xy[live] - p, axis=-1) < 2 * r).any():
+                continue  # the inlet is taken: try again next step
+            q = self._obj_q[k]
+            # Onto the plate under the inlet (its corners' heights, bilinear: the plate is
+            # flat), at rest, upright, from 1 mm above its resting height.
+            i, j = lay.cell_of(p)
+            u, v = p / np.array(lay.cell_size) - (i, j)
+            z = ((1 - u) * (1 - v) * grid[i, j] + u * (1 - v) * grid[i + 1, j]
+                 + (1 - u) * v * grid[i, j + 1] + u * v * grid[i + 1, j + 1])
+            d.qpos[q] = [p[0], p[1], z + self._rest + SPAWN_DROP]
+            d.qpos[q[0] + 3:q[0] + 7] = [1.0, 0.0, 0.0, 0.0]
+            d.qpos[self._spin_q[k]:self._spin_q[k] + 4] = [1.0, 0.0, 0.0, 0.0]
+            d.qvel[self.addresses.object_qvel[k] + np.arange(6)] = 0.0
+            d.qvel[self._spin_v[k] + np.arange(3)] = 0.0
+            g = self._object_geoms[k]
+            m.geom_contype[g], m.geom_conaffinity[g] = self._contype[k], self._conaffinity[k]
+            self.spawned[k], self.parked[k] = True, False
+            self.spawned_at[k] = d.time
+            live[k] = True
+            xy[k] = p
 
     def _exits(self, physics) -> None:
         """Deliver objects whose centre crossed the exit; park those past the chute's
@@ -507,8 +593,26 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
     limits.check_run(scenario, "mujoco")  # OutOfBounds before any work
     wall0 = _time.perf_counter()
     scenario, default_actuator = twin_actuators(scenario)
+    original = scenario  # what the run saves (with its [feed])
+    spawn_times = None
+    if scenario.feed is not None:
+        # The pool (`lsan_mj.feed`): one body per object, fed ones built off the surface
+        # (south-west of it, 3 sizes apart) and parked there until their time.
+        from lsan_mj.feed import pool
+
+        spawn_times, inlets = pool(scenario)
+        r = scenario.objects.size
+        ex, ey = scenario.layout.extent
+        start = inlets.copy()
+        later = np.flatnonzero(spawn_times > 0)
+        start[later] = np.stack([-ex - 3 * r * (1 + np.arange(len(later))),
+                                 np.full(len(later), -ey - 3 * r)], -1)
+        scenario = scenario.replace(objects=dataclasses.replace(scenario.objects,
+                                                                positions=start), feed=None)
     env = make_environment(scenario)
     physics, task = env.physics, env.task
+    if spawn_times is not None:
+        task.set_feed(spawn_times, inlets)
     layout = scenario.layout
     controller = controllers.make(scenario)
     monitor: _Monitor | None = None
@@ -530,7 +634,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         h = grid.copy()
         h[layout.actuator_mask] = ts.observation["heights"]
         rec["time"].append(physics.data.time)
-        rec["positions"].append(np.where(task.delivered[:, None], np.nan,
+        rec["positions"].append(np.where((task.delivered | ~task.spawned)[:, None], np.nan,
                                          task.object_xyz(physics)[:, :2]))
         rec["velocities"].append(task.object_velocity(physics).copy())
         rec["observed"].append(obs)
@@ -538,7 +642,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
         rec["heights"].append(h)
         airborne.update(float(physics.data.time), task.on_surface(physics),
                         task.lost_ever if hasattr(task, "lost_ever") else None,
-                        task.delivered)
+                        task.delivered | ~task.spawned)  # not yet fed: no fault either
         return cmd[layout.actuator_mask]
 
     tw = scenario.twin
@@ -548,7 +652,7 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
             time=np.array(rec["time"]), positions=np.array(rec["positions"]),
             velocities=np.array(rec["velocities"]), observed=np.array(rec["observed"]),
             commands=np.array(rec["commands"]), heights=np.array(rec["heights"]),
-            meta={"engine": "mujoco", "scenario": scenario.to_toml(), "name": scenario.name},
+            meta={"engine": "mujoco", "scenario": original.to_toml(), "name": scenario.name},
         )
         final = traj.positions[-1] if len(traj.time) else scenario.objects.positions
         summary: dict[str, Any] = {"engine": "mujoco", "scenario": scenario.name,
@@ -584,6 +688,17 @@ def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
                        "default": default_actuator},
             airborne=airborne.spans(),
         )
+        if original.feed is not None:
+            from lsan_mj.feed import feed_summary
+            from lsan_mj.validate.stall import stalls_of
+
+            lost_times = np.full(scenario.n_objects, np.nan)
+            for k, (t, _) in lost.items():
+                lost_times[k] = t
+            stalls = stalls_of(RunResult(traj, summary), scenario) if len(traj.time) else []
+            summary["stalls"] = [st.to_dict() for st in stalls]
+            summary.update(feed_summary(task.spawned_at, task.exit_time, summary["sim_time"],
+                                        traj.time, lost_times=lost_times, stalls=stalls))
         summary["alerts"] = _alerts(scenario, summary)
         if error is not None:
             summary["diverged"] = error
