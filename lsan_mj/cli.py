@@ -293,6 +293,7 @@ def _build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON, not a table")
     p.set_defaults(func=_cmd_identify)
     _sweep_commands(sub)
+    _capacity_command(sub)
 
     _hw_parsers(sub)
     return parser
@@ -854,6 +855,15 @@ def _summary_table(rows: list[tuple[dict, object]]) -> str:
             last = f", last at {max(times):.2f} s" if times else ""
             lines.append(f"exit: {s['delivered']}/{len(s['exit_times'])} objects delivered "
                          f"through the exit{last}, {s['throughput']:.2f} objects/min")
+    for s, scenario in rows:
+        if scenario.feed is not None and "spawned" in s:
+            tos = s["time_on_surface"]
+            lines.append(
+                f"feed: {s['spawned']} objects fed, {s['delivered']} delivered, "
+                f"{s['on_surface']} on the surface, {s['lost']} lost, {s['stalled']} stalled "
+                f"at the end; at most {s['max_on_surface']} at once; time on the surface "
+                + ("n/a" if tos is None else f"median {tos['median']:.2f} s, "
+                   f"95th percentile {tos['p95']:.2f} s"))
     lines.append("inside: objects inside the reference cell at the end (delivered ones "
                  "count as inside)" if any(sc.exit is not None for _, sc in rows)
                  else "inside: objects inside the reference cell at the end")
@@ -926,6 +936,47 @@ def _sweep_commands(sub) -> None:
                    help="override [run] duration, s")
     _runner_args(p)
     p.set_defaults(func=_cmd_validate)
+
+
+def _capacity_command(sub) -> None:
+    p = sub.add_parser(
+        "capacity", help="throughput against feed rate: each law's saturation throughput",
+        description="Run a scenario with a [feed] and a [reference] exit at every feed rate "
+        "(objects/s) under every law; a run is bounded when the mean number of objects on "
+        "the surface over the last third of the feed window exceeds that over the middle "
+        "third by at most one object; a law's saturation throughput is its throughput "
+        "(objects out per minute over the last two thirds of the window) at its highest "
+        "bounded rate (README \"Continuous feed\"). Writes results.jsonl, capacity.csv, "
+        "capacity.md, capacity.png and summary.json into --out.")
+    _scenario_arg(p)
+    p.add_argument("--rates", type=float, nargs="+", required=True,
+                   help="feed rates, objects/s ([feed] rate)")
+    p.add_argument("--laws", nargs="+", default=None,
+                   help="laws: funnel, distributed, wave, path (default: the scenario's)")
+    p.add_argument("--engine", default="analytic",
+                   help="analytic or mujoco (default: %(default)s)")
+    _runner_args(p)
+    p.set_defaults(func=_cmd_capacity)
+
+
+def _cmd_capacity(args) -> int:
+    from lsan_mj import capacity
+    from lsan_mj import scenario as sc
+    from lsan_mj.validate.sweep import SweepInterrupted
+
+    scenario = sc.load(args.scenario)
+    try:
+        summary = capacity.run_command(scenario, args.out, rates=args.rates, laws=args.laws,
+                                       engine=args.engine, **_runner_kwargs(args))
+    except SweepInterrupted as e:
+        print(f"lsan: {e}", file=sys.stderr)
+        return 130
+    print((args.out / "capacity.md").read_text(), end="")
+    print(f"\n{summary['points']} points ({summary['diverged']} diverged, "
+          f"{summary['errors']} failed)")
+    print(f"wrote {args.out}/ (results.jsonl, capacity.csv, capacity.md, capacity.png, "
+          "summary.json)")
+    return 0 if not summary["errors"] else 1
 
 
 def _cmd_validate(args) -> int:
