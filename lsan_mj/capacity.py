@@ -131,8 +131,7 @@ def saturation(records: Sequence[dict]) -> dict[str, dict]:
 def throughput_figure(records: Sequence[dict], sat: dict[str, dict], title: str):
     """Throughput against feed rate per law (objects/min both), the line y = x (every fed
     object leaves) and each law's saturation point."""
-    from lsan_mj import plots  # noqa: F401  (the Agg backend)
-    import matplotlib.pyplot as plt
+    from lsan_mj.plots import plt  # pyplot on the Agg backend
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
     rates = [r["rate"] * 60 for r in records]
