@@ -7,13 +7,16 @@ feed rate under one law, on the sweep runner every sweep command shares
 Definitions (every record and the README use these):
 
 * the *feed window* is ``[0, T]``, ``T = min([feed] until, [run] duration)``;
-* ``n(t)``: objects on the surface at the control instants (fed, not out through the exit,
-  not lost; `lsan_mj.feed.on_surface_counts`);
+* ``n(t)``: objects in the system at the control instants: due by the feed's schedule
+  (``k / R``) and not yet out through the exit or lost (`lsan_mj.feed.on_surface_counts`);
+  that is those on the surface plus those the twin holds back at a taken inlet;
 * a run is *bounded* when the mean of ``n`` over the last third of the feed window,
-  ``[2T/3, T]``, exceeds its mean over the middle third, ``[T/3, 2T/3]``, by at most
-  `BOUND_SLACK` objects. A queue that grows at ``R - C`` objects/s (feed rate R above the
-  law's capacity C) raises that mean by ``(R - C) T / 3``: with T = 60 s a surplus of 0.05
-  objects/s already fails; a stationary load (however large) passes;
+  ``[2T/3, T]``, exceeds its mean ``n_mid`` over the middle third, ``[T/3, 2T/3]``, by at
+  most ``max(BOUND_SLACK, BOUND_SHARE * n_mid)`` objects. A queue that grows at ``R - C``
+  objects/s (feed rate R above the law's capacity C) from empty has ``n_mid = (R - C) T / 2``
+  and raises the mean by ``(R - C) T / 3``, two thirds of it: it fails whenever that is
+  more than two objects (with T = 90 s, a surplus of 0.067 objects/s); a stationary load,
+  however large, passes, and so does one whose count wanders by a quarter;
 * ``throughput``: objects out through the exit per minute over the last two thirds of the
   feed window (the first third fills the surface), ``[T/3, T]``;
 * the verdict needs the surface filled by the middle third: ``filled`` says that the 95th
@@ -40,19 +43,25 @@ from lsan_mj.errors import UserError
 __all__ = ["BOUND_SLACK", "ENGINES", "capacity_task", "record_of", "run_command",
            "saturation", "throughput_figure"]
 
-BOUND_SLACK = 1.0
-"""Objects: how much the mean count on the surface may rise from the middle to the last
-third of the feed window for a run to count as bounded (one object: the count is an
-integer that steps up at every spawn and down at every exit)."""
+BOUND_SLACK = 2.0
+"""Objects: how much the mean count may rise from the middle to the last third of the feed
+window for a run to count as bounded (two objects: the count is an integer that steps up
+at every spawn and down at every exit, and the path law's varying transit times made it
+wander by one on feed_s33, README "Continuous feed")."""
+BOUND_SHARE = 0.25
+"""Share of the middle third's mean count it may also rise by (a law whose transit time
+varies with the load makes the count wander; a queue from empty rises by 2/3)."""
 ENGINES = ("analytic", "mujoco")
 
 
-def record_of(summary: dict, time: np.ndarray, window: float) -> dict:
+def record_of(summary: dict, time: np.ndarray, window: float, scheduled=None) -> dict:
     """A sweep record from a run's summary (`lsan_mj.feed.feed_summary` keys) and its
-    control instants ``time``; ``window`` is the feed window T, s."""
+    control instants ``time``; ``window`` is the feed window T, s; ``scheduled`` the
+    feed's planned spawn times (`lsan_mj.feed.pool`; default the actual ones)."""
     from lsan_mj.feed import on_surface_counts
 
-    s = np.array([np.nan if v is None else v for v in summary["spawn_times"]], float)
+    actual = np.array([np.nan if v is None else v for v in summary["spawn_times"]], float)
+    s = actual if scheduled is None else np.asarray(scheduled, float)
     e = np.array([np.nan if v is None else v for v in summary["exit_times"]], float)
     lost = np.full(len(s), np.nan)
     for item in summary.get("lost_objects", []):
@@ -73,7 +82,8 @@ def record_of(summary: dict, time: np.ndarray, window: float) -> dict:
         "lost": summary["lost"], "stalled": summary["stalled"],
         "max_on_surface": summary["max_on_surface"],
         "mean_on_surface_middle": middle, "mean_on_surface_last": last,
-        "bounded": bool(last <= middle + BOUND_SLACK),
+        "bounded": bool(last <= middle + max(BOUND_SLACK, BOUND_SHARE * middle)),
+        "max_spawn_delay": float(np.nanmax(actual - s, initial=0.0)),
         # The verdict needs the surface filled by the middle third: every delivered object
         # spent at most T/3 on it (else a stationary load still rising reads as growth).
         "filled": bool(tos is not None and tos["p95"] <= third),
@@ -89,6 +99,7 @@ def capacity_task(scenario_text: str, engine: str, points: list[dict], nthread: 
     point ``{"law", "rate"}``."""
     del nthread  # one run at a time (each point's feed gives its own number of objects)
     from lsan_mj.errors import TwinDivergence
+    from lsan_mj.feed import pool
 
     base = sc.parse(scenario_text, source="capacity")
     records = []
@@ -108,7 +119,8 @@ def capacity_task(scenario_text: str, engine: str, points: list[dict], nthread: 
         except TwinDivergence as e:
             records.append({"status": "diverged", "error": str(e)})
             continue
-        records.append(record_of(res.summary, res.trajectory.time, window))
+        records.append(record_of(res.summary, res.trajectory.time, window,
+                                 scheduled=pool(s)[0]))
     return records
 
 
@@ -160,10 +172,11 @@ def throughput_figure(records: Sequence[dict], sat: dict[str, dict], title: str)
 
 def run_command(scenario: sc.Scenario, out, *, rates: Sequence[float],
                 laws: Sequence[str] | None = None, engine: str = "analytic",
-                **runner) -> dict:
+                window: float | None = None, **runner) -> dict:
     """``lsan capacity``: sweep ``rates`` (objects/s) x ``laws`` through
     `lsan_mj.validate.sweep.run_sweep`; write ``capacity.csv``, ``capacity.md``,
-    ``capacity.png`` and ``summary.json`` into ``out``; return the summary."""
+    ``capacity.png`` and ``summary.json`` into ``out``; return the summary. ``window``
+    (s) sets both ``[feed] until`` and ``[run] duration``."""
     from lsan_mj import plots
     from lsan_mj.io import write_json
     from lsan_mj.validate import checks, tables
@@ -175,6 +188,14 @@ def run_command(scenario: sc.Scenario, out, *, rates: Sequence[float],
     if scenario.exit is None:
         raise UserError(f"{scenario.name}: has no [reference] exit; throughput counts "
                         "objects out through an exit")
+    if window is not None:
+        checks.positive("--window", [window])
+        try:
+            scenario = sc.override(scenario, {"feed": {"until": window},
+                                              "run": {"duration": window}},
+                                   source="--window")
+        except sc.ScenarioError as e:
+            raise UserError(str(e)) from None
     checks.positive("--rates", rates)
     if max(rates) > 1e3:
         raise UserError(f"--rates {max(rates):g}: must be at most 1000 objects/s")
@@ -189,7 +210,7 @@ def run_command(scenario: sc.Scenario, out, *, rates: Sequence[float],
     out = Path(out)
     points = [{"law": law, "rate": float(r)} for law in laws for r in rates]
     settings = {"command": "capacity", "scenario": scenario.to_toml(), "engine": engine,
-                "bound_slack": BOUND_SLACK}
+                "bound_slack": BOUND_SLACK, "bound_share": BOUND_SHARE}
     records = run_sweep(functools.partial(capacity_task, scenario.to_toml(), engine), points,
                         out, settings=settings, group=lambda p: p["law"], desc="capacity",
                         **runner)
@@ -197,7 +218,7 @@ def run_command(scenario: sc.Scenario, out, *, rates: Sequence[float],
     sat = saturation(records)
     columns = ["law", "rate", "status", "spawned", "delivered", "throughput", "bounded", "filled",
                "mean_on_surface_middle", "mean_on_surface_last", "max_on_surface", "lost",
-               "stalled", "time_on_surface_median", "time_on_surface_p95"]
+               "stalled", "time_on_surface_median", "time_on_surface_p95", "max_spawn_delay"]
     tables.write_csv(out / "capacity.csv", records, columns)
     md = [f"Capacity of {scenario.name} ({engine} engine, feed window {window:g} s)", "",
           "| law | saturation feed rate (objects/min) | saturation throughput (objects/min) |",
@@ -205,8 +226,8 @@ def run_command(scenario: sc.Scenario, out, *, rates: Sequence[float],
     for law, s in sat.items():
         md.append(f"| {law} | " + ("below the lowest rate swept" if s["rate"] is None else
                                    f"{s['rate'] * 60:.1f} | {s['throughput']:.1f}") + " |")
-    md += ["", "| law | feed (objects/min) | throughput (objects/min) | bounded | mean on "
-           "surface, middle / last third | most at once | time on surface median / p95 (s) |",
+    md += ["", "| law | feed (objects/min) | throughput (objects/min) | bounded | mean in "
+           "system, middle / last third | most at once | time on surface median / p95 (s) |",
            "| --- | --- | --- | --- | --- | --- | --- |"]
     unfilled = [r for r in records if r["status"] == "ok" and not r["filled"]]
     for r in records:
@@ -226,7 +247,7 @@ def run_command(scenario: sc.Scenario, out, *, rates: Sequence[float],
     plots.save(throughput_figure(records, sat, f"{scenario.name}, {engine} engine"),
                out / "capacity.png")
     summary = {"scenario": scenario.name, "engine": engine, "feed_window": window,
-               "bound_slack": BOUND_SLACK, "points": len(records),
+               "bound_slack": BOUND_SLACK, "bound_share": BOUND_SHARE, "points": len(records),
                "diverged": sum(r["status"] == "diverged" for r in records),
                "errors": sum(r["status"] == "error" for r in records),
                "unfilled": len(unfilled), "saturation": sat}

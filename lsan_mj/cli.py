@@ -942,9 +942,10 @@ def _capacity_command(sub) -> None:
     p = sub.add_parser(
         "capacity", help="throughput against feed rate: each law's saturation throughput",
         description="Run a scenario with a [feed] and a [reference] exit at every feed rate "
-        "(objects/s) under every law; a run is bounded when the mean number of objects on "
-        "the surface over the last third of the feed window exceeds that over the middle "
-        "third by at most one object; a law's saturation throughput is its throughput "
+        "(objects/s) under every law; a run is bounded when the mean number of objects in "
+        "the system (on the surface or held at an inlet) over the last third of the feed "
+        "window exceeds that over the middle third by at most max(2, a quarter of it); a "
+        "law's saturation throughput is its throughput "
         "(objects out per minute over the last two thirds of the window) at its highest "
         "bounded rate (README \"Continuous feed\"). Writes results.jsonl, capacity.csv, "
         "capacity.md, capacity.png and summary.json into --out.")
@@ -955,6 +956,9 @@ def _capacity_command(sub) -> None:
                    help="laws: funnel, distributed, wave, path (default: the scenario's)")
     p.add_argument("--engine", default="analytic",
                    help="analytic or mujoco (default: %(default)s)")
+    p.add_argument("--window", type=float, default=None, metavar="S",
+                   help="feed window, s: sets [feed] until and [run] duration (default: "
+                   "the scenario's)")
     _runner_args(p)
     p.set_defaults(func=_cmd_capacity)
 
@@ -967,7 +971,8 @@ def _cmd_capacity(args) -> int:
     scenario = sc.load(args.scenario)
     try:
         summary = capacity.run_command(scenario, args.out, rates=args.rates, laws=args.laws,
-                                       engine=args.engine, **_runner_kwargs(args))
+                                       engine=args.engine, window=args.window,
+                                       **_runner_kwargs(args))
     except SweepInterrupted as e:
         print(f"lsan: {e}", file=sys.stderr)
         return 130

@@ -61,7 +61,7 @@ def test_a_tiny_capacity_sweep_finds_the_wave_laws_saturation(tmp_path):
     assert low["throughput"] == pytest.approx(30.0, abs=60 / 8.0)
     # 4 objects/s: the wave law cannot keep up, the count on the surface grows.
     assert not high["bounded"]
-    assert high["mean_on_surface_last"] > high["mean_on_surface_middle"] + 1.0
+    assert high["mean_on_surface_last"] > high["mean_on_surface_middle"] + 2.0
     assert high["throughput"] < 4.0 * 60
     summary = json.loads((out / "summary.json").read_text())
     assert summary["saturation"]["wave"] == {"rate": 0.5, "throughput": low["throughput"]}
@@ -75,14 +75,14 @@ def test_a_tiny_capacity_sweep_finds_the_wave_laws_saturation(tmp_path):
 
 
 def test_record_of_counts_the_thirds():
-    # One object on the surface over the middle third, three over the last: unbounded.
+    # One object on the surface over the middle third, five over the last: unbounded.
     t = np.linspace(0.0, 9.0, 91)
-    summary = {"spawn_times": [0.0, 3.0, 6.0, 6.0], "exit_times": [1.0, None, None, None],
-               "spawned": 4, "delivered": 1, "lost": 0, "stalled": 0, "max_on_surface": 3,
+    summary = {"spawn_times": [0.0, 3.0] + [6.0] * 4, "exit_times": [1.0] + [None] * 5,
+               "spawned": 6, "delivered": 1, "lost": 0, "stalled": 0, "max_on_surface": 5,
                "time_on_surface": {"median": 1.0, "p95": 1.0}}
     r = capacity.record_of(summary, t, 9.0)
-    assert r["mean_on_surface_middle"] == pytest.approx((30 * 1 + 1 * 3) / 31)
-    assert r["mean_on_surface_last"] == pytest.approx(3.0)
+    assert r["mean_on_surface_middle"] == pytest.approx((30 * 1 + 1 * 5) / 31)
+    assert r["mean_on_surface_last"] == pytest.approx(5.0)
     assert not r["bounded"] and r["filled"] and r["throughput"] == 0.0
 
 
