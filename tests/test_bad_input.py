@@ -75,7 +75,7 @@ def _toml(tmp_path, text, name="s.toml"):
      "[surface] cell = [1e-320, 1e-320]: must be a number in [0.001, 1000] m"),
     (lambda s: s.replace("columns = 3", "columns = 1000000000"), "must be an integer in [1, 500]"),
     (lambda s: s.replace("positions = [[0.5, 1.5], [2.5, 0.5]]", "count = 1000000000"),
-     "[objects] count = 1000000000: must be an integer in [1, 10000]"),
+     "[objects] count = 1000000000: must be an integer in [0, 10000]"),
     (lambda s: s.replace('name = "wave"', 'name = "wave"\nperiod = 1e-9'),
      "[controller] period = 1e-09: must be a number in [0.0001, 1000] s"),
     (lambda s: s.replace('name = "wave"', 'name = "wave"\nperiod = 0.0001')

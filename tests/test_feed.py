@@ -130,8 +130,14 @@ def test_feed_summary_counts():
 
 
 def test_the_scenario_round_trips_with_its_feed():
+    import dataclasses
+
     s = _scenario(inlets='"random"')
     assert sc.parse(s.to_toml()) == s
+    # Every [feed] setting, changed alone, changes the saved TOML.
+    for change in ({"rate": 2.0}, {"until": 5.0}, {"seed": 3}, {"inlets": ((0.1, 0.1),)}):
+        other = s.replace(feed=dataclasses.replace(s.feed, **change))
+        assert other.to_toml() != s.to_toml() and sc.parse(other.to_toml()) == other
     times, pos = schedule(s)
     assert s.layout.contains(pos).all() and len(times) == 4
 

@@ -13,6 +13,7 @@ import pytest
 from lsan_mj import analytic, replay, twin
 from lsan_mj.analytic import _kernels
 from lsan_mj.cli import main
+from lsan_mj.feed import FeedConfig
 from lsan_mj.layout import Layout, LayoutError
 from lsan_mj.scenario import builtin_names, load, parse, random_positions
 from lsan_mj.trajectory import Trajectory
@@ -254,7 +255,7 @@ def test_to_toml_round_trips_every_builtin_and_random_scenarios():
         np.testing.assert_array_equal(back.objects.positions, sc.objects.positions)
         np.testing.assert_array_equal(back.layout.mask, sc.layout.mask)
     # Equality sees every setting.
-    sc = cases[0]
+    sc = next(c for c in cases if c.n_objects)  # (feed_s33 starts with none)
     assert sc != sc.replace(duration=sc.duration + 1e-9)
     assert sc != sc.with_objects(positions=sc.objects.positions + 1e-12)
 
@@ -523,6 +524,7 @@ def test_to_dict_holds_every_setting():
                "max_step": sc.replace(max_step=0.01), "name": sc.replace(name="other"),
                "reference": sc.replace(reference=(0, 0)),
                "exit": sc.replace(exit=(5.0, 0.0)),
+               "feed": sc.replace(feed=FeedConfig(rate=1.0, inlets="random", until=1.0)),
                "layout": sc.replace(layout=Layout.grid(5, 6, cell_size=(2.0, 2.5)))}
     for name, other in list(changed.items()):
         assert other.to_toml() != base, name
