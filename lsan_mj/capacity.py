@@ -46,8 +46,9 @@ __all__ = ["BOUND_SLACK", "ENGINES", "capacity_task", "record_of", "run_command"
 BOUND_SLACK = 2.0
 """Objects: how much the mean count may rise from the middle to the last third of the feed
 window for a run to count as bounded (two objects: the count is an integer that steps up
-at every spawn and down at every exit, and the path law's varying transit times made it
-wander by one on feed_s33, README "Continuous feed")."""
+at every spawn and down at every exit, and a law whose transit time varies makes it
+wander; the path law on feed_s33 wandered by 1.02 objects at 30 objects/min under an
+earlier, narrower exit opening)."""
 BOUND_SHARE = 0.25
 """Share of the middle third's mean count it may also rise by (a law whose transit time
 varies with the load makes the count wander; a queue from empty rises by 2/3)."""
