@@ -41,28 +41,32 @@ duration = {duration}
 def _write(tmp_path, **kw):
     kw = dict(rate=1.0, inlets="[[0.15, 0.75], [0.75, 0.75]]", until=12.0, duration=12.0) | kw
     path = tmp_path / "s.toml"
-    path.write_text(FEED.format(**kw))
+    # Coulomb friction in the analytic engine: objects that stop stay (point masses
+    # never block each other, so without it no law saturates, README "Continuous feed").
+    path.write_text(FEED.format(**kw).replace("[run]", '[analytic]\nfriction_model = '
+                                              '"coulomb"\nfriction = 0.1\n\n[run]'))
     return path
 
 
 def test_a_tiny_capacity_sweep_finds_the_wave_laws_saturation(tmp_path):
     path = _write(tmp_path)
     out = tmp_path / "cap"
-    cmd = [sys.executable, "-m", "lsan_mj.cli", "capacity", str(path), "--rates", "0.5", "4",
+    cmd = [sys.executable, "-m", "lsan_mj.cli", "capacity", str(path), "--rates", "0.5", "2",
            "--laws", "wave", "--out", str(out), "--quiet"]
     p = subprocess.run(cmd, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     recs = {r["rate"]: r for r in read_results(out)}
-    low, high = recs[0.5], recs[4.0]
-    # 0.5 objects/s: every object goes out about 3 s after it went on; the count stays
-    # flat; the throughput over the last two thirds is the feed rate (30/min) within the
-    # one object the window's edges can cut.
+    low, high = recs[0.5], recs[2.0]
+    # 0.5 objects/s: every object goes out within 2 s of going on; the count stays flat;
+    # the throughput over the last two thirds is the feed rate (30/min) within the one
+    # object the window's edges can cut.
     assert low["bounded"] and low["filled"] and low["lost"] == 0
     assert low["throughput"] == pytest.approx(30.0, abs=60 / 8.0)
-    # 4 objects/s: the wave law cannot keep up, the count on the surface grows.
+    # 2 objects/s: the wave law cannot keep up (objects stop under friction and stay),
+    # the count on the surface grows.
     assert not high["bounded"]
     assert high["mean_on_surface_last"] > high["mean_on_surface_middle"] + 2.0
-    assert high["throughput"] < 4.0 * 60
+    assert high["throughput"] < 2.0 * 60
     summary = json.loads((out / "summary.json").read_text())
     assert summary["saturation"]["wave"] == {"rate": 0.5, "throughput": low["throughput"]}
     assert (out / "capacity.png").stat().st_size > 10_000
