@@ -154,20 +154,25 @@ def check_run(scenario, engine: str | None = None, *, speed: float | None = None
             f"steps: at most {MAX_CONTROL_STEPS:.0e} (the analytic engine makes about "
             "24,000 a second; shorten the run or lengthen the period)")
     lay = scenario.layout
-    mem = trajectory_bytes(round(steps) + 1, scenario.n_objects, len(lay.actuators))
+    # Every object of the run: with a [feed], the fed ones too (`lsan_mj.feed.pool`).
+    nobj = scenario.n_objects
+    feed = getattr(scenario, "feed", None)
+    if feed is not None:
+        nobj += math.ceil(min(feed.until, duration) * feed.rate)
+    mem = trajectory_bytes(round(steps) + 1, nobj, len(lay.actuators))
     if mem > MAX_TRAJECTORY_BYTES:
         raise OutOfBounds(
-            f"{round(steps) + 1} control instants x {scenario.n_objects} objects x "
+            f"{round(steps) + 1} control instants x {nobj} objects x "
             f"{len(lay.actuators)} actuators: the recorded trajectory would take {_gib(mem)}, "
             f"at most {_gib(MAX_TRAJECTORY_BYTES)} (a twelfth of a 24 GiB machine; shorten "
             "the run, lengthen the period or use fewer objects)")
     tr = scenario.tracker
     interval = 1.0 / tr.rate if tr.rate > 0 else period
-    held = (min(tr.delay, duration) / interval + 2) * scenario.n_objects * 16
+    held = (min(tr.delay, duration) / interval + 2) * nobj * 16
     if held > MAX_TRAJECTORY_BYTES:
         raise OutOfBounds(
             f"[tracker] delay {tr.delay:g} s at {1 / interval:g} frames/s x "
-            f"{scenario.n_objects} objects: the frames in flight would take {_gib(held)}, at "
+            f"{nobj} objects: the frames in flight would take {_gib(held)}, at "
             f"most {_gib(MAX_TRAJECTORY_BYTES)} (lower the rate or the delay)")
     if engine in (None, "analytic"):
         act = scenario.actuators

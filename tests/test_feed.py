@@ -167,3 +167,11 @@ def test_an_inlet_in_a_hole_and_no_objects_without_a_feed_are_refused():
     no_feed = FEED.split("[feed]")[0] + "[run]\nduration = 1.0\n"
     with pytest.raises(sc.ScenarioError, match=r"count = 0: must be at least 1 \(0 only with"):
         sc.parse(no_feed)
+
+
+def test_the_run_size_check_counts_the_fed_objects():
+    from lsan_mj import limits
+
+    s = _scenario(rate=100.0, until=100.0, duration=1000.0).with_controller(period=0.001)
+    with pytest.raises(limits.OutOfBounds, match="x 10000 objects x"):
+        limits.check_run(s, "analytic")
