@@ -31,4 +31,9 @@ def make(scenario) -> Controller:
             scenario.layout, target=c.target, gain=c.gain, saturation=c.saturation
         )
     return LAWS[c.name](layout=scenario.layout, reference=scenario.reference, a=c.a, b=c.b,
-                        exit=scenario.exit)
+                        exit=scenario.exit, **_break(c))
+
+
+def _break(c) -> dict:
+    """`MultiCellLaw.static_friction` for the paper's laws (the path law has its own)."""
+    return {} if c.name == "path" else {"static_friction": c.static_friction}

@@ -9,6 +9,11 @@ import numpy as np
 from lsan_mj.kinematics import length_update
 from lsan_mj.layout import Layout
 
+BREAK_MARGIN = 0.05
+"""Break-away mode: the slope a cell must keep is ``tan = mu_s (1 + BREAK_MARGIN)``. The
+twin's measured break-away lies within 2 % of mu for flat objects (README, "Break-away");
+5 % is ours."""
+
 
 @dataclasses.dataclass(frozen=True)
 class Command:
@@ -38,6 +43,7 @@ class MultiCellLaw:
         With an exit the reference cell is not held level: it tilts towards the exit with
         the stroke the law leaves unused (our variant of the paper's single-cell law, see
         `exit_tilt`).
+      static_friction: mu_s the law must break (`break_away`), or None: the split as given.
     """
 
     layout: Layout
@@ -45,6 +51,7 @@ class MultiCellLaw:
     a: float = 0.5
     b: float = 0.5
     exit: tuple[float, float] | None = None
+    static_friction: float | None = None
 
     cell_based = True
     """The command depends on the positions only through the occupied cells."""
@@ -58,6 +65,8 @@ class MultiCellLaw:
         if positions.ndim != 3 or positions.shape[-1] != 2:
             raise ValueError(f"positions must be (B, N, 2), got {positions.shape}")
         dz1, dz2 = self.drops(positions)
+        if self.static_friction is not None:
+            dz1, dz2 = self.break_away(positions, dz1, dz2)
         heights = length_update(dz1, dz2, self.reference)
         if self.exit is not None:
             heights = self.exit_tilt(heights)
@@ -93,6 +102,38 @@ class MultiCellLaw:
 
     def drops(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         raise NotImplementedError
+
+    def break_away(self, positions, dz1, dz2):
+        """Switch to the prototype's full-inclination mode where the split cannot break
+        static friction (paper, "Experimental Prototype": a, b in {0, 1}).
+
+        An object off the reference column needs a slope along x, one off the reference
+        row a slope along y. Where the most the split gives there, ``a l / W`` or
+        ``b l / L``, is below ``tan = mu_s (1 + BREAK_MARGIN)``, that surface of the batch
+        takes the law's drops for ``a, b = 1, 0`` while some object is still off the
+        reference column, then ``0, 1`` (columns first, then rows: stateless, so it holds
+        under any control period and actuator speed). The law's own shape is kept: where
+        it spreads the stroke over several columns (funnel, distributed) or tilts only
+        the outermost (wave), so does the full mode. When ``l / W`` itself is below the
+        threshold no split breaks friction on that axis; the full mode is still the most
+        slope there is.
+        """
+        lay = self.layout
+        i, j = self.columns_rows(positions)
+        off_col = (i != self.reference[0]).any(-1)  # (B,): some object needs x
+        off_row = (j != self.reference[1]).any(-1)
+        tan = self.static_friction * (1.0 + BREAK_MARGIN)
+        al, bl = self.strokes
+        short = (off_col & (al / lay.width < tan)) | (off_row & (bl / lay.length < tan))
+        if not short.any():
+            return dz1, dz2
+        x1, x2 = dataclasses.replace(self, a=1.0, b=0.0, static_friction=None).drops(positions)
+        y1, y2 = dataclasses.replace(self, a=0.0, b=1.0, static_friction=None).drops(positions)
+        along_x = (short & off_col)[:, None]
+        along_y = (short & ~off_col)[:, None]
+        dz1 = np.where(along_x, x1, np.where(along_y, y1, dz1))
+        dz2 = np.where(along_x, x2, np.where(along_y, y2, dz2))
+        return dz1, dz2
 
     def columns_rows(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Column ``i`` and row ``j`` of every object, two ``(B, N)`` int arrays."""

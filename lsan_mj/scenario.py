@@ -81,6 +81,10 @@ class ControllerConfig:
     """Single-cell law: ``(K_x, K_y)``, m/m; default ``(l/2W, l/2L)``, the paper's bound."""
     saturation: tuple[float, float] | None = None
     """Single-cell law: ``(M_x, M_y)``, metres; default ``(W, L)`` (the paper's sat_W, sat_L)."""
+    static_friction: float | None = None
+    """funnel, distributed, wave: mu_s to break. Where the split's slope on an occupied cell
+    is below ``mu_s (1 + 5 %)``, the law switches to a, b in {0, 1} (the prototype's
+    full inclination; `controllers.command.MultiCellLaw.break_away`). None: off."""
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)
@@ -405,6 +409,8 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "target": (None, _pair(_COORD)),
         "gain": (None, _pair(_num(0.0, 1e6, unit="m/m"))),
         "saturation": (None, _pair(_num(0.0, 1e6, lo_open=True, unit="m"))),
+        # mu_s, or "objects": [objects] friction; checked in parse
+        "static_friction": (None, None),
     },
     "objects": {
         "positions": (None, None),  # checked in _positions
@@ -592,9 +598,20 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
             raise fail("[controller] name", "path", f"cannot reach the reference cell "
                        f"C[{ref[0]},{ref[1]}] from C[{i + 1},{j + 1}] (a = {a:g}, b = {b:g}: "
                        "a share of 0 forbids moves along that axis)")
+    static = ctl["static_friction"]
+    if static == "objects":
+        static = obj["friction"]
+    elif static is not None and (isinstance(static, bool) or not isinstance(static, int | float)
+                                 or not 0.0 <= static <= 10.0):
+        raise fail("[controller] static_friction", static,
+                   'must be a number in [0, 10] or "objects" (the [objects] friction)')
+    if static is not None and ctl["name"] in ("single-cell", "path"):
+        raise fail("[controller] static_friction", static,
+                   "applies to funnel, distributed and wave (the laws with a split a, b)")
     controller = ControllerConfig(
         name=ctl["name"], a=a, b=b, period=ctl["period"], target=ctl["target"],
         gain=ctl["gain"], saturation=ctl["saturation"],
+        static_friction=None if static is None else float(static),
     )
     if controller.target is not None and not layout.contains(np.array(controller.target)):
         raise fail("[controller] target", list(controller.target), "must lie on the cell")
