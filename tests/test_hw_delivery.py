@@ -17,7 +17,6 @@ from lsan_mj import analytic, cli, runlog
 from lsan_mj import scenario as sc
 from lsan_mj.hw.emulator import Emulator
 from lsan_mj.hw.endpoint import PtyEndpoint
-from lsan_mj.trajectory import Trajectory
 
 DATA = Path(__file__).parent / "data"
 SCENARIO = str(DATA / "hw_prototype.toml")
@@ -125,12 +124,45 @@ def test_delivery_against_the_firmware(kind, tmp_path):
     data = identify.read_log(tmp_path / "log.csv", sc.load(SCENARIO))
     assert len(data.command_time) == r["_events"].count("tx:SET_HEIGHTS")
     assert len(data.height_time) > 10 and data.heights.max() > 0.01
-    # The firmware reports heights that move at the L12-I's speed, not jumps (the first
-    # sample holds the command: no heights were reported yet).
-    t = Trajectory.load(tmp_path / "t.npz")
-    dz = abs(t.heights[2:] - t.heights[1:-1]).max()
-    dt = (t.time[2:] - t.time[1:-1]).max()
-    assert 0 < dz <= 0.023 * dt * 1.5 + 2e-3
+
+
+@pytest.mark.parametrize("kind", ["host", "simavr"])
+def test_firmware_actuators_keep_to_the_l12_speed(kind):
+    """Commanded a full-stroke move, the firmware's actuators climb at the Firgelli L12-I's
+    23 mm/s (paper), measured on the board's own clock (HEIGHTS carry its time)."""
+    import os
+    import select
+    import tty
+
+    from lsan_mj.hw import protocol as p
+
+    proc, pty = _start(device_command(kind))
+    fd = os.open(pty, os.O_RDWR | os.O_NOCTTY)
+    tty.setraw(fd)
+    target = [0] * 10
+    target[0] = target[1] = 100_000  # column 1 of the T up 100 mm: planar (a wave step)
+    dec, samples = p.StreamDecoder(), []
+    try:
+        os.write(fd, p.encode(p.Hello(0), 0))
+        for k in range(1, 16):  # the same target again and again: each answer is a sample
+            os.write(fd, p.encode(p.SetHeights(tuple(target)), k))
+            deadline = time.monotonic() + 1.0
+            got = False
+            while not got and time.monotonic() < deadline:
+                if select.select([fd], [], [], 0.05)[0]:
+                    for item in dec.feed(os.read(fd, 4096)):
+                        if not isinstance(item, p.FrameError) and isinstance(item[1], p.Heights):
+                            samples.append((item[1].time_ms, item[1].heights_um[0]))
+                            got = True
+            time.sleep(0.1)
+    finally:
+        os.close(fd)
+        proc.kill()
+        proc.wait()
+    (t0, h0), (t1, h1) = samples[2], samples[-1]  # past the position loop's first lag
+    speed = (h1 - h0) / (t1 - t0)  # um/ms = mm/s
+    assert len(samples) == 15 and h1 < 100_000
+    assert 0.8 * 23 <= speed <= 1.02 * 23
 
 
 @pytest.mark.parametrize("cmd", [

@@ -176,7 +176,9 @@ def test_corrupt_truncated_duplicated_reordered_frames(emulator):
     proxy = Proxy(emulator.endpoint.address, faults=0.08, seed=3)
     lines: list[str] = []
     try:
-        r = _run(proxy.url, lines, timeout=2.0)
+        # A whole 12 s (3 s of wall time): some 130 frames of the host's and 300 of the
+        # device's cross the line, so every kind of damage happens (8 % each per frame).
+        r = _run(proxy.url, lines, timeout=2.0, duration=12.0, hold=None)
     finally:
         proxy.close()
     assert r["converged_at"] is not None
