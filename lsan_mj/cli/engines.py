@@ -1,0 +1,66 @@
+"""Running an engine from the command line: the checks of a run's size before any work,
+the engine with its progress bar, and starting off-screen GL for a video.
+
+`main` sets ``MUJOCO_GL`` before mujoco is imported (`default_gl`); when it chose the
+backend itself, EGL may fall back to OSMesa (`start_gl`)."""
+
+from __future__ import annotations
+
+import os
+
+from lsan_mj.cli.report import say
+
+# Whether MUJOCO_GL was chosen by this CLI (then EGL may fall back to OSMesa).
+_GL_DEFAULTED = False
+
+
+def default_gl() -> None:
+    """Off-screen rendering default for everything this process renders; set before mujoco
+    is imported. The library itself never sets it."""
+    global _GL_DEFAULTED
+    if "MUJOCO_GL" not in os.environ:
+        os.environ["MUJOCO_GL"] = "egl"
+        _GL_DEFAULTED = True
+
+
+def start_gl(args) -> int | None:
+    from lsan_mj import offscreen
+
+    return offscreen.start(args.argv, may_fall_back=_GL_DEFAULTED, log=say)
+
+
+def check_run(scenario, engine: str, video: dict | None = None) -> None:
+    """The run's size against `lsan_mj.limits` (one `UserError`), before any work."""
+    from lsan_mj import limits
+    from lsan_mj.errors import UserError
+
+    try:
+        limits.check_run(scenario, engine, speed=video and video["speed"],
+                         fps=video["fps"] if video else 30.0)
+    except limits.OutOfBounds as e:
+        raise UserError(f"{scenario.name}: {e}") from None
+    if engine == "mujoco":
+        from lsan_mj import twin
+
+        twin.check_scenario(scenario)  # one ScenarioError line, before any header
+
+
+def check_twin_size(scenario) -> None:
+    from lsan_mj import limits
+    from lsan_mj.errors import UserError
+
+    try:
+        limits.check_twin_size(scenario.layout)
+    except limits.OutOfBounds as e:
+        raise UserError(f"{scenario.name}: {e}") from None
+
+
+def run_engine(scenario, engine: str, *, progress: bool):
+    from lsan_mj import progress as bars
+
+    if engine == "analytic":
+        from lsan_mj.analytic import run
+    else:
+        from lsan_mj.twin import run
+    with bars.seconds(scenario.duration, f"{engine:>8}", enabled=progress) as update:
+        return run(scenario, progress=update)

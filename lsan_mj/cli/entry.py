@@ -1,0 +1,112 @@
+"""The ``lsan`` entry point: the parser assembled from the command groups, and every
+error turned into an exit status.
+
+User errors (a bad scenario, a bad value) end in one line ``lsan: error: ...`` on stderr
+and exit status 2; nothing already written is lost (every result is written atomically).
+A diverged twin exits 3; Ctrl-C and SIGTERM (made a KeyboardInterrupt) exit 130 and 143,
+keeping an `Interrupted`'s partial results. Nothing mujoco-dependent is imported before
+``MUJOCO_GL`` is set.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import signal
+import sys
+from collections.abc import Iterator
+
+from lsan_mj.cli import hw, runs, surface, validation
+from lsan_mj.cli.engines import default_gl
+from lsan_mj.cli.report import write_json
+
+EXIT_USAGE = 2
+EXIT_DIVERGED = 3
+
+
+def main(argv: list[str] | None = None) -> int:
+    default_gl()  # MUJOCO_GL, before anything imports mujoco
+    parser = _build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as e:  # --help (0) or a bad argument (2, one line printed)
+        return e.code if isinstance(e.code, int) else 0
+    args.argv = list(sys.argv[1:] if argv is None else argv)
+    from lsan_mj.errors import Interrupted, TwinDivergence, UserError
+    from lsan_mj.layout import LayoutError
+    from lsan_mj.scenario import ScenarioError
+
+    with _sigterm_as_interrupt() as got:
+        try:
+            return args.func(args)
+        except (UserError, ScenarioError, LayoutError) as e:
+            print("lsan: error: " + " ".join(str(e).splitlines()), file=sys.stderr)
+            return EXIT_USAGE
+        except TwinDivergence as e:
+            # What was computed up to the divergence is kept (--out, --trajectory).
+            where = _keep_partial(args, e)
+            print(f"lsan: error: the simulation diverged: {e}{where}", file=sys.stderr)
+            return EXIT_DIVERGED
+        except KeyboardInterrupt as e:
+            where = _keep_partial(args, e) if isinstance(e, Interrupted) else ""
+            name = "terminated (SIGTERM)" if got else "interrupted"
+            at = f" at t = {e.time:.2f} s" if isinstance(e, Interrupted) else ""
+            print(f"lsan: {name}{at}{where}", file=sys.stderr)
+            return 128 + (signal.SIGTERM if got else signal.SIGINT)
+
+
+def _keep_partial(args, e) -> str:
+    """Write what a stopped run computed to --trajectory and --out; say where."""
+    saved = []
+    traj_path, out_path = getattr(args, "trajectory", None), getattr(args, "out", None)
+    if traj_path is not None and e.trajectory is not None:
+        e.trajectory.save(traj_path)
+        saved.append(str(traj_path))
+    if out_path is not None and e.summary is not None:
+        write_json(out_path, e.summary)
+        saved.append(str(out_path))
+    return f"; kept what was computed in {', '.join(saved)}" if saved else ""
+
+
+@contextlib.contextmanager
+def _sigterm_as_interrupt() -> Iterator[list]:
+    """SIGTERM handled as Ctrl-C (KeyboardInterrupt: videos closed playable, temporary
+    files removed, nothing half-written); yields a list that is non-empty once it came."""
+    got: list = []
+
+    def handler(signum, frame):
+        got.append(signum)
+        raise KeyboardInterrupt
+
+    try:
+        old = signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread: leave signals alone
+        yield got
+        return
+    try:
+        yield got
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with bad arguments reported like every other bad input: one line."""
+
+    def error(self, message: str):
+        message = message.removeprefix("argument ")  # "--size: '640by480': must be ..."
+        print(f"lsan: error: {message} (see {self.prog} --help)", file=sys.stderr)
+        raise SystemExit(EXIT_USAGE)
+
+
+def _build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(
+        prog="lsan",
+        description="Digital twin of a morphing conveyor surface (Large-Scale Actuator Network): "
+        "the paper's point-mass model and a MuJoCo contact-physics twin, driven by the same "
+        "control laws.",
+    )
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    for group in (runs, surface, validation, hw):
+        group.add_parsers(sub)
+    return parser

@@ -1,0 +1,251 @@
+"""``lsan demo``, ``lsan run``, ``lsan rerun`` and ``lsan plot``: running scenarios and
+looking at saved runs."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from lsan_mj.cli.args import (
+    DURATION,
+    ENGINES,
+    number,
+    output,
+    scenario_arg,
+    video_args,
+    video_config,
+)
+from lsan_mj.cli.engines import check_run, run_engine, start_gl
+from lsan_mj.cli.report import describe, plot, say, summary_table, write_json, write_log
+
+EXIT_DIFFERS = 1  # lsan rerun: the new run's summary differs from the saved one
+
+
+def add_parsers(sub) -> None:
+    p = sub.add_parser("demo", help="run the paper's S(5,6) study case on built-in defaults",
+                       description="Run the paper's S(5,6) scenario (20 objects, reference "
+                       "C[3,1], wave law) and print a summary table. Writes the result JSON and "
+                       "the trajectory under --out-dir.")
+    p.add_argument("--out-dir", type=Path, default=Path("lsan-demo"),
+                   help="folder for the results (default: %(default)s)")
+    p.add_argument("--duration", type=number(**DURATION), default=None,
+                   help="simulated seconds (default: the scenario's, 600)")
+    p.add_argument("--video-duration", type=number(0.0, 1e6, unit="s"), default=60.0,
+                   help="simulated seconds of the MuJoCo twin filmed into demo.mp4, with the "
+                   "analytic model as ghost markers (default: %(default)s; 0: no video)")
+    video_args(p, video_flag=False, fps=30.0)
+    p.set_defaults(func=_cmd_demo)
+
+    p = sub.add_parser("run", help="run a scenario on an engine",
+                       description="Run a scenario file (or a built-in scenario by name) "
+                       "closed-loop and print a summary.")
+    scenario_arg(p)
+    p.add_argument("--engine", choices=ENGINES, default="analytic",
+                   help="analytic: the paper's point-mass model, exact; mujoco: the contact "
+                   "physics twin (default: %(default)s)")
+    p.add_argument("--controller", default=None,
+                   help="override [controller] name: funnel, distributed, wave, single-cell, "
+                   "path")
+    p.add_argument("--duration", type=number(**DURATION), default=None,
+                   help="override [run] duration, s")
+    p.add_argument("--out", type=output, default=None, help="write the result as JSON here")
+    p.add_argument("--trajectory", type=output, default=None,
+                   help="write the time series here (.npz, format in lsan_mj/trajectory.py)")
+    p.add_argument("--log", type=output, default=None, metavar="FILE.csv",
+                   help="write the run log here (CSV, one row per control step: commands, "
+                   "measured heights, tracked positions; format in lsan_mj/runlog.py), the "
+                   "input of `lsan identify`")
+    p.add_argument("--plot", type=output, default=None,
+                   help="write a PNG: object x and y against time, surface snapshots")
+    p.add_argument("--json", action="store_true", help="print the result JSON, not a table")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    video_args(p, video_flag=True, fps=30.0)
+    p.set_defaults(func=_cmd_run)
+
+    p = sub.add_parser("rerun", help="run a saved run again and compare",
+                       description="Run the scenario a trajectory file holds (the one that "
+                       "ran, every setting) on the engine that ran it, print the summary and "
+                       "compare it with the saved one: exit 0 when every key but wall_time is "
+                       "identical, 1 when some differ (listed on stderr).")
+    p.add_argument("saved", type=Path, metavar="T.npz",
+                   help="trajectory written by lsan run --trajectory")
+    p.add_argument("--out", type=output, default=None, help="write the new result as JSON here")
+    p.add_argument("--trajectory", type=output, default=None,
+                   help="write the new time series here (not the file read)")
+    p.add_argument("--plot", type=output, default=None, help="write a PNG of the new run")
+    p.add_argument("--json", action="store_true", help="print the result JSON, not a table")
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.set_defaults(func=_cmd_rerun)
+
+    p = sub.add_parser("plot", help="plot a saved trajectory (.npz)",
+                       description="Draw object x and y against time (reference cell shaded) "
+                       "and snapshots of the surface from a trajectory written by "
+                       "`lsan run --trajectory` (or a hardware log in the same format).")
+    p.add_argument("trajectory", type=Path, help="trajectory .npz")
+    p.add_argument("-o", "--out", type=output, default=None,
+                   help="PNG to write (default: the trajectory's name with .png)")
+    p.set_defaults(func=_cmd_plot)
+
+
+def _cmd_demo(args) -> int:
+    from lsan_mj import io
+    from lsan_mj import scenario as sc
+
+    scenario = sc.load("paper_s56")
+    if args.duration is not None:
+        scenario = scenario.replace(duration=args.duration)
+    out = args.out_dir
+    video_s = args.video_duration
+    # The twin needs physical actuators (paper_s56_twin: the same study with a 0.5 s
+    # actuator lag); the ghosts are the analytic model of that same scenario.
+    twin_sc = None
+    if video_s > 0:
+        twin_sc = sc.load("paper_s56_twin")
+        twin_sc = twin_sc.replace(duration=min(video_s, twin_sc.duration))
+    config = video_config(args, twin_sc) if twin_sc is not None else None
+    check_run(scenario, "analytic")
+    if twin_sc is not None:
+        check_run(twin_sc, "mujoco", config)
+    io.check_output_dir(out, "--out-dir", ["analytic.json", "analytic.npz", "analytic.png"]
+                        + (["twin.json", "twin.npz", "demo.mp4"] if twin_sc else []))
+    if config is not None:
+        code = start_gl(args)
+        if code is not None:
+            return code
+        from lsan_mj.render import VideoConfig
+
+        config = VideoConfig(**config)
+    print(f"lsan demo: {describe(scenario)}; results in {out}/")
+    result = run_engine(scenario, "analytic", progress=True)
+    result.trajectory.save(out / "analytic.npz")
+    write_json(out / "analytic.json", result.summary)
+    plot(result.trajectory, scenario, out / "analytic.png")
+    rows = [(result.summary, scenario)]
+    if config is not None:
+        from lsan_mj.render.film import film
+
+        print(f"lsan demo: filming {twin_sc.duration:g} s of the MuJoCo twin on "
+              f"{twin_sc.name} at {config.width}x{config.height}, {config.fps:g} fps, the "
+              f"analytic model of the same scenario as ghost markers -> {out / 'demo.mp4'}")
+        twin_result = film(twin_sc, "mujoco", out / "demo.mp4", config, progress=True,
+                           log=say)
+        twin_result.trajectory.save(out / "twin.npz")
+        write_json(out / "twin.json", twin_result.summary)
+        rows.append((twin_result.summary, twin_sc))
+    print(summary_table(rows))
+    return 0
+
+
+def _cmd_run(args) -> int:
+    from lsan_mj import scenario as sc
+    from lsan_mj.errors import UserError
+
+    scenario = sc.load(args.scenario)
+    changes = {}
+    if args.controller is not None:
+        if args.controller not in sc.CONTROLLERS:
+            raise UserError(f"--controller {args.controller!r}: must be one of "
+                            + ", ".join(sc.CONTROLLERS))
+        changes["controller"] = {"name": args.controller}
+    if args.duration is not None:
+        changes["run"] = {"duration": args.duration}
+    if changes:
+        scenario = sc.override(scenario, changes, source=f"{args.scenario} with --controller/"
+                               "--duration")
+    return _run_and_report(scenario, args.engine, args)
+
+
+def _cmd_rerun(args) -> int:
+    from lsan_mj import replay
+    from lsan_mj.errors import UserError
+
+    if args.trajectory is not None and args.trajectory.resolve() == args.saved.resolve():
+        raise UserError(f"--trajectory {args.trajectory}: is the file being rerun; write the "
+                        "new run elsewhere")
+    saved = replay.load(args.saved)
+    print(f"lsan rerun: {saved.engine} engine, {describe(saved.scenario)}, "
+          f"{saved.scenario.duration:g} s, from {args.saved}", file=sys.stderr)
+    code = _run_and_report(saved.scenario, saved.engine, args)
+    if saved.summary is None:
+        print("lsan rerun: the file holds no summary to compare with", file=sys.stderr)
+        return code
+    diff = replay.differences(saved.summary, args.result.summary)
+    if diff:
+        print("lsan rerun: differs from the saved run: " + "; ".join(diff), file=sys.stderr)
+        return EXIT_DIFFERS
+    print("lsan rerun: identical to the saved run (every summary key but wall_time)",
+          file=sys.stderr)
+    return code
+
+
+def _run_and_report(scenario, engine: str, args) -> int:
+    """Check, run, write --trajectory/--out/--plot/--video, print the table or the JSON."""
+    from lsan_mj import io
+
+    progress = not (args.quiet or args.json)
+    video = getattr(args, "video", None)
+    log = getattr(args, "log", None)
+    config = video_config(args, scenario) if video is not None else None
+    check_run(scenario, engine, config)
+    io.check_outputs([("--out", args.out, ()), ("--trajectory", args.trajectory, ()),
+                      ("--log", log, (".csv",)),
+                      ("--plot", args.plot, (".png",)), ("--video", video, (".mp4",))])
+    if engine == "mujoco":
+        from lsan_mj.twin import model
+
+        print(f"lsan: twin actuators: {model.describe_actuators(scenario)}", file=sys.stderr)
+        launch = model.launch_warning(model.twin_actuators(scenario)[0])
+        if launch is not None:
+            print(f"lsan: warning: {launch}", file=sys.stderr)
+    if config is not None:
+        code = start_gl(args)
+        if code is not None:
+            return code
+        from lsan_mj.render import VideoConfig
+        from lsan_mj.render.film import film
+
+        result = film(scenario, engine, video, VideoConfig(**config), progress=progress,
+                      log=say)
+    else:
+        result = run_engine(scenario, engine, progress=progress)
+    if args.trajectory is not None:
+        result.trajectory.save(args.trajectory)
+    if log is not None:
+        write_log(log, result.trajectory, scenario.layout)
+    if args.out is not None:
+        write_json(args.out, result.summary)
+    if args.plot is not None:
+        plot(result.trajectory, scenario, args.plot)
+    if args.json:
+        print(json.dumps(result.summary, indent=2))
+    else:
+        print(summary_table([(result.summary, scenario)]))
+    for alert in result.summary.get("alerts", []):  # in every output mode
+        print(f"lsan: warning: {alert}", file=sys.stderr)
+    args.result = result
+    return 0
+
+
+def _cmd_plot(args) -> int:
+    from lsan_mj import io
+    from lsan_mj import scenario as sc
+    from lsan_mj.errors import UserError
+    from lsan_mj.trajectory import Trajectory
+
+    out = args.out or args.trajectory.with_suffix(".png")
+    io.check_outputs([("-o", out, (".png",))])
+    try:
+        traj = Trajectory.load(args.trajectory)
+    except (OSError, ValueError) as e:
+        raise UserError(f"{args.trajectory}: cannot read a trajectory ({e})") from None
+    if not isinstance(traj.meta.get("scenario"), str):
+        raise UserError(f"{args.trajectory}: its meta has no 'scenario' (the TOML text the "
+                        "run came from), so the surface is unknown")
+    scenario = sc.parse(traj.meta["scenario"], source=f"{args.trajectory} (its scenario)")
+    try:
+        traj.check_layout(scenario.layout)
+    except ValueError as e:
+        raise UserError(f"{args.trajectory}: {e}") from None
+    plot(traj, scenario, out)
+    return 0
