@@ -105,6 +105,8 @@ def video_config(args, scenario) -> dict:
 
 
 def runner_args(p) -> None:
+    """The sweep runner's options (lsan_mj/validate/sweep.py): friction-sweep, validate,
+    capacity."""
     p.add_argument("--out", type=Path, required=True, metavar="DIR",
                    help="folder for results.jsonl, tables and plots")
     p.add_argument("--resume", action="store_true",
@@ -121,6 +123,8 @@ def runner_args(p) -> None:
 
 
 def runner_kwargs(args) -> dict:
+    """The sweep runner's keywords from `runner_args`' options, checked; --out checked
+    before any work."""
     from lsan_mj.errors import UserError
 
     for flag, v in (("--threads", args.threads), ("--batch", args.batch)):
