@@ -35,10 +35,10 @@ def frames(total: int, label: str, *, enabled: bool) -> Iterator[Callable | None
     from tqdm import tqdm
 
     with tqdm(total=total, desc=label, unit="frame", file=sys.stderr, leave=False,
-              bar_format="{desc}: {percentage:3.0f}%|{bar}| {n}/{total} frames, "
-              "sim {postfix} [{elapsed}<{remaining}, {rate_fmt}]") as bar:
+              bar_format="{desc}: {percentage:3.0f}%|{bar}| {n}/{total} frames"
+              "{postfix} [{elapsed}<{remaining}, {rate_fmt}]") as bar:
         def update(done: int, _total: int, t: float) -> None:
-            bar.set_postfix_str(f"{t:.1f} s", refresh=False)
+            bar.set_postfix_str(f"sim {t:.1f} s", refresh=False)
             bar.update(done - bar.n)
 
         yield update
