@@ -114,9 +114,9 @@ def capacity_task(scenario_text: str, engine: str, points: list[dict], nthread: 
 
                 res = analytic.run(s)
             else:
-                from lsan_mj.twin import environment
+                from lsan_mj.twin import closed_loop
 
-                res = environment.run(s)
+                res = closed_loop.run(s)
         except TwinDivergence as e:
             records.append({"status": "diverged", "error": str(e)})
             continue

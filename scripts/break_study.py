@@ -18,7 +18,7 @@ from pathlib import Path
 
 from lsan_mj import scenario as sc
 from lsan_mj.io import write_json
-from lsan_mj.twin import environment
+from lsan_mj.twin import closed_loop
 from lsan_mj.validate.stall import stalls_of
 
 STEM_OBJECT = [0.45, 0.15]
@@ -40,7 +40,7 @@ def main() -> None:
                 objects["positions"] = [*base.objects.positions.tolist(), STEM_OBJECT]
             ctl = {} if mode is None else {"static_friction": mode}
             s = sc.override(base, {"objects": objects, "controller": ctl})
-            res = environment.run(s)
+            res = closed_loop.run(s)
             out = res.summary
             stalls = [st.to_dict() for st in stalls_of(res, s) if st.ongoing]
             rows.append({"mu": mu, "static_friction": mode, "delivered": out["delivered"],

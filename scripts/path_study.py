@@ -35,9 +35,9 @@ def main() -> None:
                 if engine == "analytic":
                     out = analytic.run(s).summary
                 else:
-                    from lsan_mj.twin import environment
+                    from lsan_mj.twin import closed_loop
 
-                    out = environment.run(s).summary
+                    out = closed_loop.run(s).summary
                 inside = sum(a is not None for a in out["arrival_times"])
                 results[f"{name}/{law}/{engine}"] = {
                     "converged_at": out["converged_at"], "inside": inside,

@@ -120,10 +120,10 @@ def test_the_analytic_engine_removes_an_object_at_the_exact_crossing():
 
 
 def test_the_twin_delivers_through_the_opening_and_parks(tmp_path):
-    from lsan_mj.twin import environment
+    from lsan_mj.twin import closed_loop, environment
 
     s = _one_cell(positions="[[1.0, 1.0], [1.0, 0.2]]", tau=0.5, duration=3.0)
-    twin = environment.run(s).summary
+    twin = closed_loop.run(s).summary
     ana = analytic.run(s).summary
     assert twin["delivered"] == 2
     # A frictionless box slides like the paper's point mass; the lag is in both engines
@@ -235,10 +235,10 @@ def test_the_coulomb_engine_delivers_through_the_exit_too():
 def test_prototype_t_exit_delivers_on_the_twin_in_friction_mode():
     """The issue's done-when: every object out through the exit, creep-free contacts,
     and no alert (the drop off the edge onto the chute is not an airborne fault)."""
-    from lsan_mj.twin import environment
+    from lsan_mj.twin import closed_loop
 
     s = sc.load("prototype_t_exit").replace(duration=8.0)
     assert s.twin.contact == "friction"
-    out = environment.run(s).summary
+    out = closed_loop.run(s).summary
     assert out["delivered"] == 2 and all(t < 8.0 for t in out["exit_times"])
     assert out["objects_lost"] == 0 and out["alerts"] == [] and out["airborne"] == []

@@ -92,7 +92,7 @@ def test_the_schedule_and_the_analytic_run_keep_the_count():
 
 
 def test_the_twin_feeds_from_its_pool_without_rebuilding(monkeypatch):
-    from lsan_mj.twin import environment
+    from lsan_mj.twin import closed_loop
     from lsan_mj.twin import model as model_builder
 
     built = []
@@ -100,7 +100,7 @@ def test_the_twin_feeds_from_its_pool_without_rebuilding(monkeypatch):
     monkeypatch.setattr(model_builder, "build_model", lambda s, **k: built.append(
         s.n_objects) or real(s, **k))
     s = _scenario(until=3.0, duration=4.0)
-    res = environment.run(s)
+    res = closed_loop.run(s)
     r = res.summary
     # One model holds the whole pool: the fed bodies were in it from the start, parked
     # (the only other build is the creep floor's one-object probe, `lsan_mj.twin.creep`).

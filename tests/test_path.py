@@ -153,10 +153,10 @@ def test_the_path_law_delivers_on_the_analytic_engine(name):
 
 @pytest.mark.parametrize("name", ["u_turn", "ring"])
 def test_the_path_law_delivers_on_the_twin(name):
-    from lsan_mj.twin import environment
+    from lsan_mj.twin import closed_loop
 
     s = sc.load(name).replace(duration=15.0)
-    out = environment.run(s).summary
+    out = closed_loop.run(s).summary
     assert out["converged_at"] is not None and out["converged_at"] < 12.0
     assert out["objects_lost"] == 0
     assert out["max_constraint_residual"] < 0.005  # m: the heights are legal surfaces

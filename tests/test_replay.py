@@ -471,7 +471,7 @@ duration = 0.1
     with pytest.raises(ScenarioError, match=r"count = 60: 60 objects of size 0.04 m would "
                        r"cover 56% of the surface"):
         parse(text.format(seed=0, shape="sphere").replace("count = 8", "count = 60"))
-    import lsan_mj.scenario as scenario_mod
+    import lsan_mj.scenario.placement as scenario_mod
 
     crowded = text.format(seed=0, shape="sphere").replace("count = 8", "count = 6").replace(
         "size = 0.04", "size = 0.1")  # 35 % cover: placeable (seed 0), not in one draw each

@@ -1,0 +1,346 @@
+"""The closed loop on the MuJoCo twin (`lsan_mj.twin.environment`).
+
+`run` drives the same ``controllers.make(scenario)`` code closed loop (a batch of one) and
+returns the foundation's result schema plus the twin's own figures. Arrival times are
+tracked at every physics step, so their resolution is the physics timestep; the
+`Trajectory` is sampled at control instants. A divergence (a non-finite state or any
+MuJoCo warning) raises `TwinDivergence`, which carries the partial trajectory and summary.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time as _time
+from collections.abc import Callable
+from typing import Any
+
+import dm_env
+import mujoco
+import numpy as np
+from dm_control.rl import control
+
+from lsan_mj.errors import Interrupted, TwinDivergence
+from lsan_mj.scenario import Scenario
+from lsan_mj.twin.environment import ConveyorTask, TwinPhysics, make_environment, n_sub_steps
+
+__all__ = ["AIRBORNE_TIME", "RESIDUAL_BOUND", "TwinDivergence", "run"]
+
+_TIME_EPS = 1e-9  # s, time comparisons (lsan_mj.tracker.TIME_EPS)
+AIRBORNE_TIME = 0.2
+"""s. An object out of contact with every panel for longer than this has left the
+surface (reported): a ballistic hop of 0.2 s rises g t^2 / 8 = 4.9 cm at 9.81 m/s^2.
+Checked at every control instant, so spans are known to a control period."""
+RESIDUAL_BOUND = 0.01
+"""Share of the shorter cell side. A corner constraint violated by more (2 cm on 2 m
+cells, 3 mm on 0.3 m ones; runs at the twin scenarios' steps stay under 0.5 mm) means
+the panels no longer sit on their tips: the timestep is too long for the mechanism."""
+
+
+class _Monitor:
+    """Per-physics-step bookkeeping of `run`: arrivals, peaks, divergence."""
+
+    def __init__(self, scenario: Scenario, task: ConveyorTask, physics: TwinPhysics):
+        from lsan_mj.metrics import ArrivalTracker
+
+        self.arrivals = ArrivalTracker(scenario.layout, scenario.reference,
+                                       (1, scenario.n_objects))
+        self.task, self.physics = task, physics
+        self._warnings = physics.data.warning.number  # a live view
+        self.peak_force = 0.0
+        self.peak_residual = 0.0
+        self.dt = scenario.twin.timestep
+        self.t_ok = float(physics.data.time)
+        """Time of the last physics step that passed the checks, s."""
+
+    def __call__(self, t: float, xy: np.ndarray) -> None:
+        d = self.physics.data
+        # MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so the step's
+        # time is taken from the last good step.
+        if self._warnings.any():
+            names = [w for w, c in zip(mujoco.mjtWarning.__members__, self._warnings,
+                                       strict=False) if c]
+            raise _Diverged(f"MuJoCo warning {', '.join(names)} in the step ending at "
+                            f"t = {self.t_ok + self.dt:.4f} s")
+        if not np.isfinite(xy).all():
+            raise _Diverged(f"non-finite object position at t = {self.t_ok + self.dt:.4f} s")
+        self.t_ok = float(t)
+        self.arrivals.observe(t, xy[None])
+        f = np.abs(d.actuator_force[self.task._act_ids]).max(initial=0.0)
+        if f > self.peak_force:
+            self.peak_force = float(f)
+        # Equality constraints come first among the efc rows, d.ne of them (MuJoCo docs,
+        # "Constraint model"); efc_pos of a connect constraint is its violation in metres.
+        ne = d.ne
+        if ne:
+            r = np.abs(d.efc_pos[:ne]).max()
+            if r > self.peak_residual:
+                self.peak_residual = float(r)
+
+
+class _Diverged(Exception):
+    pass
+
+
+class _Airborne:
+    """Spans during which objects touched no panel, at control instants (`AIRBORNE_TIME`)."""
+
+    def __init__(self, n: int):
+        self.since = np.full(n, np.nan)  # time the current span began; NaN: on a panel
+        self.long: list[dict[str, float | int]] = []
+        self.t = 0.0
+
+    def update(self, t: float, touching: np.ndarray, lost: np.ndarray | None,
+               delivered: np.ndarray | None = None) -> None:
+        self.t = t
+        if delivered is not None:  # left through the exit: its drop off the edge is no fault
+            self.since[delivered] = np.nan
+        off = ~touching if lost is None else ~touching & ~lost  # lost ones are counted lost
+        if delivered is not None:
+            off &= ~delivered
+        start = off & np.isnan(self.since)
+        self.since[start] = t
+        for k in np.flatnonzero(~off & ~np.isnan(self.since)):
+            self._close(int(k), t)
+
+    def _close(self, k: int, t: float) -> None:
+        if t - self.since[k] > AIRBORNE_TIME + _TIME_EPS:
+            self.long.append({"object": k, "from": float(self.since[k]), "to": t,
+                              "duration": t - float(self.since[k])})
+        self.since[k] = np.nan
+
+    def spans(self) -> list[dict[str, float | int]]:
+        """Every span longer than `AIRBORNE_TIME`, the open ones up to the last instant."""
+        out = list(self.long)
+        for k in np.flatnonzero(~np.isnan(self.since)):
+            if self.t - self.since[k] > AIRBORNE_TIME + _TIME_EPS:
+                out.append({"object": int(k), "from": float(self.since[k]), "to": self.t,
+                            "duration": self.t - float(self.since[k])})
+        return sorted(out, key=lambda a: (a["from"], a["object"]))
+
+
+def _alerts(scenario: Scenario, summary: dict[str, Any]) -> list[str]:
+    """What a user must hear about a twin run, one line each (the CLI prints them on
+    stderr in every output mode): lost objects, objects that left the surface, a
+    constraint residual past `RESIDUAL_BOUND`."""
+    out = []
+    lost = summary["lost_objects"]
+    if lost:
+        first = lost[0]
+        out.append(f"{len(lost)} of {scenario.n_objects} objects lost over a wall (first: "
+                   f"object {first['object']} at t = {first['time']:.2f} s)")
+    air = summary["airborne"]
+    if air:
+        worst = max(air, key=lambda a: a["duration"])
+        objs = sorted({a["object"] for a in air})
+        out.append(f"{len(objs)} object{'s' if len(objs) > 1 else ''} left the surface "
+                   f"for more than {AIRBORNE_TIME:g} s "
+                   f"({len(air)} times; longest: object {worst['object']}, "
+                   f"{worst['duration']:.2f} s from t = {worst['from']:.2f} s)")
+    bound = RESIDUAL_BOUND * min(scenario.layout.cell_size)
+    res = summary["max_constraint_residual"]
+    if res > bound:
+        out.append(f"corner constraint residual {1e3 * res:.1f} mm > {1e3 * bound:.1f} mm "
+                   f"({RESIDUAL_BOUND:.0%} of the cell): the panels left their tips; "
+                   f"shorten [twin] timestep (now {scenario.twin.timestep:g} s)")
+    return out
+
+
+def run(scenario: Scenario, *, progress: Callable[[float], None] | None = None,
+        observer: Callable[[Any, float], None] | None = None):
+    """Run the scenario's controller closed loop on the twin.
+
+    Args:
+      scenario: the run description; ``scenario.twin`` and ``scenario.tracker`` set the
+        physics and what the controller sees.
+      progress: called with the simulated time done, seconds, about once per simulated
+        second.
+      observer: called ``(physics, sim time)`` once after the reset and after every
+        physics step (read-only use, e.g. `lsan_mj.render.TwinVideo.observe`).
+    Returns:
+      `RunResult` whose summary holds the foundation's keys (engine = "mujoco",
+      controller, converged_at, first_all_inside, arrival_times, final_positions,
+      sim_time, wall_time) and the twin's: ``peak_actuator_force`` (N),
+      ``max_constraint_residual`` (m), ``objects_lost`` (count) and ``lost_objects``
+      (``{"object": k, "time": s, "position": [x, y, z] m}`` where each was first seen
+      lost, at a control instant), ``warnings`` (MuJoCo warning counts by name),
+      ``timestep`` (s), ``n_sub_steps``, ``start_shift`` (m, the largest distance an
+      object was moved off a wall at the start, `lsan_mj.twin.model.start_positions`) and
+      ``start_shifted`` (``{"object": k, "shift": m}`` for each moved object),
+      ``contact`` (the ``[twin] contact`` mode), ``contact_settings`` (cone, impratio,
+      noslip_iterations, solref as run) and ``creep_floor`` (m/s, `lsan_mj.twin.creep`:
+      objects slower than this are at rest as far as the twin can tell; None if
+      frictionless).
+    Raises:
+      TwinDivergence: on a non-finite state or any MuJoCo warning, with the partial
+        trajectory and summary attached.
+    """
+    import controllers
+    from lsan_mj import limits
+    from lsan_mj.exits import exit_summary
+    from lsan_mj.trajectory import RunResult, Trajectory
+    from lsan_mj.twin.creep import creep_floor
+    from lsan_mj.twin.model import twin_actuators
+
+    limits.check_run(scenario, "mujoco")  # OutOfBounds before any work
+    wall0 = _time.perf_counter()
+    scenario, default_actuator = twin_actuators(scenario)
+    original = scenario  # what the run saves (with its [feed])
+    spawn_times = None
+    if scenario.feed is not None:
+        # The pool (`lsan_mj.feed`): one body per object, fed ones built off the surface
+        # (south-west of it, 3 sizes apart) and parked there until their time.
+        from lsan_mj.feed import pool
+
+        spawn_times, inlets = pool(scenario)
+        r = scenario.objects.size
+        ex, ey = scenario.layout.extent
+        start = inlets.copy()
+        later = np.flatnonzero(spawn_times > 0)
+        start[later] = np.stack([-ex - 3 * r * (1 + np.arange(len(later))),
+                                 np.full(len(later), -ey - 3 * r)], -1)
+        scenario = scenario.replace(objects=dataclasses.replace(scenario.objects,
+                                                                positions=start), feed=None)
+    env = make_environment(scenario)
+    physics, task = env.physics, env.task
+    if spawn_times is not None:
+        task.set_feed(spawn_times, inlets)
+    layout = scenario.layout
+    controller = controllers.make(scenario)
+    monitor: _Monitor | None = None
+    # Where the model placed the objects (its home key, `start_positions`, computed once
+    # when the model was built): the shift off the walls against the scenario's points.
+    home = physics.model.key_qpos[physics.model.name2id("home", "key")]
+    shift = np.linalg.norm(home[task._obj_q[:, :2]] - scenario.objects.positions, axis=-1)
+    shift[shift < 1e-12] = 0.0
+    airborne = _Airborne(scenario.n_objects)
+
+    rec: dict[str, list[np.ndarray]] = {k: [] for k in (
+        "time", "positions", "velocities", "observed", "commands", "heights")}
+    grid = np.zeros((layout.n + 1, layout.m + 1))
+
+    def record(ts: dm_env.TimeStep) -> np.ndarray:
+        obs = ts.observation["positions"]
+        command = controller(obs[None])
+        cmd = np.asarray(command.heights, float)[0]
+        h = grid.copy()
+        h[layout.actuator_mask] = ts.observation["heights"]
+        rec["time"].append(physics.data.time)
+        rec["positions"].append(np.where((task.delivered | ~task.spawned)[:, None], np.nan,
+                                         task.object_xyz(physics)[:, :2]))
+        rec["velocities"].append(task.object_velocity(physics).copy())
+        rec["observed"].append(obs)
+        rec["commands"].append(cmd)
+        rec["heights"].append(h)
+        airborne.update(float(physics.data.time), task.on_surface(physics),
+                        task.lost_ever if hasattr(task, "lost_ever") else None,
+                        task.delivered | ~task.spawned)  # not yet fed: no fault either
+        return cmd[layout.actuator_mask]
+
+    tw = scenario.twin
+
+    def results(error: str | None):
+        traj = Trajectory(
+            time=np.array(rec["time"]), positions=np.array(rec["positions"]),
+            velocities=np.array(rec["velocities"]), observed=np.array(rec["observed"]),
+            commands=np.array(rec["commands"]), heights=np.array(rec["heights"]),
+            meta={"engine": "mujoco", "scenario": original.to_toml(), "name": scenario.name},
+        )
+        final = traj.positions[-1] if len(traj.time) else scenario.objects.positions
+        summary: dict[str, Any] = {"engine": "mujoco", "scenario": scenario.name,
+                                   "controller": scenario.controller.name}
+        summary.update(monitor.arrivals.summary(0) if monitor else {})
+        warn = physics.data.warning.number
+        lost = getattr(task, "lost_at", {})
+        summary.update(
+            final_positions=[None if np.isnan(p).any() else p.tolist()
+                             for p in np.asarray(final, float)],
+            **exit_summary(task.exit_time, float(traj.time[-1]) if len(traj.time) else 0.0),
+            sim_time=float(traj.time[-1]) if len(traj.time) else 0.0,
+            wall_time=_time.perf_counter() - wall0,
+            peak_actuator_force=monitor.peak_force if monitor else 0.0,
+            max_constraint_residual=monitor.peak_residual if monitor else 0.0,
+            objects_lost=len(lost),
+            lost_objects=[{"object": k, "time": t, "position": xyz}
+                          for k, (t, xyz) in sorted(lost.items())],
+            warnings={name: int(c) for name, c in zip(mujoco.mjtWarning.__members__, warn,
+                                                     strict=False) if c},
+            timestep=scenario.twin.timestep,
+            n_sub_steps=n_sub_steps(scenario),
+            contact=scenario.twin.contact,
+            contact_settings={"cone": tw.cone, "impratio": tw.impratio,
+                              "noslip_iterations": tw.noslip_iterations,
+                              "solref": list(tw.solref)},
+            creep_floor=creep_floor(scenario),
+            start_shift=float(shift.max(initial=0.0)),
+            start_shifted=[{"object": int(k), "shift": float(shift[k])}
+                           for k in np.flatnonzero(shift > 0)],
+            actuators={"time_constant": scenario.actuators.time_constant,
+                       "speed_limit": scenario.actuators.speed_limit,
+                       "default": default_actuator},
+            airborne=airborne.spans(),
+        )
+        if original.feed is not None:
+            from lsan_mj.feed import feed_summary
+            from lsan_mj.validate.stall import stalls_of
+
+            lost_times = np.full(scenario.n_objects, np.nan)
+            for k, (t, _) in lost.items():
+                lost_times[k] = t
+            stalls = stalls_of(RunResult(traj, summary), scenario) if len(traj.time) else []
+            summary["stalls"] = [st.to_dict() for st in stalls]
+            summary.update(feed_summary(task.spawned_at, task.exit_time, summary["sim_time"],
+                                        traj.time, lost_times=lost_times, stalls=stalls))
+        summary["alerts"] = _alerts(scenario, summary)
+        if error is not None:
+            summary["diverged"] = error
+        traj.meta["summary"] = summary  # what `lsan rerun` compares against
+        return traj, summary
+
+    ts = env.reset()
+    monitor = _Monitor(scenario, task, physics)
+    monitor.arrivals.observe(physics.data.time, task.object_xyz(physics)[None, :, :2])
+    task.on_substep = monitor
+    if observer is not None:
+        observer(physics, float(physics.data.time))
+
+        def on_substep(t: float, xy: np.ndarray) -> None:
+            monitor(t, xy)
+            observer(physics, float(t))
+
+        task.on_substep = on_substep
+    steps_per_report = max(1, round(1.0 / scenario.controller.period))
+    step = 0
+    try:
+        action = record(ts)
+        while True:
+            ts = env.step(action)
+            step += 1
+            if ts.last():
+                record(ts)
+                break
+            action = record(ts)
+            if progress is not None and step % steps_per_report == 0:
+                progress(float(physics.data.time))
+    except (_Diverged, control.PhysicsError) as e:
+        message = f"twin diverged: {e}".replace("\n", " ")
+        traj, summary = results(message)
+        raise TwinDivergence(message, time=monitor.t_ok + scenario.twin.timestep,
+                             trajectory=traj, summary=summary) from None
+    except KeyboardInterrupt:
+        # Ctrl-C or SIGTERM midway: keep the control instants recorded in full.
+        done = min(len(v) for v in rec.values())
+        if done == 0:
+            raise
+        for v in rec.values():
+            del v[done:]
+        message = f"interrupted at t = {rec['time'][-1]:.2f} s"
+        traj, summary = results(None)
+        summary["interrupted"] = message
+        raise Interrupted(message, time=float(rec["time"][-1]), trajectory=traj,
+                          summary=summary) from None
+    finally:
+        task.on_substep = None
+    if progress is not None:
+        progress(float(physics.data.time))
+    traj, summary = results(None)
+    return RunResult(trajectory=traj, summary=summary)
