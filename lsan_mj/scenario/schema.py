@@ -93,7 +93,8 @@ _GRID = _num(1, limits.MAX_GRID, integer=True, why=f"at most {limits.MAX_CELLS:,
 
 def _default(cls, field: str) -> Any:
     """The default of a dataclass field: the one place each default is written (the
-    dataclasses above, with their sources); `SCHEMA` reads them from there."""
+    dataclasses of `lsan_mj.scenario.config`, with their sources);
+    `SCHEMA` reads them from there."""
     return cls.__dataclass_fields__[field].default
 
 
