@@ -34,7 +34,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from lsan_mj.analytic import BT_SERIES, _Stepper
+from lsan_mj.analytic import _Stepper
+from lsan_mj.closed_form import BT_SERIES
 
 __all__ = ["CoulombStepper", "VALLEY_EPS"]
 

@@ -7,35 +7,11 @@ import sys
 
 import numpy as np
 import pytest
+from feed_scenario import FEED
 
 from lsan_mj import capacity
 from lsan_mj import scenario as sc
 from lsan_mj.validate.sweep import read_results
-
-FEED = """
-[scenario]
-name = "feed_s33"
-[surface]
-columns = 3
-rows = 3
-cell = [0.3, 0.3]
-stroke = 0.1
-[reference]
-cell = [2, 1]
-exit = "south"
-[controller]
-name = "wave"
-period = 0.05
-[objects]
-count = 0
-size = 0.03
-[feed]
-rate = {rate}
-inlets = {inlets}
-until = {until}
-[run]
-duration = {duration}
-"""  # as in test_feed.py
 
 
 def _write(tmp_path, **kw):

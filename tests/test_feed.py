@@ -7,37 +7,13 @@ import sys
 
 import numpy as np
 import pytest
+from feed_scenario import FEED
 
 from lsan_mj import analytic, kinematics
 from lsan_mj import scenario as sc
-from lsan_mj.analytic import _kernels
+from lsan_mj.closed_form import kernels as _kernels
 from lsan_mj.feed import feed_summary, on_surface_counts, schedule
 from lsan_mj.layout import Layout
-
-FEED = """
-[scenario]
-name = "feed_s33"
-[surface]
-columns = 3
-rows = 3
-cell = [0.3, 0.3]
-stroke = 0.1
-[reference]
-cell = [2, 1]
-exit = "south"
-[controller]
-name = "wave"
-period = 0.05
-[objects]
-count = 0
-size = 0.03
-[feed]
-rate = {rate}
-inlets = {inlets}
-until = {until}
-[run]
-duration = {duration}
-"""
 
 
 def _scenario(rate=1.0, inlets="[[0.15, 0.75], [0.75, 0.75]]", until=4.0, duration=8.0):

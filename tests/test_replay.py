@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 
 from lsan_mj import analytic, replay, twin
-from lsan_mj.analytic import _kernels
 from lsan_mj.cli import main
+from lsan_mj.closed_form import kernels as _kernels
 from lsan_mj.feed import FeedConfig
 from lsan_mj.layout import Layout, LayoutError
 from lsan_mj.scenario import builtin_names, load, parse, random_positions
@@ -44,7 +44,7 @@ def test_kernels_are_accurate_for_every_b(b):
     e1, e2, decay = _kernels(np.full_like(t, b), t)
     for k, tk in enumerate(t):
         r1, r2 = _reference_kernels(b, tk)
-        # The closed form's cancellation costs ~2 eps / (b t) <= 5e-12 (analytic.BT_SERIES).
+        # The closed form's cancellation costs ~2 eps / (b t) <= 5e-12 (closed_form.BT_SERIES).
         assert abs(e1[k] - r1) <= 1e-14 * abs(r1), (b, tk)
         assert abs(e2[k] - r2) <= 1e-11 * abs(r2), (b, tk)
     np.testing.assert_array_equal(decay, np.exp(-b * t))
