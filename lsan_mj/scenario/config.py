@@ -38,6 +38,11 @@ CONTACT_MODES: dict[str, dict[str, Any]] = {
 }
 """Named contact presets of ``[twin] contact``: the values of cone, impratio,
 noslip_iterations, solref and solimp it stands for."""
+SURFACES = ("full", "kinematic")
+"""What ``[twin] surface`` may name: "full", the panel mechanism (hinged panels on corner
+shoes tied to the actuator tips, every part solved), or "kinematic", panels posed each step
+from the actuator tips as mocap bodies, only the objects solved (`lsan_mj.twin.model.kinematic`,
+docs/twin.md "Kinematic surface")."""
 OBJECT_SHAPES = ("sphere", "box", "cylinder", "half-sphere")
 START_STATES = ("level", "settled")
 FRICTION_MODELS = ("viscous", "coulomb")
@@ -158,6 +163,10 @@ class TwinConfig:
     """Restitution of the walls at the margins, 0..1; 1 = elastic as in the paper."""
     wall_height: float = 0.0
     """Height of the walls above the highest actuator tip, metres; 0: automatic."""
+    surface: str = "full"
+    """How the panels are simulated, one of `SURFACES`: "full" (the mechanism) or
+    "kinematic" (posed from the actuator tips, only the objects solved; for large
+    surfaces, docs/twin.md "Kinematic surface")."""
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)

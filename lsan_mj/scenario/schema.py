@@ -15,6 +15,7 @@ from lsan_mj.scenario.config import (
     FRICTION_MODELS,
     OBJECT_SHAPES,
     START_STATES,
+    SURFACES,
     ActuatorConfig,
     AnalyticConfig,
     ControllerConfig,
@@ -198,6 +199,7 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "wall_restitution": (_default(TwinConfig, "wall_restitution"), _num(0.0, 1.0)),
         "wall_height": (_default(TwinConfig, "wall_height"),
                         _num(1e-4, 1e3, unit="m", or_zero=True)),
+        "surface": (_default(TwinConfig, "surface"), _choice(SURFACES)),
     },
     "analytic": {
         "friction_model": (_default(AnalyticConfig, "friction_model"), _choice(FRICTION_MODELS)),

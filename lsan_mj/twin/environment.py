@@ -96,6 +96,8 @@ class TwinPhysics(dm_mujoco.Physics):
     """
 
     substep_hook: Callable[[], None] | None = None
+    advance: Callable[[mujoco.MjModel, mujoco.MjData], None] = staticmethod(mujoco.mj_step)
+    """One physics step; the kinematic surface's own (`lsan_mj.twin.model.KinematicSurface`)."""
     end_time: float = np.inf
     """No step goes past this time, s (a run's last control step may be shorter)."""
 
@@ -106,8 +108,9 @@ class TwinPhysics(dm_mujoco.Physics):
             left = round((self.end_time - d.time) / m.opt.timestep)
             nstep = max(0, min(nstep, left))
         with self.check_invalid_state():
+            advance = self.advance
             for _ in range(nstep):
-                mujoco.mj_step(m, d)
+                advance(m, d)
                 if hook is not None:
                     hook()
 
@@ -394,7 +397,11 @@ def make_physics(scenario: Scenario) -> TwinPhysics:
     m = model_builder.build_model(scenario)
     # The twin owns the timestep (scenario [twin] timestep, seconds).
     m.opt.timestep = scenario.twin.timestep
-    return TwinPhysics.from_model(wrapper.MjModel(m))
+    physics = TwinPhysics.from_model(wrapper.MjModel(m))
+    if model_builder.is_kinematic(scenario):
+        physics.advance = model_builder.KinematicSurface(physics.model.ptr,
+                                                           scenario.layout).step
+    return physics
 
 
 def check_scenario(scenario: Scenario) -> None:

@@ -20,6 +20,10 @@ indices as in `lsan_mj.layout`):
   at the centre of mass, geom ``obj_{k}``;
 * ``wall_{w}`` walls along every boundary edge of the mask (outer margins and holes).
 
+With ``[twin] surface = "kinematic"`` the actuators stay and every plate body (``cell_*``,
+``shoe_*``) is a mocap body posed from the tips each step (`lsan_mj.twin.model.kinematic`):
+no hinges, shoe slides or equalities.
+
 With ``open_chain=True`` each panel instead rides on its own vertical slide
 ``oc_z_{i}_{j}`` and hinges ``pitch_{i}_{j}``/``roll_{i}_{j}``, driven directly by
 actuators ``oc_z_{i}_{j}``, ``oc_pitch_{i}_{j}``, ``oc_roll_{i}_{j}`` (no shared tips, no
@@ -34,6 +38,7 @@ import mujoco
 import numpy as np
 
 from lsan_mj.scenario import Scenario
+from lsan_mj.twin.model.kinematic import _kinematic_panels, is_kinematic
 from lsan_mj.twin.model.objects import _objects
 from lsan_mj.twin.model.params import (
     DEFAULT_SEAM,
@@ -135,6 +140,8 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
                       uservert=_bevel_plate_vertices(pp, *bevel_chamfer(layout)))
     if open_chain:
         _open_chain_panels(spec, scenario, pp)
+    elif is_kinematic(scenario):
+        _kinematic_panels(spec, scenario, pp)
     else:
         _actuated_panels(spec, scenario, pp)
     _walls(spec, scenario)

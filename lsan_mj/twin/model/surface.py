@@ -26,31 +26,7 @@ from lsan_mj.twin.names import name as _name
 def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
     layout, dt = scenario.layout, scenario.twin.timestep
     w, l_ = layout.cell_size
-    stroke = layout.stroke
-    ap = actuator_params(scenario)
-    world = spec.worldbody
-    rod_r = 0.01 * min(w, l_)
-    tips = {}
-    for ia, ja in layout.actuators:
-        tip = _slide_body(world, _name("tip", ia, ja), _name("slide", ia, ja),
-                          [ia * w, ja * l_, 0.0], stroke, ap)
-        # Visual rod: the actuator's body below the tip.
-        tip.add_geom(default=spec.find_default("visual"), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                     fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
-                     size=[rod_r, 0, 0], material="rod")
-        tips[(ia, ja)] = tip
-        act = spec.add_actuator(name=_name("act", ia, ja), target=_name("slide", ia, ja),
-                                trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        # The command filter gets tau - tau_s: the servo's own lag tau_s in series makes
-        # the cascade's mean lag exactly tau (first moments add), so the step response is
-        # the configured first-order lag to second order in tau_s / tau.
-        filt = ap.time_constant - ap.servo_lag
-        act.set_to_position(kp=ap.kp, kv=0.0, timeconst=filt if filt > 0 else -1)
-        act.actearly = True  # force from the updated filter state: no extra step of delay
-        act.ctrlrange = [0.0, stroke]
-        act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
-        act.forcerange = [-ap.force_limit, ap.force_limit]
-        act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    tips = _tips(spec, scenario, pp)
     vis, col = spec.find_default("visual"), spec.find_default("panel")
     eq_solref = [eq_timeconst(dt), 1.0]
     for i, j in layout.cells:
@@ -84,6 +60,40 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
                 # The shoe sits on the cell's true corner (on the panel plane) at every
                 # tilt: its plate's outer edges lie on the cell's edges.
                 _corner_plate(shoe, pp, c, _name("shoe", i, j, c), vis, col)
+
+
+def _tips(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> dict:
+    """Every actuator: its tip on a vertical slide and its position servo (the actuator
+    model, `actuator_params`), shared by the mechanism and the kinematic surface
+    (`lsan_mj.twin.model.kinematic`). Returns ``{(ia, ja): tip body}``."""
+    layout = scenario.layout
+    w, l_ = layout.cell_size
+    stroke = layout.stroke
+    ap = actuator_params(scenario)
+    world = spec.worldbody
+    rod_r = 0.01 * min(w, l_)
+    tips = {}
+    for ia, ja in layout.actuators:
+        tip = _slide_body(world, _name("tip", ia, ja), _name("slide", ia, ja),
+                          [ia * w, ja * l_, 0.0], stroke, ap)
+        # Visual rod: the actuator's body below the tip.
+        tip.add_geom(default=spec.find_default("visual"), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                     fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
+                     size=[rod_r, 0, 0], material="rod")
+        tips[(ia, ja)] = tip
+        act = spec.add_actuator(name=_name("act", ia, ja), target=_name("slide", ia, ja),
+                                trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        # The command filter gets tau - tau_s: the servo's own lag tau_s in series makes
+        # the cascade's mean lag exactly tau (first moments add), so the step response is
+        # the configured first-order lag to second order in tau_s / tau.
+        filt = ap.time_constant - ap.servo_lag
+        act.set_to_position(kp=ap.kp, kv=0.0, timeconst=filt if filt > 0 else -1)
+        act.actearly = True  # force from the updated filter state: no extra step of delay
+        act.ctrlrange = [0.0, stroke]
+        act.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
+        act.forcerange = [-ap.force_limit, ap.force_limit]
+        act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+    return tips
 
 
 def _plates(panel, pp, w, l_, i, j, vis, col) -> None:

@@ -1,0 +1,220 @@
+"""The kinematic surface (``[twin] surface = "kinematic"``): panels posed from the actuator
+tips every physics step, only the objects (and the tips' servos) solved.
+
+The model keeps every actuator of the mechanism (``tip_*``, ``slide_*``, ``act_*``: the
+same position servos, first-order lag, speed and force limits, `actuator_params`), but
+each panel plate rides on its own mocap body instead of hinges, shoes and corner
+equalities: ``cell_{i}_{j}`` at the cell's SW tip and, for the corner seam designs,
+``shoe_{i}_{j}_{c}`` at its other three corners, all with the names (and plates) of the
+full model. `KinematicSurface` poses them before every step from the tips' heights with
+the paper's kinematics (a cell is the plane through P1, P2, P4, rotated by
+``R = Ry(theta) Rx(phi)``, eqs. ``kinematic_1``, ``kinematic_2``, ``rotation_matrix_euler``:
+`lsan_mj.kinematics.cell_angles`).
+
+A mocap body moves by teleport: MuJoCo's contact sees it at rest. `KinematicSurface.step`
+therefore gives the contact solver the plates' velocity too: between ``mj_step1`` and
+``mj_step2`` it shifts the reference acceleration of every plate contact row by
+``B (J_plate v_plate)`` (MuJoCo's ``aref = -B v - K I (r - margin)``, MuJoCo docs,
+"Constraint model"; ``B`` is ``efc_KBIP[:, 1]``), so the constraint sees the object's
+velocity relative to the moving plate: a rising panel lifts its objects, a moving tilted
+one carries them as the mechanism does.
+
+Nothing pushes back on the tips: the load of the objects and panels never reaches the
+servos (the force limits act on the tips alone), and the plates have infinite inertia
+(objects sink the same depth into every plate). Deviation from the full mechanism:
+docs/twin.md "Kinematic surface".
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from lsan_mj import kinematics
+from lsan_mj.layout import CORNERS, Layout
+from lsan_mj.scenario import Scenario
+from lsan_mj.twin.model.params import PanelParams
+from lsan_mj.twin.model.surface import _corner_plate, _plates, _tips
+from lsan_mj.twin.names import Addresses
+from lsan_mj.twin.names import name as _name
+
+__all__ = ["KinematicSurface", "is_kinematic"]
+
+
+def is_kinematic(scenario: Scenario) -> bool:
+    """Whether the scenario's twin runs the kinematic surface (``[twin] surface``)."""
+    return scenario.twin.surface == "kinematic"
+
+
+def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
+    """The actuators (`_tips`, weightless: no panel hangs on them) and one mocap body per
+    cell holding its plates, at the level pose."""
+    layout = scenario.layout
+    w, l_ = layout.cell_size
+    for tip in _tips(spec, scenario, pp).values():
+        tip.gravcomp = 1.0
+    vis, col = spec.find_default("visual"), spec.find_default("panel")
+    world = spec.worldbody
+    for i, j in layout.cells:
+        panel = world.add_body(name=_name("cell", i, j), pos=[i * w, j * l_, 0.0], mocap=True)
+        _plates(panel, pp, w, l_, i, j, vis, col)
+        if pp.seam in ("corner", "bevel"):
+            # The other three corners' plates, named as the mechanism's shoe plates, at
+            # the level cell's corners; `KinematicSurface.pose` moves them to the tilted
+            # cell's corners every step.
+            for c in (1, 2, 3):
+                di, dj = CORNERS[c]
+                _corner_plate(panel, pp, c, _name("shoe", i, j, c), vis, col,
+                              origin=(di * w, dj * l_))
+
+
+def tilt_quaternion(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """``(..., 4)`` unit quaternion (w, x, y, z) of ``R = Ry(theta) Rx(phi)``
+    (`kinematics.rotation`): the product of the half-angle quaternions about y and x."""
+    ct, st = np.cos(0.5 * theta), np.sin(0.5 * theta)
+    cp, sp = np.cos(0.5 * phi), np.sin(0.5 * phi)
+    return np.stack([ct * cp, ct * sp, st * cp, -st * sp], -1)
+
+
+class KinematicSurface:
+    """Poses a kinematic-surface model's plates from its tips and steps it.
+
+    Every cell's mocap body sits at its SW tip (P1) with the cell's rotation; for the
+    corner seam designs its plates at P2, P3, P4 move (``model.geom_pos``, in the body
+    frame) to those corners of the tilted cell, as the mechanism's shoes do.
+
+    Args:
+      model: a compiled model of `lsan_mj.twin.model.build_spec` for a scenario with
+        ``[twin] surface = "kinematic"`` (or dm_control's wrapper around one); its
+        ``geom_pos`` is changed by `pose`.
+      layout: the surface it was built for.
+    """
+
+    def __init__(self, model: mujoco.MjModel, layout: Layout):
+        m = self.model = getattr(model, "ptr", model)
+        self.layout = layout
+        adr = Addresses(m, layout)
+        self._grid = np.zeros(layout.actuator_mask.shape)
+        self._ia, self._ja = layout.actuators[:, 0], layout.actuators[:, 1]
+        self._ci, self._cj = layout.cells[:, 0], layout.cells[:, 1]
+        self._slide_q = adr.slide_qpos
+        self._slide_v = m.jnt_dofadr[[m.joint(_name("slide", ia, ja)).id
+                                      for ia, ja in layout.actuators]]
+        body = adr.panel_bodies
+        self._mocap = m.body_mocapid[body]
+        if (self._mocap < 0).any():
+            raise ValueError("the model's panels are not mocap bodies: it was not built "
+                             "with [twin] surface = \"kinematic\"")
+        # Each cell's geoms (a collision plate and its visual copy per corner, in corner
+        # order SW, SE, NE, NW for the corner designs; one pair otherwise).
+        n_geom = m.body_geomnum[body]
+        if not (n_geom == n_geom[0]).all() or n_geom[0] not in (2, 8):
+            raise ValueError("the kinematic surface's cells must hold 2 or 8 geoms "
+                             f"(one or four plates and their visual copies), got {n_geom[0]}")
+        k = self._k = n_geom[0] // 2  # plates per cell: 1 or 4
+        geoms = m.body_geomadr[body][:, None] + np.arange(2 * k)  # (C, 2K)
+        self._corner_of = np.arange(2 * k) // 2  # corner of each of a cell's geoms
+        w, l_ = layout.cell_size
+        di = np.array([CORNERS[c][0] for c in range(k)])
+        dj = np.array([CORNERS[c][1] for c in range(k)])
+        self._level = np.stack([di * w, dj * l_, np.zeros(k)], -1)  # (K, 3) in the cell
+        self._geoms = geoms
+        # Body-frame offset of each geom from its corner (the plate's shape, fixed).
+        self._offset = m.geom_pos[geoms] - self._level[self._corner_of]
+        self._xy = np.stack([(self._ci[:, None] + di) * w,
+                             (self._cj[:, None] + dj) * l_], -1)  # (C, K, 2) corners, m
+        # Geom -> plate slot (cell * K + corner) for the contact velocities; -1 elsewhere.
+        self._slot_of_geom = np.full(m.ngeom, -1)
+        self._slot_of_geom[geoms] = (np.arange(len(body))[:, None] * k + self._corner_of)
+        # Per step (`pose`): each plate's corner (m), its vertical speed (m/s) and the
+        # cell's angular velocity (rad/s), world frame.
+        self._origin = np.zeros((len(body) * k, 3))
+        self._vz = np.zeros(len(body) * k)
+        self._omega = np.zeros((len(body) * k, 3))
+
+    def _corners(self, h: np.ndarray) -> np.ndarray:
+        """``(C, K)`` heights of the plates' corners on their cell's plane (P1, P2, P4 and
+        P3 = P2 + P4 - P1, eq. ``four-actuators``), metres."""
+        z = kinematics.corner_heights(h)[self._ci, self._cj]  # (C, 4)
+        z[:, 2] = z[:, 1] + z[:, 3] - z[:, 0]
+        return z[:, : self._k]
+
+    def pose(self, data: mujoco.MjData) -> None:
+        """Set the cells' mocap poses and plates from the tips' heights (``data.qpos``),
+        and the plates' velocities from the tips' speeds (``data.qvel``), for the step
+        that follows."""
+        h, hd = self._grid.copy(), self._grid.copy()
+        h[self._ia, self._ja] = data.qpos[self._slide_q]
+        hd[self._ia, self._ja] = data.qvel[self._slide_v]
+        size, k = self.layout.cell_size, self._k
+        theta, phi = (a[self._ci, self._cj] for a in kinematics.cell_angles(h, size))
+        z = self._corners(h)
+        corners = np.concatenate([self._xy, z[..., None]], -1)  # (C, K, 3) world
+        data.mocap_pos[self._mocap] = corners[:, 0]
+        data.mocap_quat[self._mocap] = tilt_quaternion(theta, phi)
+        if k > 1:
+            rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world
+            local = np.einsum("cji,ckj->cki", rot, corners - corners[:, :1])  # R^T d
+            self.model.geom_pos[self._geoms] = self._offset + local[:, self._corner_of]
+        # Angular velocity: the tilt's change over the step, omega = theta' y + phi' x'
+        # (x' = Ry(theta) x, the roll axis); every corner moves vertically with its tip.
+        dt = self.model.opt.timestep
+        t1, p1 = (a[self._ci, self._cj] for a in kinematics.cell_angles(h + dt * hd, size))
+        td, pd = (t1 - theta) / dt, (p1 - phi) / dt
+        omega = np.stack([pd * np.cos(theta), td, -pd * np.sin(theta)], -1)
+        self._omega = np.repeat(omega, k, axis=0)
+        self._vz = self._corners(hd).ravel()
+        self._origin = corners.reshape(-1, 3)
+
+    def carry(self, data: mujoco.MjData) -> None:
+        """Give the contact rows of every plate contact the plate's velocity (after
+        ``mj_step1``: the contacts, ``efc_vel`` and ``efc_aref`` of this step)."""
+        ncon = data.ncon
+        if not ncon:
+            return
+        con = data.contact
+        geom = con.geom[:ncon]
+        slot = self._slot_of_geom[geom]  # (ncon, 2)
+        plate_first = slot[:, 0] >= 0
+        # Contacts in the solver only (efc_address -1: inside the margin, no rows).
+        on = (plate_first | (slot[:, 1] >= 0)) & (con.efc_address[:ncon] >= 0)
+        if not on.any():
+            return
+        idx = np.flatnonzero(on)
+        s = np.where(plate_first[idx], slot[idx, 0], slot[idx, 1])
+        # MuJoCo's contact rows measure geom2's velocity relative to geom1's along the
+        # contact frame: the plate's own velocity enters with -1 as geom1, +1 as geom2.
+        sign = np.where(plate_first[idx], -1.0, 1.0)
+        pos = con.pos[idx]
+        v = np.cross(self._omega[s], pos - self._origin[s])
+        v[:, 2] += self._vz[s]
+        frame = con.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent 1, tangent 2
+        vf = np.einsum("cij,cj->ci", frame, v) * sign[:, None]  # (n, 3)
+        dim = con.dim[idx]
+        first = con.efc_address[idx]
+        kbip = data.efc_KBIP
+        aref = data.efc_aref
+        if self.model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
+            for r in range(3):
+                use = dim > r
+                rows = first[use] + r
+                aref[rows] -= kbip[rows, 1] * vf[use, r]
+            return
+        # Pyramidal: rows n + mu_k t_k and n - mu_k t_k (MuJoCo docs, "Contact").
+        mu = con.friction[idx]
+        single = dim == 1
+        rows = first[single]
+        aref[rows] -= kbip[rows, 1] * vf[single, 0]
+        for k in range(2):
+            use = dim > k + 1
+            for e, sgn in ((2 * k, 1.0), (2 * k + 1, -1.0)):
+                rows = first[use] + e
+                vel = vf[use, 0] + sgn * mu[use, k] * vf[use, k + 1]
+                aref[rows] -= kbip[rows, 1] * vel
+
+    def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """One physics step: `pose`, ``mj_step1``, `carry`, ``mj_step2``."""
+        self.pose(data)
+        mujoco.mj_step1(model, data)
+        self.carry(data)
+        mujoco.mj_step2(model, data)
