@@ -126,11 +126,14 @@ class KinematicSurface:
         # Geom -> plate slot (cell * K + corner) for the contact velocities; -1 elsewhere.
         self._slot_of_geom = np.full(m.ngeom, -1)
         self._slot_of_geom[geoms] = (np.arange(len(body))[:, None] * k + self._corner_of)
-        # Per step (`pose`): each plate's corner (m), its vertical speed (m/s) and the
-        # cell's angular velocity (rad/s), world frame.
+        # Per step (`pose`): each plate's corner (m), its vertical velocity (m/s) and
+        # acceleration (m/s^2), the cell's angular velocity (rad/s) and acceleration
+        # (rad/s^2), world frame.
         self._origin = np.zeros((len(body) * k, 3))
         self._vz = np.zeros(len(body) * k)
-        self._omega = np.zeros((len(body) * k, 3))
+        self._az = np.zeros(len(body) * k)
+        self._w = np.zeros((len(body) * k, 3))
+        self._alpha = np.zeros((len(body) * k, 3))
 
     def _corners(self, h: np.ndarray) -> np.ndarray:
         """``(C, K)`` heights of the plates' corners on their cell's plane (P1, P2, P4 and
@@ -139,15 +142,34 @@ class KinematicSurface:
         z[:, 2] = z[:, 1] + z[:, 3] - z[:, 0]
         return z[:, : self._k]
 
+    def _omega(self, h0: np.ndarray, h1: np.ndarray, dt: float) -> np.ndarray:
+        """``(C, 3)`` angular velocity, rad/s, world frame, of cells going from heights
+        ``h0`` to ``h1`` in ``dt``: ``theta' y + phi' x'`` (``x' = Ry(theta) x``, the roll
+        axis of ``R = Ry(theta) Rx(phi)``)."""
+        size = self.layout.cell_size
+        t0, p0 = (a[self._ci, self._cj] for a in kinematics.cell_angles(h0, size))
+        t1, p1 = (a[self._ci, self._cj] for a in kinematics.cell_angles(h1, size))
+        td, pd = (t1 - t0) / dt, (p1 - p0) / dt
+        return np.stack([pd * np.cos(t0), td, -pd * np.sin(t0)], -1)
+
     def pose(self, data: mujoco.MjData) -> None:
         """Set the cells' mocap poses and plates from the tips' heights (``data.qpos``),
-        and the plates' velocities from the tips' speeds (``data.qvel``), for the step
-        that follows."""
-        h, hd = self._grid.copy(), self._grid.copy()
+        and the plates' motion over the coming step for `carry`.
+
+        No contact acts on the tips, so their motion over the step is known ahead: the
+        velocity at its end ``v1 = qvel + dt qacc`` and the acceleration ``qacc`` (of the
+        last step; MuJoCo's semi-implicit Euler moves positions by ``dt v1``). The plates'
+        velocity is that of the teleport from heights ``h`` to ``h + dt v1``, their
+        acceleration the change of it over the next step.
+        """
+        dt, k = self.model.opt.timestep, self._k
+        h, v1, acc = self._grid.copy(), self._grid.copy(), self._grid.copy()
         h[self._ia, self._ja] = data.qpos[self._slide_q]
-        hd[self._ia, self._ja] = data.qvel[self._slide_v]
-        size, k = self.layout.cell_size, self._k
-        theta, phi = (a[self._ci, self._cj] for a in kinematics.cell_angles(h, size))
+        acc[self._ia, self._ja] = data.qacc[self._slide_v]
+        v1[self._ia, self._ja] = data.qvel[self._slide_v]
+        v1 += dt * acc
+        theta, phi = (a[self._ci, self._cj] for a in
+                      kinematics.cell_angles(h, self.layout.cell_size))
         z = self._corners(h)
         corners = np.concatenate([self._xy, z[..., None]], -1)  # (C, K, 3) world
         data.mocap_pos[self._mocap] = corners[:, 0]
@@ -156,61 +178,64 @@ class KinematicSurface:
             rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world
             local = np.einsum("cji,ckj->cki", rot, corners - corners[:, :1])  # R^T d
             self.model.geom_pos[self._geoms] = self._offset + local[:, self._corner_of]
-        # Angular velocity: the tilt's change over the step, omega = theta' y + phi' x'
-        # (x' = Ry(theta) x, the roll axis); every corner moves vertically with its tip.
-        dt = self.model.opt.timestep
-        t1, p1 = (a[self._ci, self._cj] for a in kinematics.cell_angles(h + dt * hd, size))
-        td, pd = (t1 - theta) / dt, (p1 - phi) / dt
-        omega = np.stack([pd * np.cos(theta), td, -pd * np.sin(theta)], -1)
-        self._omega = np.repeat(omega, k, axis=0)
-        self._vz = self._corners(hd).ravel()
+        h1 = h + dt * v1
+        omega = self._omega(h, h1, dt)
+        alpha = (self._omega(h1, h1 + dt * (v1 + dt * acc), dt) - omega) / dt
         self._origin = corners.reshape(-1, 3)
+        self._vz = self._corners(v1).ravel()
+        self._az = self._corners(acc).ravel()
+        self._w = np.repeat(omega, k, axis=0)
+        self._alpha = np.repeat(alpha, k, axis=0)
 
     def carry(self, data: mujoco.MjData) -> None:
-        """Give the contact rows of every plate contact the plate's velocity (after
-        ``mj_step1``: the contacts, ``efc_vel`` and ``efc_aref`` of this step)."""
+        """Give every plate contact's rows the plate's motion (after ``mj_step1``: this
+        step's contacts, ``efc_vel`` and ``efc_aref``): the row then targets the object's
+        velocity and acceleration relative to the plate, ``J qacc = aref - B dv - da``
+        with ``dv``, ``da`` the plate's velocity and acceleration along the row as the
+        row measures them (geom2's relative to geom1's)."""
         ncon = data.ncon
         if not ncon:
             return
         con = data.contact
-        geom = con.geom[:ncon]
-        slot = self._slot_of_geom[geom]  # (ncon, 2)
+        slot = self._slot_of_geom[con.geom[:ncon]]  # (ncon, 2)
         plate_first = slot[:, 0] >= 0
-        # Contacts in the solver only (efc_address -1: inside the margin, no rows).
-        on = (plate_first | (slot[:, 1] >= 0)) & (con.efc_address[:ncon] >= 0)
-        if not on.any():
+        # Contacts in the solver only (efc_address -1: no rows).
+        idx = np.flatnonzero((plate_first | (slot[:, 1] >= 0)) & (con.efc_address[:ncon] >= 0))
+        if not idx.size:
             return
-        idx = np.flatnonzero(on)
         s = np.where(plate_first[idx], slot[idx, 0], slot[idx, 1])
-        # MuJoCo's contact rows measure geom2's velocity relative to geom1's along the
-        # contact frame: the plate's own velocity enters with -1 as geom1, +1 as geom2.
-        sign = np.where(plate_first[idx], -1.0, 1.0)
-        pos = con.pos[idx]
-        v = np.cross(self._omega[s], pos - self._origin[s])
+        # The plate's own motion enters a row with -1 as geom1, +1 as geom2.
+        sign = np.where(plate_first[idx], -1.0, 1.0)[:, None]
+        r = con.pos[idx] - self._origin[s]
+        w = self._w[s]
+        v = np.cross(w, r)
         v[:, 2] += self._vz[s]
+        a = np.cross(self._alpha[s], r) + np.cross(w, np.cross(w, r))
+        a[:, 2] += self._az[s]
         frame = con.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent 1, tangent 2
-        vf = np.einsum("cij,cj->ci", frame, v) * sign[:, None]  # (n, 3)
-        dim = con.dim[idx]
-        first = con.efc_address[idx]
-        kbip = data.efc_KBIP
-        aref = data.efc_aref
+        dv = np.einsum("cij,cj->ci", frame, v) * sign  # (n, 3)
+        da = np.einsum("cij,cj->ci", frame, a) * sign
+        dim, first = con.dim[idx], con.efc_address[idx]
+        b, aref = data.efc_KBIP[:, 1], data.efc_aref
         if self.model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
-            for r in range(3):
-                use = dim > r
-                rows = first[use] + r
-                aref[rows] -= kbip[rows, 1] * vf[use, r]
+            # Rows: normal, tangent 1, tangent 2 (condim 1: the normal only).
+            for e in range(3):
+                use = dim > e
+                rows = first[use] + e
+                aref[rows] -= b[rows] * dv[use, e] + da[use, e]
             return
         # Pyramidal: rows n + mu_k t_k and n - mu_k t_k (MuJoCo docs, "Contact").
         mu = con.friction[idx]
         single = dim == 1
         rows = first[single]
-        aref[rows] -= kbip[rows, 1] * vf[single, 0]
-        for k in range(2):
-            use = dim > k + 1
-            for e, sgn in ((2 * k, 1.0), (2 * k + 1, -1.0)):
+        aref[rows] -= b[rows] * dv[single, 0] + da[single, 0]
+        for t in range(2):
+            use = dim > t + 1
+            for e, sgn in ((2 * t, 1.0), (2 * t + 1, -1.0)):
                 rows = first[use] + e
-                vel = vf[use, 0] + sgn * mu[use, k] * vf[use, k + 1]
-                aref[rows] -= kbip[rows, 1] * vel
+                rv = dv[use, 0] + sgn * mu[use, t] * dv[use, t + 1]
+                ra = da[use, 0] + sgn * mu[use, t] * da[use, t + 1]
+                aref[rows] -= b[rows] * rv + ra
 
     def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """One physics step: `pose`, ``mj_step1``, `carry`, ``mj_step2``."""
