@@ -76,6 +76,11 @@ def tilt_quaternion(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
     return np.stack([ct * cp, ct * sp, st * cp, -st * sp], -1)
 
 
+NEAR_REACH = 2.0
+"""Object sizes (bounding radii) around an object's centre within which `KinematicSurface`
+poses the plates every step (ours: twice what the object can touch)."""
+
+
 class KinematicSurface:
     """Poses a kinematic-surface model's plates from its tips and steps it.
 
@@ -126,35 +131,67 @@ class KinematicSurface:
         # Geom -> plate slot (cell * K + corner) for the contact velocities; -1 elsewhere.
         self._slot_of_geom = np.full(m.ngeom, -1)
         self._slot_of_geom[geoms] = (np.arange(len(body))[:, None] * k + self._corner_of)
-        # Per step (`pose`): each plate's corner (m), its vertical velocity (m/s) and
-        # acceleration (m/s^2), the cell's angular velocity (rad/s) and acceleration
-        # (rad/s^2), world frame.
-        self._origin = np.zeros((len(body) * k, 3))
-        self._vz = np.zeros(len(body) * k)
-        self._az = np.zeros(len(body) * k)
-        self._w = np.zeros((len(body) * k, 3))
-        self._alpha = np.zeros((len(body) * k, 3))
+        # Per step (`pose`), per plate (C, K): its corner (m, world), vertical velocity
+        # (m/s) and acceleration (m/s^2); the cell's angular velocity (rad/s) and
+        # acceleration (rad/s^2), world frame.
+        c = len(body)
+        self._origin = np.zeros((c, k, 3))
+        self._vz = np.zeros((c, k))
+        self._az = np.zeros((c, k))
+        self._w = np.zeros((c, 3))
+        self._alpha = np.zeros((c, 3))
+        # Which cells to pose (`near`): the cell index of every (i, j), -1 off the mask;
+        # the objects' free joints (their x, y).
+        self._cell_index = np.full((layout.n + 2, layout.m + 2), -1)
+        self._cell_index[self._ci + 1, self._cj + 1] = np.arange(c)
+        free = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE)
+        self._obj_xy = m.jnt_qposadr[free][:, None] + np.arange(2)
+        # The objects' size: the largest bounding radius of their geoms, m.
+        obj_geoms = np.isin(m.geom_bodyid, m.jnt_bodyid[free]) | np.isin(
+            m.body_parentid[m.geom_bodyid], m.jnt_bodyid[free])
+        self._size = float(m.geom_rbound[obj_geoms].max(initial=0.0))
+        self._posed = False
 
-    def _corners(self, h: np.ndarray) -> np.ndarray:
-        """``(C, K)`` heights of the plates' corners on their cell's plane (P1, P2, P4 and
-        P3 = P2 + P4 - P1, eq. ``four-actuators``), metres."""
-        z = kinematics.corner_heights(h)[self._ci, self._cj]  # (C, 4)
-        z[:, 2] = z[:, 1] + z[:, 3] - z[:, 0]
-        return z[:, : self._k]
+    def _heights(self, h: np.ndarray, a: np.ndarray) -> np.ndarray:
+        """``(len(a), K)`` heights of cells ``a``'s plate corners on their cell's plane
+        (P1, P2, P4 and P3 = P2 + P4 - P1, eq. ``four-actuators``), metres."""
+        i, j = self._ci[a], self._cj[a]
+        z1, z2, z4 = h[i, j], h[i + 1, j], h[i, j + 1]
+        return np.stack([z1, z2, z2 + z4 - z1, z4], -1)[:, : self._k]
 
-    def _omega(self, h0: np.ndarray, h1: np.ndarray, dt: float) -> np.ndarray:
-        """``(C, 3)`` angular velocity, rad/s, world frame, of cells going from heights
-        ``h0`` to ``h1`` in ``dt``: ``theta' y + phi' x'`` (``x' = Ry(theta) x``, the roll
-        axis of ``R = Ry(theta) Rx(phi)``)."""
-        size = self.layout.cell_size
-        t0, p0 = (a[self._ci, self._cj] for a in kinematics.cell_angles(h0, size))
-        t1, p1 = (a[self._ci, self._cj] for a in kinematics.cell_angles(h1, size))
+    def _angles(self, h: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pitch and roll of cells ``a`` (`kinematics.drops`, `kinematics.tilt`), rad."""
+        dz1, dz2 = kinematics.drops(h)
+        i, j = self._ci[a], self._cj[a]
+        return kinematics.tilt(dz1[i, j], dz2[i, j], self.layout.cell_size)
+
+    def _omega(self, h0: np.ndarray, h1: np.ndarray, a: np.ndarray, dt: float) -> np.ndarray:
+        """``(len(a), 3)`` angular velocity, rad/s, world frame, of cells ``a`` going from
+        heights ``h0`` to ``h1`` in ``dt``: ``theta' y + phi' x'`` (``x' = Ry(theta) x``,
+        the roll axis of ``R = Ry(theta) Rx(phi)``)."""
+        t0, p0 = self._angles(h0, a)
+        t1, p1 = self._angles(h1, a)
         td, pd = (t1 - t0) / dt, (p1 - p0) / dt
         return np.stack([pd * np.cos(t0), td, -pd * np.sin(t0)], -1)
 
-    def pose(self, data: mujoco.MjData) -> None:
-        """Set the cells' mocap poses and plates from the tips' heights (``data.qpos``),
-        and the plates' motion over the coming step for `carry`.
+    def near(self, data: mujoco.MjData) -> np.ndarray:
+        """Indices (into ``layout.cells``) of the cells an object can touch this step:
+        those under its bounding square, `NEAR_REACH` object sizes around its centre
+        (plates do not reach past their cell's edges, docs/seams.md, and an object moves
+        far less than its size in a step)."""
+        w, l_ = self.layout.cell_size
+        xy = data.qpos[self._obj_xy]
+        reach = NEAR_REACH * self._size
+        n, m = self.layout.n, self.layout.m
+        i = np.clip(np.floor((xy[:, :1] + [-reach, reach]) / w).astype(int) + 1, 0, n + 1)
+        j = np.clip(np.floor((xy[:, 1:] + [-reach, reach]) / l_).astype(int) + 1, 0, m + 1)
+        cells = np.unique(self._cell_index[i[:, [0, 0, 1, 1]], j[:, [0, 1, 0, 1]]])
+        return cells[cells >= 0]
+
+    def pose(self, data: mujoco.MjData, cells: np.ndarray | None = None) -> None:
+        """Set the mocap poses and plates of ``cells`` (indices into ``layout.cells``;
+        None: every cell) from the tips' heights (``data.qpos``), and the plates' motion
+        over the coming step for `carry`.
 
         No contact acts on the tips, so their motion over the step is known ahead: the
         velocity at its end ``v1 = qvel + dt qacc`` and the acceleration ``qacc`` (of the
@@ -162,30 +199,29 @@ class KinematicSurface:
         velocity is that of the teleport from heights ``h`` to ``h + dt v1``, their
         acceleration the change of it over the next step.
         """
+        a = np.arange(len(self._ci)) if cells is None else np.asarray(cells, int)
         dt, k = self.model.opt.timestep, self._k
         h, v1, acc = self._grid.copy(), self._grid.copy(), self._grid.copy()
         h[self._ia, self._ja] = data.qpos[self._slide_q]
         acc[self._ia, self._ja] = data.qacc[self._slide_v]
         v1[self._ia, self._ja] = data.qvel[self._slide_v]
         v1 += dt * acc
-        theta, phi = (a[self._ci, self._cj] for a in
-                      kinematics.cell_angles(h, self.layout.cell_size))
-        z = self._corners(h)
-        corners = np.concatenate([self._xy, z[..., None]], -1)  # (C, K, 3) world
-        data.mocap_pos[self._mocap] = corners[:, 0]
-        data.mocap_quat[self._mocap] = tilt_quaternion(theta, phi)
+        theta, phi = self._angles(h, a)
+        corners = np.concatenate([self._xy[a], self._heights(h, a)[..., None]], -1)
+        mocap = self._mocap[a]
+        data.mocap_pos[mocap] = corners[:, 0]
+        data.mocap_quat[mocap] = tilt_quaternion(theta, phi)
         if k > 1:
-            rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world
+            rot = kinematics.rotation(theta, phi)  # (a, 3, 3) cell -> world
             local = np.einsum("cji,ckj->cki", rot, corners - corners[:, :1])  # R^T d
-            self.model.geom_pos[self._geoms] = self._offset + local[:, self._corner_of]
+            self.model.geom_pos[self._geoms[a]] = self._offset[a] + local[:, self._corner_of]
         h1 = h + dt * v1
-        omega = self._omega(h, h1, dt)
-        alpha = (self._omega(h1, h1 + dt * (v1 + dt * acc), dt) - omega) / dt
-        self._origin = corners.reshape(-1, 3)
-        self._vz = self._corners(v1).ravel()
-        self._az = self._corners(acc).ravel()
-        self._w = np.repeat(omega, k, axis=0)
-        self._alpha = np.repeat(alpha, k, axis=0)
+        omega = self._omega(h, h1, a, dt)
+        self._alpha[a] = (self._omega(h1, h1 + dt * (v1 + dt * acc), a, dt) - omega) / dt
+        self._w[a] = omega
+        self._origin[a] = corners
+        self._vz[a] = self._heights(v1, a)
+        self._az[a] = self._heights(acc, a)
 
     def carry(self, data: mujoco.MjData) -> None:
         """Give every plate contact's rows the plate's motion (after ``mj_step1``: this
@@ -204,14 +240,15 @@ class KinematicSurface:
         if not idx.size:
             return
         s = np.where(plate_first[idx], slot[idx, 0], slot[idx, 1])
+        cell, corner = np.divmod(s, self._k)
         # The plate's own motion enters a row with -1 as geom1, +1 as geom2.
         sign = np.where(plate_first[idx], -1.0, 1.0)[:, None]
-        r = con.pos[idx] - self._origin[s]
-        w = self._w[s]
+        r = con.pos[idx] - self._origin[cell, corner]
+        w = self._w[cell]
         v = np.cross(w, r)
-        v[:, 2] += self._vz[s]
-        a = np.cross(self._alpha[s], r) + np.cross(w, np.cross(w, r))
-        a[:, 2] += self._az[s]
+        v[:, 2] += self._vz[cell, corner]
+        a = np.cross(self._alpha[cell], r) + np.cross(w, np.cross(w, r))
+        a[:, 2] += self._az[cell, corner]
         frame = con.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent 1, tangent 2
         dv = np.einsum("cij,cj->ci", frame, v) * sign  # (n, 3)
         da = np.einsum("cij,cj->ci", frame, a) * sign
@@ -238,8 +275,10 @@ class KinematicSurface:
                 aref[rows] -= b[rows] * rv + ra
 
     def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """One physics step: `pose`, ``mj_step1``, `carry`, ``mj_step2``."""
-        self.pose(data)
+        """One physics step: `pose` (every cell on the first step, then the cells `near`
+        the objects: the others touch nothing), ``mj_step1``, `carry`, ``mj_step2``."""
+        self.pose(data, self.near(data) if self._posed else None)
+        self._posed = True
         mujoco.mj_step1(model, data)
         self.carry(data)
         mujoco.mj_step2(model, data)
