@@ -223,3 +223,35 @@ def test_twin_run_and_environment_step_the_kinematic_surface():
     res = twin.run(s)
     assert res.summary["max_constraint_residual"] == 0.0  # no equalities to violate
     assert res.summary["warnings"] == {}
+
+
+def test_video_scene_poses_the_kinematic_panels_from_the_tips():
+    from lsan_mj.render.scene import Scene
+
+    s = sc.parse("""
+[surface]
+columns = 2
+rows = 2
+cell = [1.0, 1.0]
+stroke = 0.5
+[reference]
+cell = [1, 1]
+[objects]
+positions = [[0.5, 0.5]]
+[twin]
+surface = "kinematic"
+""")
+    scene = Scene(s, width=32, height=24)
+    h = kinematics.length_update([0.2, -0.1], [0.15, 0.05], (0, 0)) + 0.2
+    theta, phi = kinematics.cell_angles(h, s.layout.cell_size)
+    adr = scene.addresses
+    qpos = scene.data.qpos.copy()
+    qpos[adr.slide_qpos] = h[s.layout.actuator_mask]
+    for pose in (lambda: scene.set_state(h, np.array([[0.5, 0.5]])),
+                 lambda: scene.set_qpos(qpos)):  # the analytic replay; the twin's state
+        scene.data.mocap_quat[:] = [1.0, 0.0, 0.0, 0.0]
+        pose()
+        for (i, j), body in zip(s.layout.cells, adr.panel_bodies, strict=True):
+            np.testing.assert_allclose(scene.data.xmat[body].reshape(3, 3),
+                                       kinematics.rotation(theta[i, j], phi[i, j]), atol=1e-12)
+        np.testing.assert_allclose(scene.heights(), h, atol=1e-12)

@@ -65,7 +65,13 @@ class Scene:
         self._acts = lay.actuators
         self._cells = lay.cells
         self._tip_q, self._tip_body = adr.slide_qpos, adr.tip_bodies
-        self._pitch_q, self._roll_q, self._shoe_q = adr.pitch_qpos, adr.roll_qpos, adr.shoe_qpos
+        # The kinematic surface's panels are mocap bodies posed from the tips
+        # (`lsan_mj.twin.model.KinematicSurface`); the mechanism's sit on hinges and shoes.
+        self._surface = (model_builder.KinematicSurface(m, lay)
+                         if model_builder.is_kinematic(scenario) else None)
+        if self._surface is None:
+            self._pitch_q, self._roll_q = adr.pitch_qpos, adr.roll_qpos
+            self._shoe_q = adr.shoe_qpos
         self._obj_q, self._spin_q = adr.object_qpos, adr.object_spin_qpos
         self.reference_body = adr.reference_body(scenario.reference)
         _shade_panels(m, adr)
@@ -102,6 +108,8 @@ class Scene:
     def set_qpos(self, qpos: np.ndarray) -> None:
         """Pose the scene from the twin's ``qpos`` (same model joints; `check_compatible`)."""
         self.data.qpos[:] = qpos
+        if self._surface is not None:
+            self._surface.pose(self.data)
         if self._lift:
             self.data.qpos[self._obj_q + 2] += self._lift
         self._show_parked(self.data.qpos[self._obj_q + 2] < -1.5 * self.layout.stroke)
@@ -121,11 +129,14 @@ class Scene:
         q[self._tip_q] = h[self._acts[:, 0], self._acts[:, 1]]
         ci, cj = self._cells[:, 0], self._cells[:, 1]
         theta, phi = (a[ci, cj] for a in kinematics.cell_angles(h, self.cell_size))
-        q[self._pitch_q] = theta
-        q[self._roll_q] = phi
         rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world
         corners = kinematics.corner_heights(h)[ci, cj]  # (C, 4)
-        for c in (1, 2, 3):
+        if self._surface is not None:
+            self._surface.pose(self.data)
+        else:
+            q[self._pitch_q] = theta
+            q[self._roll_q] = phi
+        for c in (1, 2, 3) if self._surface is None else ():
             di, dj = CORNERS[c]
             d = np.stack([np.full_like(theta, di * w), np.full_like(theta, dj * l_),
                           corners[:, c] - corners[:, 0]], -1)
@@ -270,10 +281,12 @@ def _decorate(spec: mujoco.MjSpec, scenario: Scenario) -> None:
 def _shade_panels(m: mujoco.MjModel, adr: Addresses) -> None:
     """Checkerboard the panels' visual plates (and their shoes': the corner plates of the
     "corner" seam) so the cells read apart."""
-    for (i, j), panel, shoes in zip(adr.layout.cells, adr.panel_bodies, adr.shoe_bodies,
-                                    strict=True):
+    first = "_".join(str(v) for v in ("shoe", *adr.layout.cells[0], 1))
+    mechanism = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, first) >= 0
+    shoes = adr.shoe_bodies if mechanism else np.zeros((len(adr.layout.cells), 0), int)
+    for (i, j), panel, corners in zip(adr.layout.cells, adr.panel_bodies, shoes, strict=True):
         shade = (*PANEL_SHADES[(i + j) % 2], 1.0)
-        for b in (panel, *shoes):
+        for b in (panel, *corners):
             for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
                 if m.geom_group[g] == 2:
                     m.geom_rgba[g] = shade
