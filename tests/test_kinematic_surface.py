@@ -132,14 +132,14 @@ surface = "kinematic"
             np.testing.assert_allclose(corner, [xy[0, 0], xy[0, 1], z], atol=1e-12)
 
 
-def _lift(surface: str, carry: bool = True) -> np.ndarray:
+def _lift(surface: str, carry: bool = True, cone: str = "elliptic") -> np.ndarray:
     """A box resting on one cell whose four tips rise 0.4 m through a 0.5 s lag (their
     deceleration stays below g: nothing is thrown); its height above the SW tip during the
     first 0.5 s of the rise, less the resting one, m."""
     s, m, d, surf, step = _one_cell(surface, cell=1.0, stroke=0.5, objects="""
 positions = [[0.5, 0.5]]
 shape = "box"
-size = 0.1""", extra="[actuators]\ntime_constant = 0.5")
+size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
     if not carry:
         def step():
             surf.pose(d)
@@ -158,10 +158,11 @@ size = 0.1""", extra="[actuators]\ntime_constant = 0.5")
     return np.array(gap)
 
 
-def test_rising_panel_lifts_its_object():
-    # Measured (docs/twin.md "Kinematic surface"): within 0.6 mm of its resting height
-    # (the full mechanism: -0.1 to +1.4 mm); without the plates' velocity it sinks 27 mm.
-    gap = _lift("kinematic")
+@pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
+def test_rising_panel_lifts_its_object(cone):
+    # Measured (docs/twin.md "Kinematic surface"): within 0.8 mm of its resting height
+    # (the full mechanism: -0.1 to +1.4 mm); without the plates' motion it sinks 27 mm.
+    gap = _lift("kinematic", cone=cone)
     assert np.abs(gap).max() < 1.5e-3, np.abs(gap).max()
     assert _lift("kinematic", carry=False).min() < -0.01  # the control: the check can fail
 

@@ -394,7 +394,8 @@ def make_physics(scenario: Scenario) -> TwinPhysics:
     """The compiled model of `lsan_mj.twin.model.build_model` with the scenario's timestep."""
     from lsan_mj.twin import model as model_builder
 
-    m = model_builder.build_model(scenario)
+    # The kinematic surface's own model needs no visual plates (videos pose a copy).
+    m = model_builder.build_model(scenario, visual=not model_builder.is_kinematic(scenario))
     # The twin owns the timestep (scenario [twin] timestep, seconds).
     m.opt.timestep = scenario.twin.timestep
     physics = TwinPhysics.from_model(wrapper.MjModel(m))

@@ -86,7 +86,7 @@ def _defaults(spec: mujoco.MjSpec) -> None:
 
 
 def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFAULT_SEAM,
-               with_objects: bool = True) -> mujoco.MjSpec:
+               with_objects: bool = True, visual: bool = True) -> mujoco.MjSpec:
     """The model of a scenario as an `mujoco.MjSpec` (see the module docstring for names).
 
     Args:
@@ -96,6 +96,8 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
       seam: panel plate design, ``"corner"`` (the default, `DEFAULT_SEAM`), ``"overlap"``,
         ``"bevel"`` or ``"exact"`` (`panel_params`, docs/seams.md).
       with_objects: add the scenario's objects (False: the bare surface, for checks).
+      visual: False leaves out the kinematic surface's visual plates and rods (the twin's
+        own model, which nothing renders; the mechanism keeps them).
     """
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
     w, l_ = layout.cell_size
@@ -141,7 +143,7 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     if open_chain:
         _open_chain_panels(spec, scenario, pp)
     elif is_kinematic(scenario):
-        _kinematic_panels(spec, scenario, pp)
+        _kinematic_panels(spec, scenario, pp, visual=visual)
     else:
         _actuated_panels(spec, scenario, pp)
     _walls(spec, scenario)

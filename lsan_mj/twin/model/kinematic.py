@@ -46,14 +46,18 @@ def is_kinematic(scenario: Scenario) -> bool:
     return scenario.twin.surface == "kinematic"
 
 
-def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
+def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
+                      visual: bool = True) -> None:
     """The actuators (`_tips`, weightless: no panel hangs on them) and one mocap body per
-    cell holding its plates, at the level pose."""
+    cell holding its plates, at the level pose; ``visual``: with the plates' visual copies
+    and the rods (the twin's own model leaves them out: nothing renders it, and their
+    kinematics cost a quarter of a step on S(32,32))."""
     layout = scenario.layout
     w, l_ = layout.cell_size
-    for tip in _tips(spec, scenario, pp).values():
+    for tip in _tips(spec, scenario, pp, rods=visual).values():
         tip.gravcomp = 1.0
-    vis, col = spec.find_default("visual"), spec.find_default("panel")
+    vis = spec.find_default("visual") if visual else None
+    col = spec.find_default("panel")
     world = spec.worldbody
     for i, j in layout.cells:
         panel = world.add_body(name=_name("cell", i, j), pos=[i * w, j * l_, 0.0], mocap=True)
@@ -76,6 +80,9 @@ def tilt_quaternion(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
     return np.stack([ct * cp, ct * sp, st * cp, -st * sp], -1)
 
 
+_ELLIPTIC = np.arange(3)  # an elliptic contact's rows: normal, tangent 1, tangent 2
+_PYRAMID_T = np.array([0, 0, 1, 1])  # a pyramidal contact's rows: tangent of each edge
+_PYRAMID_SIGN = np.array([1.0, -1.0, 1.0, -1.0])  # and its sign
 NEAR_REACH = 2.0
 """Object sizes (bounding radii) around an object's centre within which `KinematicSurface`
 poses the plates every step (ours: twice what the object can touch)."""
@@ -110,15 +117,18 @@ class KinematicSurface:
         if (self._mocap < 0).any():
             raise ValueError("the model's panels are not mocap bodies: it was not built "
                              "with [twin] surface = \"kinematic\"")
-        # Each cell's geoms (a collision plate and its visual copy per corner, in corner
-        # order SW, SE, NE, NW for the corner designs; one pair otherwise).
+        # Each cell's geoms: a collision plate per corner for the corner designs (in
+        # corner order SW, SE, NE, NW), one otherwise, each followed by its visual copy
+        # when the model has them.
+        first = _name("shoe", *layout.cells[0], 1)
+        k = self._k = 4 if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, first) >= 0 else 1
         n_geom = m.body_geomnum[body]
-        if not (n_geom == n_geom[0]).all() or n_geom[0] not in (2, 8):
-            raise ValueError("the kinematic surface's cells must hold 2 or 8 geoms "
-                             f"(one or four plates and their visual copies), got {n_geom[0]}")
-        k = self._k = n_geom[0] // 2  # plates per cell: 1 or 4
-        geoms = m.body_geomadr[body][:, None] + np.arange(2 * k)  # (C, 2K)
-        self._corner_of = np.arange(2 * k) // 2  # corner of each of a cell's geoms
+        if not (n_geom == n_geom[0]).all() or n_geom[0] not in (k, 2 * k):
+            raise ValueError(f"the kinematic surface's cells must hold {k} plates (and "
+                             f"their visual copies), got {n_geom[0]} geoms")
+        per = n_geom[0] // k
+        geoms = m.body_geomadr[body][:, None] + np.arange(per * k)  # (C, per K)
+        self._corner_of = np.arange(per * k) // per  # corner of each of a cell's geoms
         w, l_ = layout.cell_size
         di = np.array([CORNERS[c][0] for c in range(k)])
         dj = np.array([CORNERS[c][1] for c in range(k)])
@@ -153,26 +163,12 @@ class KinematicSurface:
         self._posed = False
 
     def _heights(self, h: np.ndarray, a: np.ndarray) -> np.ndarray:
-        """``(len(a), K)`` heights of cells ``a``'s plate corners on their cell's plane
-        (P1, P2, P4 and P3 = P2 + P4 - P1, eq. ``four-actuators``), metres."""
+        """``(..., len(a), K)`` heights of cells ``a``'s plate corners on their cell's
+        plane (P1, P2, P4 and P3 = P2 + P4 - P1, eq. ``four-actuators``) for heights ``h``
+        ``(..., n+1, m+1)``, metres."""
         i, j = self._ci[a], self._cj[a]
-        z1, z2, z4 = h[i, j], h[i + 1, j], h[i, j + 1]
-        return np.stack([z1, z2, z2 + z4 - z1, z4], -1)[:, : self._k]
-
-    def _angles(self, h: np.ndarray, a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Pitch and roll of cells ``a`` (`kinematics.drops`, `kinematics.tilt`), rad."""
-        dz1, dz2 = kinematics.drops(h)
-        i, j = self._ci[a], self._cj[a]
-        return kinematics.tilt(dz1[i, j], dz2[i, j], self.layout.cell_size)
-
-    def _omega(self, h0: np.ndarray, h1: np.ndarray, a: np.ndarray, dt: float) -> np.ndarray:
-        """``(len(a), 3)`` angular velocity, rad/s, world frame, of cells ``a`` going from
-        heights ``h0`` to ``h1`` in ``dt``: ``theta' y + phi' x'`` (``x' = Ry(theta) x``,
-        the roll axis of ``R = Ry(theta) Rx(phi)``)."""
-        t0, p0 = self._angles(h0, a)
-        t1, p1 = self._angles(h1, a)
-        td, pd = (t1 - t0) / dt, (p1 - p0) / dt
-        return np.stack([pd * np.cos(t0), td, -pd * np.sin(t0)], -1)
+        z1, z2, z4 = h[..., i, j], h[..., i + 1, j], h[..., i, j + 1]
+        return np.stack([z1, z2, z2 + z4 - z1, z4], -1)[..., : self._k]
 
     def near(self, data: mujoco.MjData) -> np.ndarray:
         """Indices (into ``layout.cells``) of the cells an object can touch this step:
@@ -201,27 +197,35 @@ class KinematicSurface:
         """
         a = np.arange(len(self._ci)) if cells is None else np.asarray(cells, int)
         dt, k = self.model.opt.timestep, self._k
-        h, v1, acc = self._grid.copy(), self._grid.copy(), self._grid.copy()
-        h[self._ia, self._ja] = data.qpos[self._slide_q]
-        acc[self._ia, self._ja] = data.qacc[self._slide_v]
-        v1[self._ia, self._ja] = data.qvel[self._slide_v]
-        v1 += dt * acc
-        theta, phi = self._angles(h, a)
-        corners = np.concatenate([self._xy[a], self._heights(h, a)[..., None]], -1)
+        # Tip heights, end-of-step velocities and accelerations on the actuator grid.
+        g = np.zeros((3,) + self._grid.shape)
+        g[0, self._ia, self._ja] = data.qpos[self._slide_q]
+        g[2, self._ia, self._ja] = data.qacc[self._slide_v]
+        g[1, self._ia, self._ja] = data.qvel[self._slide_v]
+        g[1] += dt * g[2]
+        # The cells' tilt now, after this step and after the next (`kinematics.tilt`).
+        h1 = g[0] + dt * g[1]
+        dz1, dz2 = kinematics.drops(np.stack([g[0], h1, h1 + dt * (g[1] + dt * g[2])]))
+        i, j = self._ci[a], self._cj[a]
+        theta, phi = kinematics.tilt(dz1[:, i, j], dz2[:, i, j], self.layout.cell_size)
+        z = self._heights(g, a)  # (3, a, K): heights, velocities, accelerations
+        corners = np.concatenate([self._xy[a], z[0, ..., None]], -1)
         mocap = self._mocap[a]
         data.mocap_pos[mocap] = corners[:, 0]
-        data.mocap_quat[mocap] = tilt_quaternion(theta, phi)
+        data.mocap_quat[mocap] = tilt_quaternion(theta[0], phi[0])
         if k > 1:
-            rot = kinematics.rotation(theta, phi)  # (a, 3, 3) cell -> world
+            rot = kinematics.rotation(theta[0], phi[0])  # (a, 3, 3) cell -> world
             local = np.einsum("cji,ckj->cki", rot, corners - corners[:, :1])  # R^T d
             self.model.geom_pos[self._geoms[a]] = self._offset[a] + local[:, self._corner_of]
-        h1 = h + dt * v1
-        omega = self._omega(h, h1, a, dt)
-        self._alpha[a] = (self._omega(h1, h1 + dt * (v1 + dt * acc), a, dt) - omega) / dt
-        self._w[a] = omega
+        # Angular velocity over this step and the next, theta' y + phi' x' (x' = Ry(theta)
+        # x, the roll axis of R = Ry(theta) Rx(phi)); its change, the acceleration.
+        td, pd = np.diff(theta, axis=0) / dt, np.diff(phi, axis=0) / dt
+        omega = np.stack([pd * np.cos(theta[:2]), td, -pd * np.sin(theta[:2])], -1)
+        self._w[a] = omega[0]
+        self._alpha[a] = (omega[1] - omega[0]) / dt
         self._origin[a] = corners
-        self._vz[a] = self._heights(v1, a)
-        self._az[a] = self._heights(acc, a)
+        self._vz[a] = z[1]
+        self._az[a] = z[2]
 
     def carry(self, data: mujoco.MjData) -> None:
         """Give every plate contact's rows the plate's motion (after ``mj_step1``: this
@@ -245,34 +249,27 @@ class KinematicSurface:
         sign = np.where(plate_first[idx], -1.0, 1.0)[:, None]
         r = con.pos[idx] - self._origin[cell, corner]
         w = self._w[cell]
-        v = np.cross(w, r)
-        v[:, 2] += self._vz[cell, corner]
-        a = np.cross(self._alpha[cell], r) + np.cross(w, np.cross(w, r))
-        a[:, 2] += self._az[cell, corner]
+        wr, ar = np.cross(np.stack([w, self._alpha[cell]]), r)
+        motion = np.stack([wr, ar + np.cross(w, wr)])  # (2, n, 3): velocity, acceleration
+        motion[0, :, 2] += self._vz[cell, corner]
+        motion[1, :, 2] += self._az[cell, corner]
         frame = con.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent 1, tangent 2
-        dv = np.einsum("cij,cj->ci", frame, v) * sign  # (n, 3)
-        da = np.einsum("cij,cj->ci", frame, a) * sign
-        dim, first = con.dim[idx], con.efc_address[idx]
-        b, aref = data.efc_KBIP[:, 1], data.efc_aref
+        dv, da = np.einsum("cij,mcj->mci", frame, motion) * sign  # (n, 3) each
+        dim, first = con.dim[idx][:, None], con.efc_address[idx][:, None]
         if self.model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
             # Rows: normal, tangent 1, tangent 2 (condim 1: the normal only).
-            for e in range(3):
-                use = dim > e
-                rows = first[use] + e
-                aref[rows] -= b[rows] * dv[use, e] + da[use, e]
+            use = dim > _ELLIPTIC
+            rows = (first + _ELLIPTIC)[use]
+            data.efc_aref[rows] -= data.efc_KBIP[rows, 1] * dv[use] + da[use]
             return
-        # Pyramidal: rows n + mu_k t_k and n - mu_k t_k (MuJoCo docs, "Contact").
-        mu = con.friction[idx]
-        single = dim == 1
-        rows = first[single]
-        aref[rows] -= b[rows] * dv[single, 0] + da[single, 0]
-        for t in range(2):
-            use = dim > t + 1
-            for e, sgn in ((2 * t, 1.0), (2 * t + 1, -1.0)):
-                rows = first[use] + e
-                rv = dv[use, 0] + sgn * mu[use, t] * dv[use, t + 1]
-                ra = da[use, 0] + sgn * mu[use, t] * da[use, t + 1]
-                aref[rows] -= b[rows] * rv + ra
+        # Pyramidal: rows n + mu_t t_t, n - mu_t t_t (t = 1, 2; MuJoCo docs, "Contact");
+        # condim 1: the normal only.
+        mu = np.where(dim > 1, con.friction[idx][:, _PYRAMID_T], 0.0)  # (n, 4)
+        dv_edge = dv[:, :1] + _PYRAMID_SIGN * mu * dv[:, 1 + _PYRAMID_T]
+        da_edge = da[:, :1] + _PYRAMID_SIGN * mu * da[:, 1 + _PYRAMID_T]
+        use = (dim > 1 + _PYRAMID_T) | ((dim == 1) & (np.arange(4) == 0))
+        rows = (first + np.arange(4))[use]
+        data.efc_aref[rows] -= data.efc_KBIP[rows, 1] * dv_edge[use] + da_edge[use]
 
     def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """One physics step: `pose` (every cell on the first step, then the cells `near`

@@ -62,10 +62,12 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
                 _corner_plate(shoe, pp, c, _name("shoe", i, j, c), vis, col)
 
 
-def _tips(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> dict:
+def _tips(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
+          rods: bool = True) -> dict:
     """Every actuator: its tip on a vertical slide and its position servo (the actuator
     model, `actuator_params`), shared by the mechanism and the kinematic surface
-    (`lsan_mj.twin.model.kinematic`). Returns ``{(ia, ja): tip body}``."""
+    (`lsan_mj.twin.model.kinematic`); ``rods``: with the visual rods. Returns
+    ``{(ia, ja): tip body}``."""
     layout = scenario.layout
     w, l_ = layout.cell_size
     stroke = layout.stroke
@@ -77,9 +79,11 @@ def _tips(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> dict:
         tip = _slide_body(world, _name("tip", ia, ja), _name("slide", ia, ja),
                           [ia * w, ja * l_, 0.0], stroke, ap)
         # Visual rod: the actuator's body below the tip.
-        tip.add_geom(default=spec.find_default("visual"), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                     fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
-                     size=[rod_r, 0, 0], material="rod")
+        if rods:
+            tip.add_geom(default=spec.find_default("visual"),
+                         type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                         fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
+                         size=[rod_r, 0, 0], material="rod")
         tips[(ia, ja)] = tip
         act = spec.add_actuator(name=_name("act", ia, ja), target=_name("slide", ia, ja),
                                 trntype=mujoco.mjtTrn.mjTRN_JOINT)
@@ -107,8 +111,10 @@ def _plates(panel, pp, w, l_, i, j, vis, col) -> None:
         # Collision plate: top face in the plane of the actuator tips (panel z = 0).
         panel.add_geom(name=_name("cell", i, j), default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
                        size=[hx, hy, t / 2], pos=[cx, cy, -t / 2])
-        panel.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
-                       size=[hx, hy, t / 2 * 0.99], pos=[cx, cy, -t / 2], material="panel")
+        if vis is not None:
+            panel.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,
+                           size=[hx, hy, t / 2 * 0.99], pos=[cx, cy, -t / 2],
+                           material="panel")
     panel.mass = pp.mass
     panel.explicitinertial = True
     panel.ipos = [w / 2, l_ / 2, -t / 2]
@@ -133,7 +139,9 @@ def _corner_plate(body, pp, c, name, vis, col, origin=(0.0, 0.0)) -> None:
         body.add_geom(name=name, default=col, type=mujoco.mjtGeom.mjGEOM_BOX,
                       size=[hx, hy, t / 2], pos=pos)
     # Visual copy just below the collision top; a different depth per corner keeps the
-    # overlapping plates from z-fighting in the viewer.
+    # overlapping plates from z-fighting in the viewer. None: no visual copy.
+    if vis is None:
+        return
     vpos = list(pos)
     vpos[2] -= (c + 1) * 1e-3 * t
     body.add_geom(default=vis, type=mujoco.mjtGeom.mjGEOM_BOX,

@@ -1,0 +1,176 @@
+"""Benchmark of the kinematic surface (issue 15, item 1: large surfaces). Not a test.
+
+``[twin] surface = "kinematic"`` (`lsan_mj.twin.model.kinematic`) poses the panels from
+the actuator tips each step, so only the objects (and the tips' servos) are solved. This
+script prices it against the full mechanism and measures how far it moves the results:
+
+1. ``speed``: the closed loop (the law at every control instant, `make_environment`'s
+   ``env.step`` between them, model build excluded) on S(32,32) with 100 objects in
+   kinematic mode (goal: real-time factor >= 1), the full mechanism on the same surface
+   (context), and the kinematic / full speed-up on the paper's S(5,6) with 20 objects.
+   Best of N interleaved repeats (kinematic, full, kinematic, ...), so both modes see the
+   same machine load.
+2. ``deviation``: kinematic against full on the closed-form cases (a box and a rolling
+   sphere set on a fixed tilt, against g (sin - mu cos) t^2 / 2 and (5/7) g sin t^2 / 2;
+   a box on a rising panel) and the cross-engine cases (arrival times on track10 with
+   one and two objects, and all ten; paper_s56_twin, 30 s).
+
+The base scenario is ``paper_s56_twin`` (2 m cells, 1 m stroke, 0.5 s lag, 2.5 ms
+timestep); S(32,32) is `scripts/bench_twin.py`'s ``grid_scenario`` (objects uniform at
+random, seed 0), its first 100 objects. ``figures(quick)`` returns the figures for
+``scripts/bench.py``; ``main()`` prints them with the machine's load.
+
+Usage: ``python scripts/bench_large.py [--quick]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import os
+import sys
+import time
+
+os.environ.setdefault("MUJOCO_GL", "egl")  # scripts may set it; the library never does
+
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import benchlib  # noqa: E402
+from bench_twin import grid_scenario  # noqa: E402
+
+from lsan_mj import controllers, twin  # noqa: E402
+from lsan_mj import scenario as scenario_mod  # noqa: E402
+from lsan_mj.twin.environment import make_environment  # noqa: E402
+
+LARGE_OBJECTS = 100  # issue 15: S(32,32) with 100 objects
+
+
+def with_surface(s: scenario_mod.Scenario, surface: str) -> scenario_mod.Scenario:
+    return s.replace(twin=dataclasses.replace(s.twin, surface=surface))
+
+
+class Loop:
+    """The closed loop of one scenario, stepped in timed chunks (model built once)."""
+
+    def __init__(self, s: scenario_mod.Scenario):
+        self.scenario = s
+        self.env = make_environment(s.replace(duration=1e5))
+        self.law = controllers.make(s)
+        self.ts = self.env.reset()
+        self.mask = s.layout.actuator_mask
+
+    def run(self, steps: int) -> float:
+        """Wall seconds of ``steps`` control steps (the law, then ``env.step``)."""
+        t0 = time.perf_counter()
+        ts = self.ts
+        for _ in range(steps):
+            h = self.law(ts.observation["positions"][None]).heights[0]
+            ts = self.env.step(h[self.mask])
+        self.ts = ts
+        return time.perf_counter() - t0
+
+
+def real_time_factors(s: scenario_mod.Scenario, steps: dict[str, int], repeats: int
+                      ) -> dict[str, float]:
+    """Real-time factor of each mode (best of ``repeats`` interleaved chunks of
+    ``steps[mode]`` control steps, after one chunk of warm-up each)."""
+    loops = {mode: Loop(with_surface(s, mode)) for mode in steps}
+    period = s.controller.period
+    for mode, loop in loops.items():
+        loop.run(max(1, steps[mode] // 4))
+    best = {mode: np.inf for mode in steps}
+    for _ in range(repeats):
+        for mode, loop in loops.items():
+            best[mode] = min(best[mode], loop.run(steps[mode]))
+    return {mode: steps[mode] * period / best[mode] for mode in steps}
+
+
+def speed(quick: bool) -> list[benchlib.Figure]:
+    base = scenario_mod.load("paper_s56_twin")
+    large = grid_scenario(32, base)
+    large = large.with_objects(positions=large.objects.positions[:LARGE_OBJECTS])
+    repeats = 2 if quick else 5
+    # Control steps per chunk: 0.5 s of simulation kinematic, 0.1 s full (31 ms a step).
+    per = round(1.0 / base.controller.period)
+    big = real_time_factors(large, {"kinematic": max(1, per // 2 // (2 if quick else 1)),
+                                    "full": max(1, per // 10)}, repeats)
+    small = real_time_factors(base, {"kinematic": per, "full": per}, repeats)
+    note = (f"closed loop, best of {repeats} interleaved repeats, model build excluded; "
+            f"timestep {base.twin.timestep:g} s")
+    return [
+        benchlib.Figure("S(32,32), 100 objects, kinematic surface: real-time factor",
+                        big["kinematic"], "x", 1.0, True, note),
+        benchlib.Figure("S(32,32), 100 objects, full mechanism: real-time factor",
+                        big["full"], "x", None, True, note + " (context)"),
+        benchlib.Figure("S(32,32), 100 objects: kinematic / full speed-up",
+                        big["kinematic"] / big["full"], "x", None, True, "same run"),
+        benchlib.Figure("S(5,6), 20 objects: kinematic / full speed-up",
+                        small["kinematic"] / small["full"], "x", None, True,
+                        f"real-time factors {small['kinematic']:.2f} / {small['full']:.2f}; "
+                        + note),
+    ]
+
+
+def _arrivals(s: scenario_mod.Scenario) -> np.ndarray:
+    a = twin.run(s).summary["arrival_times"]
+    return np.array([np.nan if v is None else v for v in a])
+
+
+def cross_engine(label: str, s: scenario_mod.Scenario) -> benchlib.Figure:
+    """Largest |kinematic - full| arrival time of one case, s."""
+    full, kin = (_arrivals(with_surface(s, m)) for m in ("full", "kinematic"))
+    d = np.abs(kin - full)
+    worst = float(np.nanmax(d)) if np.isfinite(d).any() else np.inf
+    return benchlib.Figure(f"{label}: arrival times, max |kinematic - full|", worst, "s",
+                           None, False,
+                           f"median {np.nanmedian(d):.3g} s; full {np.round(full, 2).tolist()}, "
+                           f"kinematic {np.round(kin, 2).tolist()}")
+
+
+def deviation(quick: bool) -> list[benchlib.Figure]:
+    # The closed-form cases of tests/test_kinematic_surface.py, one run each.
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
+    import test_kinematic_surface as cases
+
+    out = []
+    for shape, mu, tan in (("box", 0.3, 0.5), ("sphere", 0.5, 0.3)):
+        kin, textbook = cases._slide("kinematic", shape, mu, tan)
+        full, _ = cases._slide("full", shape, mu, tan)
+        out.append(benchlib.Figure(
+            f"{shape} on a fixed tilt (tan {tan:g}, mu {mu:g}): kinematic vs textbook",
+            100 * abs(kin / textbook - 1), "%", None, False,
+            f"full mechanism {100 * abs(full / textbook - 1):.2f} %, kinematic vs full "
+            f"{100 * abs(kin / full - 1):.2f} % (distance after 0.8 s)"))
+    gap = cases._lift("kinematic")
+    out.append(benchlib.Figure("box on a rising panel (0.4 m, 0.5 s lag): largest height "
+                               "change against rest, kinematic", 1e3 * np.abs(gap).max(), "mm",
+                               None, False, "first 0.5 s of the rise"))
+    if quick:
+        return out
+    t10 = scenario_mod.load("track10").replace(duration=40.0)
+    out.append(cross_engine("track10, one object at x = 19 m",
+                            t10.with_objects(positions=[[19.0, 1.0]])))
+    out.append(cross_engine("track10, ten objects", t10))
+    out.append(cross_engine("paper_s56_twin, 30 s",
+                            scenario_mod.load("paper_s56_twin").replace(duration=30.0)))
+    return out
+
+
+def figures(quick: bool = False) -> list[benchlib.Figure]:
+    """The kinematic surface's figures (`scripts/bench.py`): speed, then deviation."""
+    return speed(quick) + deviation(quick)
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    p.add_argument("--quick", action="store_true", help="fewer repeats, no cross-engine runs")
+    args = p.parse_args()
+    load0 = benchlib.load()
+    figs = figures(args.quick)
+    print(f"[bench_large] {load0} at the start, {benchlib.load()} at the end")
+    print(benchlib.table(figs))
+
+
+if __name__ == "__main__":
+    main()
