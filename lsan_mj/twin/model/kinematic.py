@@ -152,6 +152,7 @@ class KinematicSurface:
         self._alpha = np.zeros((c, 3))
         # Which cells to pose (`near`): the cell index of every (i, j), -1 off the mask;
         # the objects' free joints (their x, y).
+        self._shape = (layout.n, layout.m)
         self._cell_index = np.full((layout.n + 2, layout.m + 2), -1)
         self._cell_index[self._ci + 1, self._cj + 1] = np.arange(c)
         free = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE)
@@ -178,7 +179,7 @@ class KinematicSurface:
         w, l_ = self.layout.cell_size
         xy = data.qpos[self._obj_xy]
         reach = NEAR_REACH * self._size
-        n, m = self.layout.n, self.layout.m
+        n, m = self._shape
         i = np.clip(np.floor((xy[:, :1] + [-reach, reach]) / w).astype(int) + 1, 0, n + 1)
         j = np.clip(np.floor((xy[:, 1:] + [-reach, reach]) / l_).astype(int) + 1, 0, m + 1)
         cells = np.unique(self._cell_index[i[:, [0, 0, 1, 1]], j[:, [0, 1, 0, 1]]])
@@ -215,7 +216,7 @@ class KinematicSurface:
         data.mocap_quat[mocap] = tilt_quaternion(theta[0], phi[0])
         if k > 1:
             rot = kinematics.rotation(theta[0], phi[0])  # (a, 3, 3) cell -> world
-            local = np.einsum("cji,ckj->cki", rot, corners - corners[:, :1])  # R^T d
+            local = np.matmul(corners - corners[:, :1], rot)  # R^T d, as rows
             self.model.geom_pos[self._geoms[a]] = self._offset[a] + local[:, self._corner_of]
         # Angular velocity over this step and the next, theta' y + phi' x' (x' = Ry(theta)
         # x, the roll axis of R = Ry(theta) Rx(phi)); its change, the acceleration.
@@ -254,7 +255,7 @@ class KinematicSurface:
         motion[0, :, 2] += self._vz[cell, corner]
         motion[1, :, 2] += self._az[cell, corner]
         frame = con.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent 1, tangent 2
-        dv, da = np.einsum("cij,mcj->mci", frame, motion) * sign  # (n, 3) each
+        dv, da = np.matmul(frame, motion[..., None])[..., 0] * sign  # (n, 3) each
         dim, first = con.dim[idx][:, None], con.efc_address[idx][:, None]
         if self.model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
             # Rows: normal, tangent 1, tangent 2 (condim 1: the normal only).
