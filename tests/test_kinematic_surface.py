@@ -160,11 +160,14 @@ size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
 
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
 def test_rising_panel_lifts_its_object(cone):
-    # Measured (docs/twin.md "Kinematic surface"): within 0.8 mm of its resting height
-    # (the full mechanism: -0.1 to +1.4 mm); without the plates' motion it sinks 27 mm.
-    gap = _lift("kinematic", cone=cone)
-    assert np.abs(gap).max() < 1.5e-3, np.abs(gap).max()
-    assert _lift("kinematic", carry=False).min() < -0.01  # the control: the check can fail
+    # Measured (docs/twin.md "Kinematic surface"): the box sinks 1.45 mm (elliptic) and
+    # 1.84 mm (pyramidal) below its resting height as the panel sets off, the full
+    # mechanism 0.97 and 0.78 mm; without the plates' motion it sinks 27 mm. (Both
+    # surfaces then throw it a few mm where the servo's speed overshoots and the tips
+    # decelerate faster than g.)
+    sink = -_lift("kinematic", cone=cone).min()
+    assert sink < 2.5e-3, sink
+    assert -_lift("kinematic", carry=False).min() > 0.01  # the control: the check can fail
 
 
 def _slide(surface: str, shape: str, mu: float, tan_theta: float, y: float = 2.0):

@@ -33,7 +33,7 @@ import numpy as np
 from lsan_mj import kinematics
 from lsan_mj.layout import CORNERS, Layout
 from lsan_mj.scenario import Scenario
-from lsan_mj.twin.model.params import PanelParams
+from lsan_mj.twin.model.params import SHOE_MASS, TIP_MASS, PanelParams
 from lsan_mj.twin.model.surface import _corner_plate, _plates, _tips
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
@@ -54,7 +54,16 @@ def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, 
     kinematics cost a quarter of a step on S(32,32))."""
     layout = scenario.layout
     w, l_ = layout.cell_size
-    for tip in _tips(spec, scenario, pp, rods=visual).values():
+    # Each tip moves a quarter of every adjacent cell's panel and shoes, as the
+    # mechanism's servos do (their inertia is comparable to the servo's armature: 2.8 kg
+    # of panel and 0.9 kg of shoes against 2.7 kg on the paper's 2 m cells), but their
+    # weight is compensated: nothing sags onto the stroke's end (a limit row per tip).
+    share = (pp.mass + 3 * SHOE_MASS) / 4
+    carried = np.zeros(layout.actuator_mask.shape)
+    for di, dj in CORNERS:
+        carried[layout.cells[:, 0] + di, layout.cells[:, 1] + dj] += share
+    for (ia, ja), tip in _tips(spec, scenario, pp, rods=visual).items():
+        tip.mass = TIP_MASS + carried[ia, ja]
         tip.gravcomp = 1.0
     vis = spec.find_default("visual") if visual else None
     col = spec.find_default("panel")
@@ -190,21 +199,20 @@ class KinematicSurface:
         None: every cell) from the tips' heights (``data.qpos``), and the plates' motion
         over the coming step for `carry`.
 
-        No contact acts on the tips, so their motion over the step is known ahead: the
-        velocity at its end ``v1 = qvel + dt qacc`` and the acceleration ``qacc`` (of the
-        last step; MuJoCo's semi-implicit Euler moves positions by ``dt v1``). The plates'
-        velocity is that of the teleport from heights ``h`` to ``h + dt v1``, their
-        acceleration the change of it over the next step.
+        The plates move with the tips: at their velocity ``qvel`` at the step's start,
+        with the acceleration ``qacc`` of the last step (no contact acts on the tips, so
+        it changes only with the commands and the servo; MuJoCo's semi-implicit Euler
+        then moves positions by ``dt (qvel + dt qacc)``).
         """
         a = np.arange(len(self._ci)) if cells is None else np.asarray(cells, int)
         dt, k = self.model.opt.timestep, self._k
-        # Tip heights, end-of-step velocities and accelerations on the actuator grid.
+        # Tip heights, velocities and accelerations on the actuator grid.
         g = np.zeros((3,) + self._grid.shape)
         g[0, self._ia, self._ja] = data.qpos[self._slide_q]
-        g[2, self._ia, self._ja] = data.qacc[self._slide_v]
         g[1, self._ia, self._ja] = data.qvel[self._slide_v]
-        g[1] += dt * g[2]
-        # The cells' tilt now, after this step and after the next (`kinematics.tilt`).
+        g[2, self._ia, self._ja] = data.qacc[self._slide_v]
+        # The cells' tilt now, after dt at qvel, and after a further dt at qvel + dt qacc
+        # (`kinematics.tilt`): their angular velocity and its change.
         h1 = g[0] + dt * g[1]
         dz1, dz2 = kinematics.drops(np.stack([g[0], h1, h1 + dt * (g[1] + dt * g[2])]))
         i, j = self._ci[a], self._cj[a]
