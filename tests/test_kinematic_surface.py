@@ -259,3 +259,16 @@ surface = "kinematic"
             np.testing.assert_allclose(scene.data.xmat[body].reshape(3, 3),
                                        kinematics.rotation(theta[i, j], phi[i, j]), atol=1e-12)
         np.testing.assert_allclose(scene.heights(), h, atol=1e-12)
+
+
+def test_track10_object_follows_the_full_twin_until_its_first_hop():
+    # One object from x = 19 m on track10: both surfaces carry it west; the first
+    # airborne span (the servos' speed overshoot throws it) starts at 1.1 s on both.
+    # Measured (docs/twin.md "Kinematic surface"): positions within 13 mm over the first
+    # second (later the hops part the trajectories: arrival 31.6 s full, 35.7 s kinematic).
+    s = sc.load("track10").replace(duration=1.0).with_objects(positions=[[19.0, 1.0]])
+    xy = {surface: twin.run(s.replace(twin=dataclasses.replace(s.twin, surface=surface)))
+          .trajectory.positions[:, 0] for surface in ("full", "kinematic")}
+    moved = np.abs(xy["full"][-1, 0] - 19.0)
+    assert moved > 0.5  # it was carried
+    assert np.abs(xy["kinematic"] - xy["full"]).max() < 0.02
