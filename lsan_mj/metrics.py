@@ -74,6 +74,14 @@ class ArrivalTracker:
             "arrival_times": arrivals,
         }
 
+    def row(self, b: int) -> ArrivalTracker:
+        """Run ``b`` alone: a ``(1, N)`` copy of its state (`lsan_mj.twin.batch_loop` tracks
+        a whole batch in one tracker and hands each run its row)."""
+        out = ArrivalTracker(self._layout, self._reference, (1, self.inside.shape[1]))
+        out.inside[0], out.last_entry[0] = self.inside[b], self.last_entry[b]
+        out.first_all_inside[0] = self.first_all_inside[b]
+        return out
+
     def converged_at(self) -> np.ndarray:
         """``(B,)`` converged_at of every run; NaN where some object ends outside."""
         return np.where(self.inside.all(-1), np.nanmax(

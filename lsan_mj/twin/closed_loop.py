@@ -25,7 +25,7 @@ from lsan_mj.scenario import Scenario
 from lsan_mj.stall import DEFAULT_REST_SPEED
 from lsan_mj.twin.environment import ConveyorTask, TwinPhysics, make_environment, n_sub_steps
 
-__all__ = ["AIRBORNE_TIME", "RESIDUAL_BOUND", "TwinDivergence", "run"]
+__all__ = ["AIRBORNE_TIME", "RESIDUAL_BOUND", "TwinDivergence", "run", "step_fault"]
 
 _TIME_EPS = 1e-9  # s, time comparisons (lsan_mj.tracker.TIME_EPS)
 AIRBORNE_TIME = 0.2
@@ -56,15 +56,9 @@ class _Monitor:
 
     def __call__(self, t: float, xy: np.ndarray) -> None:
         d = self.physics.data
-        # MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so the step's
-        # time is taken from the last good step.
-        if self._warnings.any():
-            names = [w for w, c in zip(mujoco.mjtWarning.__members__, self._warnings,
-                                       strict=False) if c]
-            raise _Diverged(f"MuJoCo warning {', '.join(names)} in the step ending at "
-                            f"t = {self.t_ok + self.dt:.4f} s")
-        if not np.isfinite(xy).all():
-            raise _Diverged(f"non-finite object position at t = {self.t_ok + self.dt:.4f} s")
+        fault = step_fault(self._warnings, xy, self.t_ok + self.dt)
+        if fault is not None:
+            raise _Diverged(fault)
         self.t_ok = float(t)
         self.arrivals.observe(t, xy[None])
         f = np.abs(d.actuator_force[self.task.addresses.actuators]).max(initial=0.0)
@@ -77,6 +71,21 @@ class _Monitor:
             r = np.abs(d.efc_pos[:ne]).max()
             if r > self.peak_residual:
                 self.peak_residual = float(r)
+
+
+def step_fault(warnings: np.ndarray, xy: np.ndarray, t_end: float) -> str | None:
+    """Why a physics step ending at ``t_end`` (s) diverged, or None: any MuJoCo warning
+    (``warnings``: the counts by `mujoco.mjtWarning`) or a non-finite object position
+    ``xy``. MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so ``t_end``
+    is the last good step's time plus a timestep. Shared by `run` and
+    `lsan_mj.twin.batch_loop`."""
+    if warnings.any():
+        names = [w for w, c in zip(mujoco.mjtWarning.__members__, warnings, strict=False)
+                 if c]
+        return f"MuJoCo warning {', '.join(names)} in the step ending at t = {t_end:.4f} s"
+    if not np.isfinite(xy).all():
+        return f"non-finite object position at t = {t_end:.4f} s"
+    return None
 
 
 class _Diverged(Exception):
@@ -240,10 +249,15 @@ class _ClosedLoop:
 
     def record(self, ts: dm_env.TimeStep) -> np.ndarray:
         """The law at one control instant, and the samples: the action to step with."""
+        command = self.law.controller(ts.observation["positions"][None])
+        return self.sample(ts, np.asarray(command.heights, float)[0])
+
+    def sample(self, ts: dm_env.TimeStep, cmd: np.ndarray) -> np.ndarray:
+        """The samples of one control instant whose law gave ``cmd`` (the ``(n+1, m+1)``
+        heights): the action to step with (`lsan_mj.twin.batch_loop` evaluates the law for
+        a whole batch and calls this per simulation)."""
         task, physics, rec, layout = self.task, self.physics, self.rec, self.scenario.layout
         obs = ts.observation["positions"]
-        command = self.law.controller(obs[None])
-        cmd = np.asarray(command.heights, float)[0]
         h = self.grid.copy()
         h[layout.actuator_mask] = ts.observation["heights"]
         rec["time"].append(physics.data.time)

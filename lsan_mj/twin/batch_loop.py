@@ -1,0 +1,343 @@
+"""Closed-loop twin runs as one `mujoco.batch.Batch`: many runs of one model stepped
+together, the law evaluated for the whole batch between `Batch.step` calls.
+
+`run_batch` takes the runs (`lsan_mj.plan.RunPlan` or scenarios) and returns what
+`lsan_mj.twin.run` returns for each, in order: a `RunResult`, or the `TwinDivergence` (or
+any other exception) its run raised. Runs whose compiled models have the same sizes share
+one batch; each simulation steps on its own compiled model (`Batch.set_models`: the model
+`twin.run` would build, with its own start positions, friction and, for a feed, its own
+parking edits), so nothing of a run's model is approximated.
+
+The per-step bookkeeping is the single loop's (`lsan_mj.twin.closed_loop`), not a copy of
+it: each run keeps its `_ClosedLoop` (reset, samples, summary) and its `ConveyorTask`
+(tracker, feed, exits, losses), which read and write the batch's rows through a small
+physics view (`_SimPhysics`); the divergence test is `closed_loop.step_fault`. What the
+batch does at once, over the runs still going: the physics step, the arrival tracking
+(one `ArrivalTracker` of shape ``(B, N)``), the peak actuator force, the corner
+constraints' residual, and the registry's laws (one call per law and control settings:
+they are vectorized over a leading batch axis). A run ends where its single loop would
+(its duration, every object lost, a divergence) and stops stepping then.
+
+Equal to the per-run loop (tests/test_batch_loop.py): trajectories and summaries
+bit-identical but for ``wall_time`` and ``max_constraint_residual``. The residual is the
+largest component of the connect constraints' gaps, computed here from the bodies' poses
+(``xpos + xmat @ anchor``, as MuJoCo's ``mj_instantiateEquality``) because a batch does not
+expose ``efc_pos`` (the arena): equal to round-off, within 1e-12 m (`RESIDUAL_TOL`). The
+contacts the airborne check reads at a control instant are recomputed
+(``mj_fwdPosition``) from the state the last physics step started from, where the single
+loop's ``mj_step`` found them.
+"""
+
+from __future__ import annotations
+
+import time as _time
+from collections.abc import Sequence
+
+import dm_env
+import mujoco
+import mujoco.batch
+import numpy as np
+
+from lsan_mj.errors import TwinDivergence
+from lsan_mj.twin.closed_loop import _ClosedLoop, step_fault
+
+__all__ = ["RESIDUAL_TOL", "run_batch"]
+
+RESIDUAL_TOL = 1e-12
+"""m: ``max_constraint_residual`` of a batched run against the single loop's (round-off of
+the pose products; the residuals themselves are 1e-6 to 1e-3 m)."""
+_NUMBER = 1  # column of `Batch.warning` holding mjWarningStat.number (lastinfo is 0)
+
+
+class _SimData:
+    """One simulation's `MjData` as the twin's task reads it: live views of the batch's
+    state rows (qpos, qvel, ctrl, time) and outputs (actuator_force, warning counts);
+    the contacts from a scratch `MjData` posed at the state the last step started from."""
+
+    def __init__(self, loop: _BatchLoop, i: int):
+        self._loop, self._i = loop, i
+        b = loop.batch
+        self.qpos, self.qvel, self.ctrl = b.bind("qpos")[i], b.bind("qvel")[i], b.bind("ctrl")[i]
+        self.actuator_force = b.bind("actuator_force")[i]
+        self.warning = _Warnings(b.warning[i, :, _NUMBER])
+
+    @property
+    def time(self) -> float:
+        return float(self._loop.time[self._i])
+
+    @property
+    def ncon(self) -> int:
+        return self._loop.contacts(self._i).ncon
+
+    @property
+    def contact(self):
+        return self._loop.contacts(self._i).contact
+
+
+class _Warnings:
+    """``data.warning.number``'s stand-in: the counts by `mujoco.mjtWarning`."""
+
+    def __init__(self, number: np.ndarray):
+        self.number = number
+
+
+class _SimPhysics:
+    """What `ConveyorTask` and `_ClosedLoop` read of a physics: its model (the run's own
+    compiled `MjModel`, which the batch steps it on) and its data (`_SimData`)."""
+
+    def __init__(self, model: mujoco.MjModel, data: _SimData):
+        self.model, self.data = model, data
+
+
+def _sizes(m: mujoco.MjModel) -> tuple[int, ...]:
+    """What must agree for models to share a batch (`Batch.set_models`: the layout of
+    their MjData)."""
+    return (m.nq, m.nv, m.nu, m.na, m.nbody, m.njnt, m.ngeom, m.neq, m.nsite, m.nmocap,
+            m.nsensordata, m.nuserdata, m.nhistory, m.narena, m.nbuffer)
+
+
+def run_batch(runs: Sequence, *, controllers: Sequence | None = None, nthread: int = 1
+              ) -> list:
+    """Run every run closed loop on the twin, those of one model size in one batch.
+
+    Args:
+      runs: scenarios or `lsan_mj.plan.RunPlan` (what `lsan_mj.twin.run` takes).
+      controllers: one per run (None: the scenario's law), as `twin.run`'s ``controller``.
+      nthread: `mujoco.batch` threads.
+    Returns:
+      Per run, in order: its `RunResult`, or the exception its run raised
+      (`TwinDivergence` with the partial trajectory and summary, like `twin.run`'s).
+    Raises:
+      What `twin.run` raises before any work (`OutOfBounds`, `ScenarioError`,
+      `ControllerError`): a run that cannot start.
+    """
+    from lsan_mj.plan import planned
+
+    controllers = [None] * len(runs) if controllers is None else list(controllers)
+    if len(controllers) != len(runs):
+        raise ValueError(f"{len(controllers)} controllers for {len(runs)} runs")
+    wall0 = _time.perf_counter()
+    loops = [_ClosedLoop(planned(s, "mujoco", c), wall0)
+             for s, c in zip(runs, controllers, strict=True)]
+    groups: dict[tuple, list[int]] = {}
+    for k, cl in enumerate(loops):  # in lockstep: one timestep, control step and end
+        key = (_sizes(cl.physics.model.ptr), cl.scenario.twin.timestep,
+               cl.env.control_timestep(), cl.physics.end_time)
+        groups.setdefault(key, []).append(k)
+    out: list = [None] * len(loops)
+    for ks in groups.values():
+        for k, r in zip(ks, _BatchLoop([loops[k] for k in ks], nthread).run(), strict=True):
+            out[k] = r
+    return out
+
+
+class _BatchLoop:
+    """The closed loops of runs of one model size in one `mujoco.batch.Batch`, in named
+    steps: `__init__` (each run reset as its single loop resets, its state copied into
+    the batch), `substep` (one physics step of the runs still stepping and its
+    bookkeeping), `control` (one control instant: the laws, the samples, the runs that
+    end), `run` (the loop)."""
+
+    def __init__(self, loops: list[_ClosedLoop], nthread: int):
+        from lsan_mj.metrics import ArrivalTracker
+
+        self.loops = loops
+        first = loops[0]
+        models = [cl.physics.model.ptr for cl in loops]
+        n = len(loops)
+        b = self.batch = mujoco.batch.Batch(models[0], nsim=n, nthread=nthread)
+        b.set_models(models)
+        self.time = b.bind("time")
+        self._qpos, self._force = b.bind("qpos"), b.bind("actuator_force")
+        self._xpos, self._xmat = b.bind("xpos"), b.bind("xmat")
+        self.timesteps = [env.reset() for env in (cl.env for cl in loops)]
+        for k, cl in enumerate(loops):  # the reset state (mj_forward'ed) into row k
+            mujoco.mj_getState(models[k], cl.physics.data.ptr, b.state[k],
+                               mujoco.mjtState.mjSTATE_INTEGRATION)
+        from lsan_mj.twin.environment import n_sub_steps
+
+        sc = first.scenario
+        self.dt, self.k = sc.twin.timestep, n_sub_steps(sc)
+        self.end_time = first.physics.end_time
+        # dm_control's step limit (control.Environment: time_limit / control timestep).
+        self.step_limit = (self.end_time - self.dt / 2) / (self.dt * self.k)
+        xy0 = np.stack([cl.task.object_xyz(cl.physics)[:, :2] for cl in loops])
+        self.arrivals = ArrivalTracker(sc.layout, sc.reference, xy0.shape[:2])
+        self.arrivals.observe(float(self.time[0]), xy0)
+        self.xy = xy0.copy()  # the last good step's positions as the arrivals see them
+        self.peak_force = np.zeros(n)
+        self.peak_residual = np.zeros(n)
+        self.t_ok = np.array([float(cl.physics.data.time) for cl in loops])
+        self.acts = first.task.addresses.actuators
+        m = models[0]
+        connect = (m.eq_type == mujoco.mjtEq.mjEQ_CONNECT) & (m.eq_objtype
+                                                             == mujoco.mjtObj.mjOBJ_BODY)
+        if m.neq and not connect.all():
+            raise ValueError("the batched twin tracks connect constraints between bodies "
+                             "only (the twin's corner constraints)")
+        self._eq = (m.eq_obj1id.copy(), m.eq_obj2id.copy(), m.eq_data[:, 0:3].copy(),
+                    m.eq_data[:, 3:6].copy())
+        self._start_qpos = self._qpos.copy()  # each row's state before its last step
+        self._scratch = mujoco.MjData(m)
+        self._steps = 0  # physics steps so far
+        self._posed = (-1, -1)  # (run, step count) the scratch is posed at
+        # Each run's task and loop read the batch from here on.
+        for i, cl in enumerate(loops):
+            view = _SimPhysics(models[i], _SimData(self, i))
+            cl.task._physics = view
+            cl.physics = view
+            cl.task.on_substep = self._collector(i)
+        self._seen = np.zeros((n, xy0.shape[1], 2))
+        self.step_count = np.zeros(n, int)
+        self.results: list = [None] * n
+
+    def _collector(self, i: int):
+        def collect(t: float, xy: np.ndarray) -> None:
+            self._seen[i] = xy
+        return collect
+
+    def contacts(self, i: int) -> mujoco.MjData:
+        """A scratch `MjData` holding run ``i``'s contacts of its last step: posed at the
+        state that step started from (`mujoco.mj_fwdPosition` on the run's model)."""
+        if self._posed != (i, self._steps):
+            d = self._scratch
+            d.qpos[:] = self._start_qpos[i]
+            mujoco.mj_fwdPosition(self.loops[i].physics.model, d)
+            self._posed = (i, self._steps)
+        return self._scratch
+
+    def _residuals(self, ids: np.ndarray) -> np.ndarray:
+        """``(len(ids),)`` largest component of the connect constraints' gaps, m."""
+        b1, b2, a1, a2 = self._eq
+        if not len(b1):
+            return np.zeros(len(ids))
+        xpos, xmat = self._xpos[ids], self._xmat[ids].reshape(len(ids), -1, 3, 3)
+        p1 = xpos[:, b1] + _mul(xmat[:, b1], a1)
+        p2 = xpos[:, b2] + _mul(xmat[:, b2], a2)
+        return np.abs(p1 - p2).max(axis=(1, 2))
+
+    def substep(self, ids: np.ndarray) -> np.ndarray:
+        """One physics step of runs ``ids`` and its bookkeeping; the ids still good after
+        it (a divergence ends its run here)."""
+        self._start_qpos[ids] = self._qpos[ids]
+        try:
+            self.batch.step(ids=ids, nstep=1)
+        except mujoco.batch.SimulationError as e:  # MuJoCo raised: those runs end
+            failed = set(int(x) for x in e.ids)
+            for i in failed:
+                self._end(i, RuntimeError(f"MuJoCo error: {self.batch.error(i)}"))
+            ids = np.array([i for i in ids if i not in failed], int)
+        self._steps += 1
+        for i in ids:  # the task's bookkeeping of the step (feed, exits, tracker)
+            self.loops[i].task._substep()
+        warn = self.batch.warning[ids, :, _NUMBER]
+        good = []
+        for j, i in enumerate(ids):
+            fault = step_fault(warn[j], self._seen[i], self.t_ok[i] + self.dt)
+            if fault is None:
+                good.append(i)
+                continue
+            cl = self.loops[i]
+            self._hand_over(i)
+            message = f"twin diverged: {fault}".replace("\n", " ")
+            traj, summary = cl.results(message)
+            self._end(i, TwinDivergence(message, time=self.t_ok[i] + self.dt,
+                                        trajectory=traj, summary=summary))
+        ids = np.array(good, int)
+        if not len(ids):
+            return ids
+        self.t_ok[ids] = self.time[ids]
+        self.xy[ids] = self._seen[ids]
+        self.arrivals.observe(float(self.time[ids[0]]), self.xy)
+        f = np.abs(self._force[ids][:, self.acts]).max(axis=1, initial=0.0)
+        self.peak_force[ids] = np.maximum(self.peak_force[ids], f)
+        self.peak_residual[ids] = np.maximum(self.peak_residual[ids], self._residuals(ids))
+        return ids
+
+    def _hand_over(self, i: int) -> None:
+        """Run ``i``'s figures the batch kept, as its single loop's monitor holds them."""
+        from types import SimpleNamespace
+
+        self.loops[i].monitor = SimpleNamespace(
+            arrivals=self.arrivals.row(i), peak_force=float(self.peak_force[i]),
+            peak_residual=float(self.peak_residual[i]), t_ok=float(self.t_ok[i]))
+
+    def _end(self, i: int, result) -> None:
+        self.results[i] = result
+        self.live[i] = False
+
+    def control(self, ids: np.ndarray, first: bool) -> None:
+        """One control instant of runs ``ids``: observations, the laws, the samples, the
+        runs that end here, and the actions of the others."""
+        steps = []
+        for i in ids:
+            cl = self.loops[i]
+            if first:
+                steps.append(self.timesteps[i])
+                continue
+            task, view = cl.task, cl.physics
+            task.after_step(view)
+            obs = task.get_observation(view)
+            self.step_count[i] += 1
+            over = (self.step_count[i] >= self.step_limit
+                    or task.get_termination(view) is not None)
+            steps.append(dm_env.TimeStep(dm_env.StepType.LAST if over else dm_env.StepType.MID,
+                                         None, None, obs))
+        commands = self._laws(ids, steps)
+        for i, ts, cmd in zip(ids, steps, commands, strict=True):
+            cl = self.loops[i]
+            action = cl.sample(ts, cmd)
+            if ts.last():
+                self._hand_over(i)
+                from lsan_mj.trajectory import RunResult
+
+                traj, summary = cl.results(None)
+                self._end(i, RunResult(trajectory=traj, summary=summary))
+                continue
+            cl.task.before_step(action, cl.physics)
+
+    def _laws(self, ids: np.ndarray, steps: list) -> list[np.ndarray]:
+        """The ``(n+1, m+1)`` command of each run: one call per group of runs with the same
+        registry law and control settings (a user's law, whose state and inputs are its
+        own, is called per run as the single loop calls it)."""
+        from lsan_mj.controllers import LAWS
+
+        out: list = [None] * len(ids)
+        groups: dict = {}
+        for j, i in enumerate(ids):
+            law = self.loops[i].law
+            key = ((law.name, self.loops[i].scenario.controller)
+                   if law.name in LAWS and law.source_hash is None else ("own", j))
+            groups.setdefault(key, []).append(j)
+        for js in groups.values():
+            law = self.loops[ids[js[0]]].law
+            obs = np.stack([steps[j].observation["positions"] for j in js])
+            heights = np.asarray(law.controller(obs).heights, float)
+            for r, j in enumerate(js):
+                out[j] = heights[r]
+        return out
+
+    def run(self) -> list:
+        """Step every run to its end; each run's result (or exception) in order."""
+        n = len(self.loops)
+        self.live = np.ones(n, bool)
+        self.control(np.arange(n), first=True)
+        while self.live.any():
+            ids = np.flatnonzero(self.live)
+            left = np.maximum(0, np.minimum(self.k, np.round(
+                (self.end_time - self.time[ids]) / self.dt).astype(int)))
+            for j in range(int(left.max(initial=0))):
+                step = ids[(left > j) & self.live[ids]]
+                if len(step):
+                    self.substep(step)
+            ids = np.flatnonzero(self.live)
+            self.control(ids, first=False)
+        for cl in self.loops:
+            cl.task.on_substep = None
+        return self.results
+
+
+def _mul(mat: np.ndarray, vec: np.ndarray) -> np.ndarray:
+    """``mat @ vec`` per row, summed in MuJoCo's order (``mju_mulMatVec3``)."""
+    return np.stack([mat[..., r, 0] * vec[:, 0] + mat[..., r, 1] * vec[:, 1]
+                     + mat[..., r, 2] * vec[:, 2] for r in range(3)], -1)

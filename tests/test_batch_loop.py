@@ -1,0 +1,107 @@
+"""The batched closed loop (issue 15, item 2): runs of one model stepped as one
+`mujoco.batch.Batch` give what the per-run loop gives, bit for bit (but the wall time), on
+the paths the sweeps take: seeds and friction levels, several laws and a user's law, a
+feed with an exit, a run that diverges."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import pytest
+from feed_scenario import FEED
+
+from lsan_mj import scenario as sc
+from lsan_mj import twin
+from lsan_mj.errors import TwinDivergence
+from lsan_mj.twin.batch_loop import run_batch
+from lsan_mj.validate import matrix
+
+_FIELDS = ("time", "positions", "velocities", "observed", "commands", "heights")
+OWN = str(Path(__file__).resolve().parents[1] / "examples" / "own_controller.py") + ":Incline"
+
+
+def _same(a, b, path="summary"):
+    """Equal JSON-like values, NaN equal to NaN, floats bit for bit."""
+    if isinstance(a, dict):
+        assert a.keys() == b.keys(), path
+        for k in a:
+            if k != "wall_time":
+                _same(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, list | tuple):
+        assert len(a) == len(b), path
+        for x, y in zip(a, b, strict=True):
+            _same(x, y, path)
+    elif isinstance(a, float) and a != a:
+        assert b != b, (path, a, b)
+    else:
+        assert a == b, (path, a, b)
+
+
+def _assert_equal(single, batched):
+    _same(single.summary, batched.summary)
+    for f in _FIELDS:
+        np.testing.assert_array_equal(getattr(single.trajectory, f),
+                                      getattr(batched.trajectory, f), err_msg=f)
+    meta = [{k: v for k, v in r.trajectory.meta.items() if k != "summary"}  # compared above
+            for r in (single, batched)]
+    assert meta[0] == meta[1]
+
+
+def test_seeds_mus_and_laws_in_one_batch_equal_the_per_run_loop():
+    s0 = sc.load("prototype_t").with_contact("friction").replace(duration=1.0)
+    points = [{"engine": "mujoco", "law": law, "mu": mu, "seed": seed}
+              for law, mu, seed in (("wave", 0.1, 0), ("wave", 0.3, 1), ("funnel", 0.1, 1),
+                                    ("funnel", 0.3, 0), ("wave", 0.1, 2))]
+    runs = [matrix._point_scenario(s0, p) for p in points]
+    controllers = [None] * len(runs) + [OWN]
+    runs.append(runs[0])
+    batched = run_batch(runs, controllers=controllers, nthread=2)
+    for s, c, r in zip(runs, controllers, batched, strict=True):
+        _assert_equal(twin.run(s, controller=c), r)
+
+
+def test_a_feed_with_an_exit_in_one_batch_equals_the_per_run_loop():
+    # Objects go on at the inlets, leave through the exit and are parked: the task edits
+    # each run's own model (contacts off), which the batch steps it on.
+    s = sc.parse(FEED.format(rate=2.0, inlets="[[0.45, 0.2], [0.45, 0.4]]", until=2.0,
+                             duration=2.0))  # inlets in the reference cell, before its exit
+    runs = [s, s.with_controller(name="funnel")]
+    batched = run_batch(runs)
+    delivered = 0
+    for run, r in zip(runs, batched, strict=True):
+        single = twin.run(run)
+        _assert_equal(single, r)
+        delivered += single.summary["delivered"]
+    assert delivered > 0  # the exit path ran
+
+
+def test_a_divergence_ends_its_run_only(monkeypatch):
+    # The twin's own scenarios do not diverge, so one is made to: from t = 0.2 s the task
+    # writes NaN into an object's qvel in the runs at mu 0.25 (the same code in both
+    # loops); MuJoCo warns at the next step and resets that run's state.
+    from lsan_mj.twin.environment import ConveyorTask
+
+    substep = ConveyorTask._substep
+
+    def poisoned(self):
+        d = self._physics.data
+        if self.scenario.objects.friction == 0.25 and d.time >= 0.2:
+            d.qvel[self._obj_v[0, 0]] = np.nan
+        substep(self)
+
+    monkeypatch.setattr(ConveyorTask, "_substep", poisoned)
+    s = sc.load("prototype_t").with_contact("friction").replace(duration=0.5)
+    bad = s.with_objects(friction=0.25)
+    with pytest.raises(TwinDivergence) as single:
+        twin.run(bad)
+    assert "MuJoCo warning mjWARN_BADQVEL" in str(single.value)
+    diverged, good = run_batch([bad, s])
+    assert isinstance(diverged, TwinDivergence)
+    assert str(diverged) == str(single.value) and diverged.time == single.value.time
+    _same(single.value.summary, diverged.summary)
+    for f in _FIELDS:
+        np.testing.assert_array_equal(getattr(single.value.trajectory, f),
+                                      getattr(diverged.trajectory, f), err_msg=f)
+    _assert_equal(twin.run(s), good)  # the run beside it went on to its end
