@@ -98,30 +98,33 @@ def record_of(summary: dict, time: np.ndarray, window: float, scheduled=None) ->
 def capacity_task(scenario_text: str, engine: str, points: list[dict], nthread: int
                   ) -> list[dict]:
     """Task function of `run_command` (module level: pickled to the workers): one run per
-    point ``{"law", "rate"}``."""
-    del nthread  # one run at a time (each point's feed gives its own number of objects)
+    point ``{"law", "rate"}``; the twin's runs as one batched closed loop on ``nthread``
+    threads (`lsan_mj.twin.batch_loop`: the points of one feed rate, whose pools have
+    the same number of objects, share a batch)."""
     from lsan_mj.errors import TwinDivergence
     from lsan_mj.feed import pool
 
     base = sc.parse(scenario_text, source="capacity")
+    runs = [_point(base, p) for p in points]
+    if engine == "analytic":
+        from lsan_mj import analytic
+
+        results = [analytic.run(s, controller=ctl) for s, ctl in runs]
+    else:
+        from lsan_mj.twin.batch_loop import run_batch
+
+        results = run_batch([s for s, _ in runs], controllers=[c for _, c in runs],
+                            nthread=nthread)
     records = []
-    for p in points:
-        s, ctl = _point(base, p)
-        window = min(s.feed.until, s.duration)
-        try:
-            if engine == "analytic":
-                from lsan_mj import analytic
-
-                res = analytic.run(s, controller=ctl)
-            else:
-                from lsan_mj.twin import closed_loop
-
-                res = closed_loop.run(s, controller=ctl)
-        except TwinDivergence as e:
-            records.append({"status": "diverged", "error": str(e)})
+    for (s, _), res in zip(runs, results, strict=True):
+        if isinstance(res, TwinDivergence):
+            records.append({"status": "diverged", "error": str(res)})
             continue
-        records.append(record_of(res.summary, res.trajectory.time, window,
-                                 scheduled=pool(s)[0]))
+        if isinstance(res, Exception):
+            records.append({"status": "error", "error": f"{type(res).__name__}: {res}"})
+            continue
+        records.append(record_of(res.summary, res.trajectory.time,
+                                 min(s.feed.until, s.duration), scheduled=pool(s)[0]))
     return records
 
 
@@ -251,7 +254,10 @@ def run_command(scenario: sc.Scenario, out, *, rates: Sequence[float],
     settings = {"command": "capacity", "scenario": scenario.to_toml(), "engine": engine,
                 "bound_slack": BOUND_SLACK, "bound_share": BOUND_SHARE}
     records = run_sweep(functools.partial(capacity_task, scenario.to_toml(), engine), points,
-                        out, settings=settings, group=lambda p: p["law"], desc="capacity",
+                        # The twin batches a rate's runs (one pool size); analytic: a law's.
+                        out, settings=settings, desc="capacity",
+                        group=(lambda p: p["rate"]) if engine == "mujoco" else (
+                            lambda p: p["law"]),
                         check=functools.partial(_check_point, scenario, engine),
                         fields=CAPACITY_FIELDS, **runner)
     records.sort(key=lambda r: (laws.index(r["law"]), r["rate"]))

@@ -1,19 +1,26 @@
-"""Benchmarks of issues 7 and 14: the friction mode's cost against the default contact
+"""Benchmarks of issues 7, 14 and 15: the friction mode's cost against the default contact
 settings and against the friction mode with MuJoCo's default contact impedance (solimp
 (0.9, 0.95, 0.001), the mode before issue 14's impedance; impratio 10 was priced against
-issue 7's impratio 1 the same way: no measurable cost, docs/twin.md), and the break-away
-sweep's simulations per second at 1 and 2 `mujoco.batch` threads.
+issue 7's impratio 1 the same way: no measurable cost, docs/twin.md), the break-away
+sweep's simulations per second at 1 and 2 `mujoco.batch` threads, and the batched closed
+loop (issue 15, item 2: `lsan_mj.twin.batch_loop`) against the per-run loop.
 Ratios from one run (the machine is shared and noisy).
 
     python scripts/bench_sweep.py            # all
     python scripts/bench_sweep.py friction   # the friction mode's cost only
+    python scripts/bench_sweep.py loop       # the batched closed loop only
+    python scripts/bench_sweep.py loop --quick
+
+`figures(quick)` gives the batched closed loop's figures to scripts/bench.py.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import os
 import sys
 import time
+from pathlib import Path
 
 from lsan_mj import scenario as sc
 from lsan_mj import twin
@@ -98,12 +105,89 @@ def bare_batch_speedup(nsim: int = 128, repeats: int = 5) -> None:
           f"simulations/s at 1 thread, {best[2]:.1f} at 2 -> speed-up {best[2] / best[1]:.2f}")
 
 
+def loop_points(nsim: int) -> list[dict]:
+    """``nsim`` validate points on prototype_t: wave and funnel x mu 0.1 and 0.3 x seeds."""
+    return [{"engine": "mujoco", "law": ("wave", "funnel")[k % 2], "mu": (0.1, 0.3)[k // 2 % 2],
+             "seed": k // 4} for k in range(nsim)]
+
+
+def batch_loop_speedup(nsim: int = 64, duration: float = 0.5, repeats: int = 2) -> dict:
+    """The validate matrix's twin runs (`loop_points`, prototype_t in the friction mode,
+    ``duration`` s each): the per-run loop (`lsan_mj.twin.run`, one after the other, what
+    matrix_task ran before the batch) against `lsan_mj.twin.batch_loop.run_batch` at 1
+    and 2 threads, interleaved ``repeats`` times, the best of each (the least disturbed on
+    a shared machine). Both build every run's model; the creep floors are measured once
+    before (cached per process, as in a sweep's worker). Returns the walls (s), the ratios
+    and the load."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    import benchlib
+
+    from lsan_mj.twin.batch_loop import run_batch
+    from lsan_mj.validate import matrix
+
+    base = sc.load("prototype_t").with_contact("friction").replace(duration=duration)
+    runs = [matrix._point_scenario(base, p) for p in loop_points(nsim)]
+    for s in runs[:4]:  # warm-up: imports, caches, both mus' creep floors
+        twin.run(s.replace(duration=s.controller.period))
+    load0 = benchlib.load()
+    walls = {"per-run": float("inf"), 1: float("inf"), 2: float("inf")}
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        single = [twin.run(s) for s in runs]
+        walls["per-run"] = min(walls["per-run"], time.perf_counter() - t0)
+        for nthread in (1, 2):
+            t0 = time.perf_counter()
+            batched = run_batch(runs, nthread=nthread)
+            walls[nthread] = min(walls[nthread], time.perf_counter() - t0)
+            for a, b in zip(single, batched, strict=True):  # the same results
+                assert a.summary["final_positions"] == b.summary["final_positions"]
+    out = {"nsim": nsim, "duration": duration, "repeats": repeats, "walls": walls,
+           "speedup": walls["per-run"] / walls[1], "threads": walls[1] / walls[2],
+           "load": f"{load0} before, {benchlib.load()} after", "cores": os.cpu_count()}
+    return out
+
+
+def _loop_report(r: dict) -> None:
+    w = r["walls"]
+    print(f"batched closed loop, {r['nsim']} validate runs of prototype_t ({r['duration']:g} s "
+          f"each, friction mode), best of {r['repeats']} interleaved; {r['load']}:")
+    print(f"  per-run loop {w['per-run']:.2f} s, batch at 1 thread {w[1]:.2f} s -> "
+          f"{r['speedup']:.2f} x (goal >= 3)")
+    print(f"  batch at 2 threads {w[2]:.2f} s -> {r['threads']:.2f} x over 1 thread "
+          f"(goal >= 1.8 when a second core is free)")
+
+
+def figures(quick: bool = False) -> list:
+    """The batched closed loop's goals (issue 15, item 2) as `benchlib.Figure`."""
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from benchlib import Figure
+
+    r = (batch_loop_speedup(nsim=16, duration=0.25, repeats=1) if quick
+         else batch_loop_speedup())
+    w, how = r["walls"], (f"{r['nsim']} validate runs of prototype_t, {r['duration']:g} s "
+                          f"each, best of {r['repeats']} interleaved; {r['load']}")
+    return [
+        Figure(f"batched closed loop, {r['nsim']} runs, 1 thread, against the per-run loop",
+               r["speedup"], "x", 3.0, note=f"{w['per-run']:.1f} s against {w[1]:.1f} s; {how}"),
+        Figure("batched closed loop, 2 threads against 1", r["threads"], "x", 1.8,
+               note=f"{w[1]:.1f} s against {w[2]:.1f} s; a second core free only when the "
+               "load is under 1"),
+    ]
+
+
 def main() -> None:
-    if sys.argv[1:] == ["friction"]:
+    args = sys.argv[1:]
+    if args == ["friction"]:
         friction_mode_cost()
+        return
+    if args[:1] == ["loop"]:
+        quick = "--quick" in args
+        _loop_report(batch_loop_speedup(nsim=16, duration=0.25, repeats=1) if quick
+                     else batch_loop_speedup())
         return
     batch_speedup()
     bare_batch_speedup()
+    _loop_report(batch_loop_speedup())
     friction_mode_cost()
 
 

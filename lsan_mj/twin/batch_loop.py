@@ -231,8 +231,10 @@ class _BatchLoop:
         for i in ids:  # the task's bookkeeping of the step (feed, exits, tracker)
             self.loops[i].task._substep()
         warn = self.batch.warning[ids, :, _NUMBER]
-        good = []
-        for j, i in enumerate(ids):
+        suspect = warn.any(1) | ~np.isfinite(self._seen[ids]).all((1, 2))
+        good = list(ids[~suspect])
+        for j in np.flatnonzero(suspect):  # the single loop's test names the fault
+            i = ids[j]
             fault = step_fault(warn[j], self._seen[i], self.t_ok[i] + self.dt)
             if fault is None:
                 good.append(i)
@@ -243,7 +245,7 @@ class _BatchLoop:
             traj, summary = cl.results(message)
             self._end(i, TwinDivergence(message, time=self.t_ok[i] + self.dt,
                                         trajectory=traj, summary=summary))
-        ids = np.array(good, int)
+        ids = np.array(sorted(good), int)
         if not len(ids):
             return ids
         self.t_ok[ids] = self.time[ids]

@@ -128,21 +128,28 @@ def _check_point(scenario: sc.Scenario, contact: str, p: dict) -> None:
 
 def matrix_task(scenario_toml: str, contact: str, stall_time: float, points: list[dict],
                 nthread: int) -> list[dict]:
-    """Run matrix points one after the other (the sweep runner's task; ``nthread`` unused:
-    the twin's runtime is single-threaded)."""
-    from lsan_mj import analytic, twin
+    """Run matrix points (the sweep runner's task): the twin's as one batched closed loop
+    on ``nthread`` threads (`lsan_mj.twin.batch_loop`), the analytic engine's one after
+    the other."""
+    from lsan_mj import analytic
     from lsan_mj.errors import TwinDivergence
+    from lsan_mj.twin.batch_loop import run_batch
 
     base = sc.parse(scenario_toml).with_contact(contact)
+    scenarios = [_point_scenario(base, p) for p in points]
+    controllers = [p["law"] if is_spec(p["law"]) else None for p in points]
+    twin_at = [k for k, p in enumerate(points) if p["engine"] == "mujoco"]
+    results = dict(zip(twin_at, run_batch([scenarios[k] for k in twin_at],
+                                          controllers=[controllers[k] for k in twin_at],
+                                          nthread=nthread), strict=True))
     out = []
-    for p in points:
-        s = _point_scenario(base, p)
-        try:
-            ctl = p["law"] if is_spec(p["law"]) else None
-            result = (twin.run(s, controller=ctl) if p["engine"] == "mujoco"
-                      else analytic.run(s, controller=ctl))
-        except TwinDivergence as e:
-            out.append({"status": "diverged", "error": str(e), "time": e.time})
+    for k, (p, s, ctl) in enumerate(zip(points, scenarios, controllers, strict=True)):
+        result = results[k] if k in results else analytic.run(s, controller=ctl)
+        if isinstance(result, TwinDivergence):
+            out.append({"status": "diverged", "error": str(result), "time": result.time})
+            continue
+        if isinstance(result, Exception):
+            out.append({"status": "error", "error": f"{type(result).__name__}: {result}"})
             continue
         stalls = stalls_of(result, s, stall_time=stall_time)
         summary = result.summary
@@ -285,7 +292,8 @@ def run_command(scenario: sc.Scenario, out, *, seeds: int, mus: Sequence[float] 
                 "stall_time": stall_time}
     records = run_sweep(functools.partial(matrix_task, toml, contact, stall_time),
                         grid(laws, mus, seeds, coulomb=coulomb), out, settings=settings,
-                        group=lambda p: p,  # one run per task: on disk as it finishes
+                        # Twin runs of one task share a batch; analytic runs one a task.
+                        group=lambda p: "mujoco" if p["engine"] == "mujoco" else p,
                         desc="validate", check=functools.partial(_check_point, scenario,
                                                                  contact),
                         fields=MATRIX_FIELDS, **runner)
