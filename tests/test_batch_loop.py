@@ -49,6 +49,32 @@ def _assert_equal(single, batched):
     assert meta[0] == meta[1]
 
 
+def test_a_patched_model_is_the_model_built_for_its_scenario():
+    # One compilation serves the runs that differ in start positions and friction
+    # (batch_loop.patch): field for field the model build_model compiles for each.
+    import copy
+
+    from lsan_mj.twin.batch_loop import patch
+    from lsan_mj.twin.model import build_model
+
+    s0 = sc.load("prototype_t").with_contact("friction")
+    first = matrix._point_scenario(s0, {"engine": "mujoco", "law": "wave", "mu": 0.1, "seed": 0})
+    base = build_model(first)
+    for p in ({"law": "funnel", "mu": 0.3, "seed": 3}, {"law": "wave", "mu": 0.1, "seed": 1}):
+        s = matrix._point_scenario(s0, {"engine": "mujoco", **p})
+        built, patched = build_model(s), patch(copy.copy(base), s)
+        assert not np.array_equal(built.key_qpos, base.key_qpos)  # a change to patch
+        for f in dir(built):
+            a = getattr(built, f)
+            if isinstance(a, np.ndarray) and f != "light_poscom0":  # rendering only
+                np.testing.assert_array_equal(getattr(patched, f), a, err_msg=f)
+        for group in ("opt", "stat"):
+            for f in dir(getattr(built, group)):
+                a = getattr(getattr(built, group), f)
+                if not f.startswith("_") and not callable(a):
+                    np.testing.assert_array_equal(getattr(getattr(patched, group), f), a)
+
+
 def test_seeds_mus_and_laws_in_one_batch_equal_the_per_run_loop():
     s0 = sc.load("prototype_t").with_contact("friction").replace(duration=1.0)
     points = [{"engine": "mujoco", "law": law, "mu": mu, "seed": seed}

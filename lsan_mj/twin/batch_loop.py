@@ -117,7 +117,8 @@ def run_batch(runs: Sequence, *, controllers: Sequence | None = None, nthread: i
     if len(controllers) != len(runs):
         raise ValueError(f"{len(controllers)} controllers for {len(runs)} runs")
     wall0 = _time.perf_counter()
-    loops = [_ClosedLoop(planned(s, "mujoco", c), wall0)
+    models = _Models()
+    loops = [_ClosedLoop(planned(s, "mujoco", c), wall0, physics=models.physics)
              for s, c in zip(runs, controllers, strict=True)]
     groups: dict[tuple, list[int]] = {}
     for k, cl in enumerate(loops):  # in lockstep: one timestep, control step and end
@@ -129,6 +130,60 @@ def run_batch(runs: Sequence, *, controllers: Sequence | None = None, nthread: i
         for k, r in zip(ks, _BatchLoop([loops[k] for k in ks], nthread).run(), strict=True):
             out[k] = r
     return out
+
+
+class _Models:
+    """The runs' compiled models, one compilation per model apart from the objects' start
+    positions and friction: `lsan_mj.twin.model.build_model` for the first run of each,
+    copies of it for the others with the fields those set (`patch`)."""
+
+    def __init__(self):
+        self._built: dict[str, mujoco.MjModel] = {}
+
+    def physics(self, scenario):
+        """The `TwinPhysics` `lsan_mj.twin.environment.make_physics` would make."""
+        import copy
+        import dataclasses
+
+        from dm_control.mujoco import wrapper
+
+        from lsan_mj.twin.environment import TwinPhysics
+        from lsan_mj.twin.model import build_model
+
+        o = scenario.objects
+        key = scenario.replace(objects=dataclasses.replace(
+            o, positions=np.zeros_like(o.positions), friction=0.0)).to_toml()
+        base = self._built.get(key)
+        if base is None:
+            m = build_model(scenario)
+            self._built[key] = copy.copy(m)  # pristine: a run's task edits its own
+        else:
+            m = patch(copy.copy(base), scenario)
+        m.opt.timestep = scenario.twin.timestep  # as make_physics
+        return TwinPhysics.from_model(wrapper.MjModel(m))
+
+
+def patch(model: mujoco.MjModel, scenario) -> mujoco.MjModel:
+    """``model``, compiled for a scenario that differs from ``scenario`` at most in the
+    objects' start positions and friction, made what `build_model(scenario)` compiles:
+    the objects' body positions, ``qpos0``, ``qpos_spring`` and home key (where
+    `start_positions` puts them) and their geoms' friction. ``light_poscom0`` (the
+    light's offset from the world's centre of mass, for rendering) keeps the first
+    model's. tests/test_batch_loop.py compares every field."""
+    from lsan_mj.twin.model import object_geometry, start_positions
+    from lsan_mj.twin.names import Addresses, name
+
+    o, n = scenario.objects, scenario.n_objects
+    if not n:
+        return model
+    adr = Addresses(model, scenario.layout, n)
+    rest, _ = object_geometry(o.shape, o.size)
+    xyz = np.column_stack([start_positions(scenario)[0], np.full(n, rest)])
+    q = adr.object_xyz
+    model.body_pos[[model.body(name("obj", k)).id for k in range(n)]] = xyz
+    model.qpos0[q] = model.qpos_spring[q] = model.key_qpos[0][q] = xyz
+    model.geom_friction[adr.object_geoms] = [o.friction, 0.0, 0.0]
+    return model
 
 
 class _BatchLoop:
@@ -212,8 +267,8 @@ class _BatchLoop:
         if not len(b1):
             return np.zeros(len(ids))
         xpos, xmat = self._xpos[ids], self._xmat[ids].reshape(len(ids), -1, 3, 3)
-        p1 = xpos[:, b1] + _mul(xmat[:, b1], a1)
-        p2 = xpos[:, b2] + _mul(xmat[:, b2], a2)
+        p1 = xpos[:, b1] + _mul(xmat[:, b1], a1[:, None])
+        p2 = xpos[:, b2] + _mul(xmat[:, b2], a2[:, None])
         return np.abs(p1 - p2).max(axis=(1, 2))
 
     def substep(self, ids: np.ndarray) -> np.ndarray:
@@ -340,6 +395,6 @@ class _BatchLoop:
 
 
 def _mul(mat: np.ndarray, vec: np.ndarray) -> np.ndarray:
-    """``mat @ vec`` per row, summed in MuJoCo's order (``mju_mulMatVec3``)."""
-    return np.stack([mat[..., r, 0] * vec[:, 0] + mat[..., r, 1] * vec[:, 1]
-                     + mat[..., r, 2] * vec[:, 2] for r in range(3)], -1)
+    """``mat @ vec`` over the last two axes of ``mat`` (``(..., 3, 3)``; ``vec``
+    ``(..., 1, 3)``), summed in MuJoCo's order (``mju_mulMatVec3``: bit for bit)."""
+    return (mat[..., 0] * vec[..., 0] + mat[..., 1] * vec[..., 1]) + mat[..., 2] * vec[..., 2]

@@ -210,7 +210,9 @@ class _ClosedLoop:
     (one control instant: the law and the samples), `results` (the trajectory and the
     summary), `run` (the loop)."""
 
-    def __init__(self, plan, wall0: float):
+    def __init__(self, plan, wall0: float, physics: Callable | None = None):
+        """``physics``: the scenario (feed pool placed) -> its `TwinPhysics`, instead of
+        `make_physics` (`lsan_mj.twin.batch_loop` compiles one model per batch)."""
         self.law, self.wall0 = plan.law, wall0
         scenario, self.default_actuator = plan.scenario, plan.default_applied
         self.original = scenario  # what the run saves (with its [feed])
@@ -230,7 +232,8 @@ class _ClosedLoop:
             scenario = scenario.replace(objects=dataclasses.replace(scenario.objects,
                                                                     positions=start), feed=None)
         self.scenario = scenario
-        self.env = make_environment(scenario)
+        self.env = make_environment(scenario, physics=None if physics is None
+                                    else physics(scenario))
         self.physics, self.task = self.env.physics, self.env.task
         if spawn_times is not None:
             self.task.set_feed(spawn_times, inlets)
