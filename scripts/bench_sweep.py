@@ -25,7 +25,6 @@ from pathlib import Path
 from lsan_mj import scenario as sc
 from lsan_mj import twin
 
-
 # The friction mode with MuJoCo's default solimp, against which issue 14's impedance is priced.
 MUJOCO_SOLIMP = {"solimp": sc.CONTACT_MODES["default"]["solimp"]}
 

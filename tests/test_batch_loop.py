@@ -5,7 +5,6 @@ feed with an exit, a run that diverges."""
 
 from __future__ import annotations
 
-import dataclasses
 from pathlib import Path
 
 import numpy as np
