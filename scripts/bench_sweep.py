@@ -128,9 +128,24 @@ def batch_loop_speedup(nsim: int = 64, duration: float = 0.5, repeats: int = 2) 
     runs = [matrix._point_scenario(base, p) for p in loop_points(nsim)]
     for s in runs[:4]:  # warm-up: imports, caches, both mus' creep floors
         twin.run(s.replace(duration=s.controller.period))
+    import mujoco.batch
+    import numpy as np
+
+    from lsan_mj.twin.model import build_model
+
+    models = [build_model(s) for s in runs]  # the physics alone, for the bound
+    for m in models:
+        m.opt.timestep = base.twin.timestep
+    steps = round(duration / base.twin.timestep)
     load0 = benchlib.load()
-    walls = {"per-run": float("inf"), 1: float("inf"), 2: float("inf")}
+    walls = {"per-run": float("inf"), 1: float("inf"), 2: float("inf"), "physics": float("inf")}
     for _ in range(repeats):
+        bare = mujoco.batch.Batch(models[0], nsim=nsim, nthread=1)
+        bare.set_models(models)
+        bare.reset(keyframe=np.zeros(nsim, int))
+        t0 = time.perf_counter()
+        bare.step(nstep=steps)
+        walls["physics"] = min(walls["physics"], time.perf_counter() - t0)
         t0 = time.perf_counter()
         single = [twin.run(s) for s in runs]
         walls["per-run"] = min(walls["per-run"], time.perf_counter() - t0)
@@ -142,6 +157,7 @@ def batch_loop_speedup(nsim: int = 64, duration: float = 0.5, repeats: int = 2) 
                 assert a.summary["final_positions"] == b.summary["final_positions"]
     out = {"nsim": nsim, "duration": duration, "repeats": repeats, "walls": walls,
            "speedup": walls["per-run"] / walls[1], "threads": walls[1] / walls[2],
+           "bound": walls["per-run"] / walls["physics"],
            "load": f"{load0} before, {benchlib.load()} after", "cores": os.cpu_count()}
     return out
 
@@ -154,6 +170,8 @@ def _loop_report(r: dict) -> None:
           f"{r['speedup']:.2f} x (goal >= 3)")
     print(f"  batch at 2 threads {w[2]:.2f} s -> {r['threads']:.2f} x over 1 thread "
           f"(goal >= 1.8 when a second core is free)")
+    print(f"  the physics alone (bare Batch.step, 1 thread) {w['physics']:.2f} s: no loop "
+          f"with these results beats the per-run loop by more than {r['bound']:.2f} x")
 
 
 def figures(quick: bool = False) -> list:
@@ -171,6 +189,8 @@ def figures(quick: bool = False) -> list:
         Figure("batched closed loop, 2 threads against 1", r["threads"], "x", 1.8,
                note=f"{w[1]:.1f} s against {w[2]:.1f} s; a second core free only when the "
                "load is under 1"),
+        Figure("bound on the 1-thread speed-up: per-run loop / bare Batch.step", r["bound"],
+               "x", note=f"{w['per-run']:.1f} s against {w['physics']:.1f} s of physics alone"),
     ]
 
 

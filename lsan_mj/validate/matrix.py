@@ -2,12 +2,10 @@
 the analytic engine, from the same starting positions (``lsan validate``).
 
 Points run through the sweep runner (`lsan_mj.validate.sweep`: tasks on a joblib pool or a
-Dask cluster, ``results.jsonl``, ``--resume``). A twin point is one closed-loop
-`lsan_mj.twin.run` (the dm_env runtime, arrival tracking at every physics step, the
-scenario's tracker): the runtime steps one `MjData` with per-step Python hooks, which is
-not a `mujoco.batch` call, so the matrix parallelizes across points (processes), not
-across simulations of one batch (each point is its own task, written to ``results.jsonl``
-as it finishes); `mujoco.batch` serves the open-loop break-away sweep.
+Dask cluster, ``results.jsonl``, ``--resume``). The twin points of a task (up to the
+runner's ``batch``) run as one batched closed loop (`lsan_mj.twin.batch_loop.run_batch`:
+one `mujoco.batch.Batch`, results equal to `lsan_mj.twin.run`'s bit for bit); each
+analytic point is its own task.
 
 Seed ``s`` places the scenario's number of objects uniformly at random over the cells
 other than the reference cell (`numpy.random.default_rng(s)`), each at least its size
