@@ -38,13 +38,15 @@ class Figure:
         return self.value >= self.goal if self.higher_is_better else self.value <= self.goal
 
     def row(self) -> str:
-        goal = "" if self.goal is None else f"{'>=' if self.higher_is_better else '<='} {self.goal:g}"
+        sign = ">=" if self.higher_is_better else "<="
+        goal = "" if self.goal is None else f"{sign} {self.goal:g}"
         verdict = {None: "", True: "met", False: "NOT met"}[self.met]
         ratio = ""
         if self.goal:
             r = self.value / self.goal if self.higher_is_better else self.goal / self.value
             ratio = f"{r:.2f} of goal"
-        return f"| {self.what} | {self.value:,.4g} {self.unit} | {goal} | {ratio} | {verdict} | {self.note} |"
+        cells = [self.what, f"{self.value:,.4g} {self.unit}", goal, ratio, verdict, self.note]
+        return "| " + " | ".join(cells) + " |"
 
 
 def load() -> str:
