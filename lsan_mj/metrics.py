@@ -62,6 +62,28 @@ class ArrivalTracker:
         """`update` from positions ``(B, N, 2)`` sampled at time ``t``."""
         self.update(t, self.is_inside(positions))
 
+    def observe_steps(self, times: np.ndarray, positions: np.ndarray) -> None:
+        """`observe` at each of ``times`` ``(K,)`` in turn, positions ``(K, B, N, 2)``, in
+        one vectorized pass (the same state after as K calls)."""
+        k = len(times)
+        if not k:
+            return
+        inside = self.is_inside(positions)  # (K, B, N)
+        before = np.concatenate([self.inside[None], inside[:-1]])
+        # Index of the latest entry at or before each step (-1: none in this block).
+        last = np.maximum.accumulate(
+            np.where(inside & ~before, np.arange(k)[:, None, None], -1), axis=0)
+        entry = np.where(last >= 0, np.asarray(times, float)[np.maximum(last, 0)],
+                         self.last_entry[None])
+        newly = inside.all(-1) & np.isnan(self.first_all_inside)[None]  # (K, B)
+        rows = newly.any(0)
+        if rows.any():
+            # At the first step all are inside, the last object in completes the set.
+            first = newly.argmax(0)[rows]
+            self.first_all_inside[rows] = np.nanmax(entry[first, rows], -1)
+        self.last_entry = entry[-1]
+        self.inside = inside[-1].copy()
+
     def summary(self, b: int = 0) -> dict:
         """Result-file fields of run ``b``: arrival_times, converged_at, first_all_inside."""
         arrivals = [float(t) if ok else None

@@ -71,3 +71,27 @@ def test_an_object_on_the_edge_gets_one_answer_everywhere():
         grid = np.zeros((3, 4, 4))
         traj = Trajectory(time, pos, pos * 0, pos, grid, grid)
         assert plots.active_time(traj, lay, REFERENCE) == (0.0 if inside else 2.0)
+
+
+def test_observe_steps_equals_observe_at_each_step():
+    # The twin's closed loop hands a control step's physics steps to observe_steps at
+    # once: the same arrivals and first_all_inside as one observe per step, for objects
+    # that enter, leave, re-enter, sit on the edges and leave play (NaN), in a batch.
+    lay = Layout.grid(3, 3, cell_size=(1.0, 1.0))
+    rng = np.random.default_rng(0)
+    k, b, n = 60, 3, 4
+    walk = np.cumsum(rng.normal(0.0, 0.2, (k, b, n, 2)), axis=0) + 1.5  # around C[2,2]
+    walk[10, 0, 1] = [1.0, 2.0]  # on the cell's own edges: inside
+    walk[11, 0, 1] = [2.0, 1.0]  # on the neighbours' edges: outside
+    walk[20:30, 1, 2] = np.nan
+    walk[40:, 2] = 1.5  # all inside from step 40 on
+    times = 0.01 * np.arange(1, k + 1)
+    one, many = (ArrivalTracker(lay, (1, 1), (b, n)) for _ in range(2))
+    for t, p in zip(times, walk, strict=True):
+        one.observe(t, p)
+    for lo, hi in ((0, 7), (7, 8), (8, 45), (45, 45), (45, k)):  # blocks of any size
+        many.observe_steps(times[lo:hi], walk[lo:hi])
+    np.testing.assert_array_equal(many.inside, one.inside)
+    np.testing.assert_array_equal(many.last_entry, one.last_entry)
+    np.testing.assert_array_equal(many.first_all_inside, one.first_all_inside)
+    assert np.isfinite(one.first_all_inside[2]) and one.inside[2].all()

@@ -233,6 +233,24 @@ def test_same_seed_same_trajectory():
     assert a.summary["arrival_times"] == b.summary["arrival_times"]
 
 
+def test_per_control_step_bookkeeping_equals_per_physics_step():
+    # twin.run checks and samples once per control step (ConveyorTask.on_steps, a
+    # StepLog); with an observer it does so at every physics step (on_substep). Same run,
+    # bit for bit: arrivals, peaks, samples, the tracker's noisy frames.
+    sc = parse(TRACK.format(law="wave")).replace(duration=5.0)  # all in at 4.58 s
+    sc = sc.replace(tracker=dataclasses.replace(sc.tracker, rate=7.0, noise=0.005, seed=1))
+    seen = []
+    block, each = twin.run(sc), twin.run(sc, observer=lambda physics, t: seen.append(t))
+    assert len(seen) == round(sc.duration / sc.twin.timestep) + 1
+    for key in ("time", "positions", "velocities", "observed", "commands", "heights"):
+        np.testing.assert_array_equal(getattr(block.trajectory, key),
+                                      getattr(each.trajectory, key))
+    for key in ("arrival_times", "converged_at", "first_all_inside", "peak_actuator_force",
+                "max_constraint_residual"):
+        assert block.summary[key] == each.summary[key], key
+    assert block.summary["first_all_inside"] is not None
+
+
 @pytest.mark.parametrize("law", ["funnel", "distributed", "wave"])
 def test_closed_loop_delivers_and_agrees_with_analytic(law):
     sc = parse(TRACK.format(law=law))

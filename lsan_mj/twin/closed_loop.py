@@ -54,15 +54,38 @@ class _Monitor:
         self.t_ok = float(physics.data.time)
         """Time of the last physics step that passed the checks, s."""
 
+    def steps(self, log) -> None:
+        """The checks and samples of one control step's physics steps (`StepLog`), as
+        `__call__` at each of them: the steps before a divergence are recorded, then it
+        raises."""
+        t, xy = log.time, log.xy
+        bad = ~np.isfinite(xy).all(axis=(1, 2))
+        good = int(bad.argmax()) if bad.any() else log.k  # steps that pass the checks
+        if log.warned is not None:
+            good = min(good, log.warned)
+        if good:
+            self.arrivals.observe_steps(t[:good], xy[:good, None])
+            self.peak_force = max(self.peak_force,
+                                  float(np.abs(log.force[:good]).max(initial=0.0)))
+            self.peak_residual = max(self.peak_residual, float(log.residual[:good].max()))
+            self.t_ok = float(t[good - 1])
+        if good < log.k:
+            if log.warned == good:
+                self._raise_warning()
+            raise _Diverged(f"non-finite object position at t = {self.t_ok + self.dt:.4f} s")
+
+    def _raise_warning(self) -> None:
+        names = [w for w, c in zip(mujoco.mjtWarning.__members__, self._warnings,
+                                   strict=False) if c]
+        raise _Diverged(f"MuJoCo warning {', '.join(names)} in the step ending at "
+                        f"t = {self.t_ok + self.dt:.4f} s")
+
     def __call__(self, t: float, xy: np.ndarray) -> None:
         d = self.physics.data
         # MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so the step's
         # time is taken from the last good step.
         if self._warnings.any():
-            names = [w for w, c in zip(mujoco.mjtWarning.__members__, self._warnings,
-                                       strict=False) if c]
-            raise _Diverged(f"MuJoCo warning {', '.join(names)} in the step ending at "
-                            f"t = {self.t_ok + self.dt:.4f} s")
+            self._raise_warning()
         if not np.isfinite(xy).all():
             raise _Diverged(f"non-finite object position at t = {self.t_ok + self.dt:.4f} s")
         self.t_ok = float(t)
@@ -326,8 +349,10 @@ class _ClosedLoop:
         ts = env.reset()
         monitor = self.monitor = _Monitor(scenario, task, physics)
         monitor.arrivals.observe(physics.data.time, task.object_xyz(physics)[None, :, :2])
-        task.on_substep = monitor
+        task.on_substep = monitor  # where exits or the feed need every physics step
+        task.on_steps = monitor.steps  # elsewhere, once per control step
         if observer is not None:
+            task.on_steps = None
             observer(physics, float(physics.data.time))
 
             def on_substep(t: float, xy: np.ndarray) -> None:
@@ -367,7 +392,7 @@ class _ClosedLoop:
             raise Interrupted(message, time=float(rec["time"][-1]), trajectory=traj,
                               summary=summary) from None
         finally:
-            task.on_substep = None
+            task.on_substep = task.on_steps = None
         if progress is not None:
             progress(float(physics.data.time))
         traj, summary = self.results(None)

@@ -41,7 +41,7 @@ from dm_control.rl import control
 from dm_env import specs
 
 from lsan_mj.scenario import Scenario, ScenarioError
-from lsan_mj.tracker import Tracker
+from lsan_mj.tracker import TIME_EPS, Tracker
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
 
@@ -50,6 +50,7 @@ __all__ = [
     "Tracker",
     "TwinPhysics",
     "ConveyorTask",
+    "StepLog",
     "make_environment",
     "make_physics",
     "n_sub_steps",
@@ -89,27 +90,56 @@ def park_spot(layout) -> list[float]:
 
 
 class TwinPhysics(dm_mujoco.Physics):
-    """`dm_control.mujoco.Physics` that calls ``substep_hook()`` after every ``mj_step``.
-
-    ``step(nstep)`` runs ``nstep`` single ``mj_step`` calls (not one batched call) so the
-    twin can track arrivals and check for divergence at physics-step resolution.
+    """`dm_control.mujoco.Physics` whose ``step(nstep)`` hands the ``nstep`` physics steps
+    to ``stepper`` (`ConveyorTask` installs its own, which tracks arrivals and checks for
+    divergence at physics-step resolution); without one, a single ``mj_step(m, d, nstep)``.
     """
 
-    substep_hook: Callable[[], None] | None = None
+    stepper: Callable[[int], None] | None = None
     end_time: float = np.inf
     """No step goes past this time, s (a run's last control step may be shorter)."""
 
     def step(self, nstep: int = 1) -> None:
         m, d = self.model.ptr, self.data.ptr
-        hook = self.substep_hook
         if np.isfinite(self.end_time):
             left = round((self.end_time - d.time) / m.opt.timestep)
             nstep = max(0, min(nstep, left))
         with self.check_invalid_state():
-            for _ in range(nstep):
-                mujoco.mj_step(m, d)
-                if hook is not None:
-                    hook()
+            if self.stepper is not None:
+                self.stepper(nstep)
+            elif nstep:
+                mujoco.mj_step(m, d, nstep)
+
+
+class StepLog:
+    """What `ConveyorTask` samples at every physics step of one control step, for its
+    ``on_steps`` callback: ``time`` ``(k,)`` s, ``xy`` ``(k, N, 2)`` m (object positions),
+    ``force`` ``(k, A)`` N (actuator forces), ``residual`` ``(k,)`` m (the largest
+    equality-constraint violation, `efc_pos` of the ``d.ne`` equality rows), and
+    ``warned``: the step, if any, after which MuJoCo raised a warning (stepping stops
+    there, so ``k`` is that step + 1)."""
+
+    def __init__(self, n_objects: int, n_actuators: int):
+        self._shape = (n_objects, n_actuators)
+        self._resize(0)
+        self.k = 0
+        self.warned: int | None = None
+
+    def _resize(self, cap: int) -> None:
+        n, a = self._shape
+        self.cap = cap
+        self._time, self._xy = np.empty(cap), np.empty((cap, n, 2))
+        self._force, self._residual = np.empty((cap, a)), np.empty(cap)
+
+    def start(self, nstep: int) -> None:
+        if nstep > self.cap:
+            self._resize(nstep)
+        self.k, self.warned = 0, None
+
+    time = property(lambda self: self._time[:self.k])
+    xy = property(lambda self: self._xy[:self.k])
+    force = property(lambda self: self._force[:self.k])
+    residual = property(lambda self: self._residual[:self.k])
 
 
 class ConveyorTask(control.Task):
@@ -162,8 +192,14 @@ class ConveyorTask(control.Task):
         self.lost_at: dict[int, tuple[float, list[float]]] = {}
         """Object -> (time s, position [x, y, z] m) where it was first seen lost."""
         self.on_substep: Callable[[float, np.ndarray], None] | None = None
+        """Called ``(time s, xy (N, 2) m)`` after every physics step (videos, the gym)."""
+        self.on_steps: Callable[[StepLog], None] | None = None
+        """Called with the `StepLog` of each control step in place of ``on_substep``,
+        where no per-step work is due (no exit, no feed): the closed loop's bookkeeping,
+        vectorized. Set it to None for ``on_substep`` at every step."""
+        self._log = StepLog(scenario.n_objects, len(self._act_ids))
         self._physics = physics
-        physics.substep_hook = self._substep
+        physics.stepper = self._steps
 
     def set_feed(self, spawn_time: np.ndarray, spawn_xy: np.ndarray) -> None:
         """Feed object ``k`` at ``spawn_xy[k]`` (m) at ``spawn_time[k]`` (s); objects with a
@@ -278,6 +314,43 @@ class ConveyorTask(control.Task):
         for k in np.flatnonzero(lost & ~self.lost_ever):
             self.lost_at[int(k)] = (float(physics.data.time), xyz[k].tolist())
         self.lost_ever |= lost
+
+    def _steps(self, nstep: int) -> None:
+        """``nstep`` physics steps: each followed by `_substep` where exits, the feed or
+        ``on_substep`` need the physics-step resolution (``on_steps`` None); otherwise
+        sampled into the `StepLog` (the tracker's frames taken from it), handed to
+        ``on_steps`` once."""
+        physics = self._physics
+        m, d = physics.model.ptr, physics.data.ptr
+        if self.exit is not None or self._feeding or self.on_steps is None:
+            for _ in range(nstep):
+                mujoco.mj_step(m, d)
+                self._substep()
+            return
+        log, q, act = self._log, self._obj_q[:, :2], self._act_ids
+        log.start(nstep)
+        t, xy, force, residual = log._time, log._xy, log._force, log._residual
+        qpos, warned = d.qpos, physics.data.warning.number
+        for i in range(nstep):
+            mujoco.mj_step(m, d)
+            t[i] = d.time
+            np.take(qpos, q, out=xy[i])
+            np.take(d.actuator_force, act, out=force[i])
+            # Equality rows come first among the efc rows, d.ne of them (MuJoCo docs,
+            # "Constraint model"); efc_pos of a connect constraint is its violation, m.
+            ne = d.ne
+            residual[i] = np.abs(d.efc_pos[:ne]).max() if ne else 0.0
+            if warned.any():
+                log.k, log.warned = i + 1, i
+                break
+        else:
+            log.k = nstep
+        tracker = self.tracker
+        for i in range(log.k):
+            if t[i] >= tracker.next_capture - TIME_EPS:
+                tracker.capture(t[i], xy[i])
+        if self.on_steps is not None:
+            self.on_steps(log)
 
     def _substep(self) -> None:
         physics = self._physics
