@@ -3,16 +3,23 @@
 Sections (all on one thread; MuJoCo steps single-threaded unless a thread pool is set):
 
 1. ``rtf``: real-time factor of the paper's S(5,6) with 20 objects: the bare ``mj_step``
-   loop under the wave law's command at the start, and the whole closed loop
-   (`lsan_mj.twin.run`, with its per-step bookkeeping), for the model as built (CG
-   solver) and with MuJoCo's default Newton solver instead, priced in the same run.
+   loop under the wave law's command at the start; the whole closed loop
+   (`lsan_mj.twin.run`, with its bookkeeping) while the objects move and once every one
+   is in the reference cell; its wall time against the bare ``mj_step`` loop replaying
+   its recorded commands (the same physics, bit for bit), best of ``--repeats``
+   interleaved runs.
 2. ``scaling``: mean ``mj_step`` time from S(4,4) to S(32,32) with objects in proportion
    (20 per 30 cells, as in the paper), for the panel mechanism as built (CG), with the
    Newton solver, and for ``build_spec(..., open_chain=True)`` (each panel on its own slide and
    hinges, no shared actuators); the exponent of a log-log fit of step time against cells.
 3. ``accuracy`` (``--accuracy``): the paper's S(5,6) closed loop at ``dt`` and ``dt / 2``,
    and, as a control, with one object's start moved by 1 um at each timestep.
-4. ``profile`` (``--profile``): MuJoCo's timers and the step time under option variants.
+4. ``profile`` (``--profile``): MuJoCo's timers and the step time under option variants
+   (solvers, tolerances, islands, sleep).
+
+`figures` (for scripts/bench.py) gives issue 15 item 1's figures from one run: the
+closed-loop real-time factors, moving and with every object in, closed loop / bare, and
+the halving check at the scenario's step.
 
 The base scenario is the built-in ``paper_s56_twin`` (the paper's S(5,6) with a 0.5 s
 actuator lag and a 2.5 ms timestep; its comments give the reasons). The last line
@@ -20,13 +27,13 @@ actuator lag and a 2.5 ms timestep; its comments give the reasons). The last lin
 fitted exponent and the panel/open-chain ratio.
 
 Usage: ``python scripts/bench_twin.py [--timestep 0.0025] [--sizes 4 8 16 32] [--steps 40]
-[--duration 60] [--accuracy [--accuracy-duration 30] [--laws wave]] [--profile]``.
+[--duration 60] [--repeats 3] [--accuracy [--accuracy-duration 30] [--laws wave]]
+[--profile]``.
 """
 
 from __future__ import annotations
 
 import argparse
-import contextlib
 import dataclasses
 import os
 import time
@@ -77,26 +84,6 @@ def compiled(sc, *, open_chain: bool = False, solver=None) -> mujoco.MjModel:
     return m
 
 
-@contextlib.contextmanager
-def solver_override(solver):
-    """Make `lsan_mj.twin.model.build_model` (as `twin.run` calls it) use ``solver``.
-
-    Benchmark only: it prices a model.py setting before its owner adopts it.
-    """
-    original = model_builder.build_model
-
-    def build(scenario, **kw):
-        m = original(scenario, **kw)
-        m.opt.solver = solver
-        return m
-
-    model_builder.build_model = build
-    try:
-        yield
-    finally:
-        model_builder.build_model = original
-
-
 def held_command(sc, m: mujoco.MjModel) -> np.ndarray:
     """``(nu,)`` ctrl: the law's heights at the initial positions, or 0 for open chains."""
     ctrl = np.zeros(m.nu)
@@ -138,30 +125,131 @@ def fit_exponent(cells, times) -> float:
     return float(np.polyfit(np.log(cells), np.log(times), 1)[0])
 
 
-def section_rtf(base, duration: float, steps: int) -> None:
-    dt = base.twin.timestep
+def _replay(sc, commands: np.ndarray) -> tuple[float, np.ndarray]:
+    """The bare ``mj_step`` loop under a closed loop's recorded commands (same model, same
+    start, so the same physics bit for bit): wall seconds from the first simulated second
+    on (as `_closed_loop` times it), and the objects' final ``(N, 2)`` positions, m."""
+    env = twin.make_environment(sc)
+    physics, task = env.physics, env.task
+    m, d = physics.model.ptr, physics.data.ptr
+    env.reset()
+    k = twin.n_sub_steps(sc)
+    mask, act = sc.layout.actuator_mask, task.addresses.actuators
+    first = round(1.0 / sc.controller.period)
+    t0 = None
+    for p, grid in enumerate(commands[:-1]):
+        if p == first:
+            t0 = time.perf_counter()
+        d.ctrl[act] = grid[mask]
+        mujoco.mj_step(m, d, k)
+    return time.perf_counter() - t0, task.object_xyz(physics)[:, :2].copy()
+
+
+def _closed_loop(sc):
+    """`twin.run` with the wall clock read at every simulated second (its progress
+    callback): ``(result, [(sim s, wall s)])``."""
+    stamps = []
+    res = twin.run(sc, progress=lambda t: stamps.append((t, time.perf_counter())))
+    return res, stamps
+
+
+def _rtf(stamps, lo: float, hi: float) -> float:
+    """Simulated over wall seconds between the stamps at ``lo`` and ``hi`` s."""
+    t = np.array([s for s, _ in stamps])
+    w = np.array([w for _, w in stamps])
+    i, j = np.searchsorted(t, lo - 1e-9), np.searchsorted(t, hi - 1e-9)
+    j = min(j, len(t) - 1)
+    return float((t[j] - t[i]) / (w[j] - w[i]))
+
+
+def measure_rtf(base, duration: float, repeats: int) -> dict:
+    """Real-time factors of `twin.run` on ``base`` for ``duration`` s, best of ``repeats``
+    interleaved with the bare replay of its commands: moving (1 s to converged_at) and
+    after every object is in (converged_at + 5 s to the end); the closed loop's wall
+    against the bare loop's over the same span (1 s to the end)."""
     sc = base.replace(duration=duration)
+    best = {"moving": 0.0, "in": 0.0, "closed": np.inf, "bare": np.inf}
+    for _ in range(repeats):
+        res, stamps = _closed_loop(sc)
+        conv = res.summary["converged_at"]
+        end = stamps[-1][0]
+        best["moving"] = max(best["moving"], _rtf(stamps, 1.0, conv or end))
+        if conv is not None and conv + 5.0 < end - 1.0:
+            best["in"] = max(best["in"], _rtf(stamps, conv + 5.0, end))
+        best["closed"] = min(best["closed"], stamps[-1][1] - stamps[0][1])
+        bare, xy = _replay(sc, res.trajectory.commands)
+        best["bare"] = min(best["bare"], bare)
+    best.update(converged_at=conv,
+                identical=bool(np.array_equal(res.trajectory.positions[-1], xy)),
+                span=end - 1.0, summary=res.summary)
+    return best
+
+
+def halving(laws, duration: float | None = None) -> dict:
+    """Largest relative change of arrival times when the twin's step is halved, on the
+    closed-loop track of tests/test_twin.py (its criterion: under 2 %), per law, %."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+    from test_twin import TRACK  # the track the test runs
+
+    dt = scenario_mod.load("paper_s56_twin").twin.timestep
     out = {}
-    for label, solver in (("as built", None), ("Newton solver", mujoco.mjtSolver.mjSOL_NEWTON)):
-        m = compiled(base, solver=solver)
-        r = step_time(m, held_command(base, m), steps=max(steps, 1000), warmup=200)
-        print(f"[rtf] S(5,6), {base.n_objects} objects, timestep {dt:g} s, {label} "
-              f"(solver {mujoco.mjtSolver(m.opt.solver).name}): nv {r['nv']}, nefc "
-              f"{r['nefc']:.0f}, iterations {r['iters']:.1f}")
-        print(f"[rtf]   bare mj_step at the start: {r['step'] * 1e6:.1f} us/step -> real-time "
-              f"factor {dt / r['step']:.1f}")
-        t0 = time.perf_counter()
-        with solver_override(solver) if solver is not None else contextlib.nullcontext():
-            res = twin.run(sc)
-        wall = time.perf_counter() - t0
-        s = res.summary
-        print(f"[rtf]   twin.run closed loop ({base.controller.name}, {duration:g} s): "
-              f"{wall:.2f} s wall -> real-time factor {duration / wall:.1f} (model build and "
-              f"per-step bookkeeping included); converged_at {s['converged_at']}, peak force "
-              f"{s['peak_actuator_force']:.0f} N, residual {s['max_constraint_residual']:.2e} m, "
-              f"lost {s['objects_lost']}, warnings {s['warnings']}")
-        out[label] = (dt / r["step"], duration / wall)
+    for law in laws:
+        sc = scenario_mod.parse(TRACK.format(law=law))
+        if duration is not None:
+            sc = sc.replace(duration=duration)
+        a, b = (np.array(twin.run(sc.replace(twin=dataclasses.replace(sc.twin, timestep=h)))
+                         .summary["arrival_times"], float) for h in (dt, dt / 2))
+        out[law] = float(np.nanmax(np.abs(a - b) / b) * 100)
     return out
+
+
+def figures(quick: bool = False) -> list:
+    """Issue 15 item 1's figures (scripts/benchlib.Figure), measured in one run."""
+    from benchlib import Figure
+
+    base = scenario_mod.load("paper_s56_twin")
+    dt = base.twin.timestep
+    r = measure_rtf(base, 30.0 if quick else 60.0, 1 if quick else 3)
+    h = halving(["wave"] if quick else ["funnel", "distributed", "wave"])
+    reps = "1 run" if quick else "best of 3 interleaved runs"
+    return [
+        Figure(f"twin closed-loop real-time factor, S(5,6) 20 objects, {dt * 1e3:g} ms, "
+               "1 thread, objects moving", r["moving"], "x", 10.0, True,
+               f"1 s to converged_at {r['converged_at']} s of paper_s56_twin, {reps}"),
+        Figure("the same, every object in the reference cell (at rest: goal)", r["in"], "x",
+               20.0, True, "converged_at + 5 s to the end; the objects still roll at about "
+               "1 cm/s there, so no island sleeps (docs/twin.md#speed)"),
+        Figure("closed loop / bare mj_step loop, same commands", r["closed"] / r["bare"], "x",
+               1.10, False, f"{r['span']:g} s simulated each; bare = the recorded commands "
+               f"replayed, final state identical: {r['identical']}"),
+        Figure(f"halving check at {dt * 1e3:g} ms: largest arrival change", max(h.values()),
+               "%", 2.0, False, "tests/test_twin.py track, " + ", ".join(
+                   f"{k} {v:.2f} %" for k, v in h.items())),
+    ]
+
+
+def section_rtf(base, duration: float, steps: int, repeats: int = 3) -> dict:
+    dt = base.twin.timestep
+    m = compiled(base)
+    r0 = step_time(m, held_command(base, m), steps=max(steps, 1000), warmup=200)
+    print(f"[rtf] S(5,6), {base.n_objects} objects, timestep {dt:g} s (solver "
+          f"{mujoco.mjtSolver(m.opt.solver).name}): nv {r0['nv']}, nefc {r0['nefc']:.0f}, "
+          f"iterations {r0['iters']:.1f}")
+    print(f"[rtf]   bare mj_step at the start, held command: {r0['step'] * 1e6:.1f} us/step "
+          f"-> real-time factor {dt / r0['step']:.1f}")
+    r = measure_rtf(base, duration, repeats)
+    s = r["summary"]
+    print(f"[rtf]   twin.run closed loop ({base.controller.name}, {duration:g} s, best of "
+          f"{repeats}): real-time factor {r['moving']:.2f} moving (1 s to converged_at "
+          f"{s['converged_at']}), {r['in']:.2f} with every object in; closed loop "
+          f"{r['closed']:.2f} s / bare replay {r['bare']:.2f} s = {r['closed'] / r['bare']:.3f} "
+          f"(final state identical: {r['identical']}); peak force "
+          f"{s['peak_actuator_force']:.0f} N, residual {s['max_constraint_residual']:.2e} m, "
+          f"lost {s['objects_lost']}, warnings {s['warnings']}")
+    return {"as built": (dt / r0["step"], r["moving"]), "closed/bare": r["closed"] / r["bare"]}
 
 
 def section_scaling(base, sizes, steps: int) -> None:
@@ -247,8 +335,12 @@ def section_profile(base, sizes, steps: int) -> None:
         "cone pyramidal": {"cone": mujoco.mjtCone.mjCONE_PYRAMIDAL},
         "cone elliptic": {"cone": mujoco.mjtCone.mjCONE_ELLIPTIC},
         "solver CG": {"solver": mujoco.mjtSolver.mjSOL_CG},
+        "solver Newton": {"solver": mujoco.mjtSolver.mjSOL_NEWTON},
+        "islands off": {"disableflags": mujoco.mjtDisableBit.mjDSBL_ISLAND},
         "iterations 10": {"iterations": 10},
         "tolerance 1e-6": {"tolerance": 1e-6},
+        "tolerance 1e-5": {"tolerance": 1e-5},
+        "sleep on": {"enableflags": mujoco.mjtEnableBit.mjENBL_SLEEP},
     }
     for k in sizes:
         sc = grid_scenario(k, base)
@@ -279,7 +371,9 @@ def section_profile(base, sizes, steps: int) -> None:
         for name, change in variants.items():
             m = compiled(sc)
             for field, value in change.items():
-                setattr(m.opt, field, value)
+                # A flag is added to the model's own (as built: none set).
+                setattr(m.opt, field, getattr(m.opt, field) | value if field.endswith("flags")
+                        else value)
             r = step_time(m, ctrl, steps, max(20, steps // 2))
             print(f"[profile]   {name:>16}: {r['step'] * 1e6:9.1f} us/step, iterations "
                   f"{r['iters']:5.1f}, nefc {r['nefc']:6.0f}"
@@ -292,6 +386,8 @@ def main() -> None:
     p.add_argument("--steps", type=int, default=200, help="timed steps per size")
     p.add_argument("--duration", type=float, default=60.0,
                    help="simulated seconds of the closed-loop real-time-factor run")
+    p.add_argument("--repeats", type=int, default=3,
+                   help="interleaved closed-loop / bare runs, best of them")
     p.add_argument("--accuracy", action="store_true", help="run the timestep check")
     p.add_argument("--accuracy-duration", type=float, default=600.0)
     p.add_argument("--laws", nargs="+", default=["funnel", "distributed", "wave"])
@@ -311,16 +407,15 @@ def main() -> None:
         base = base.replace(twin=dataclasses.replace(base.twin, timestep=args.timestep))
     print(f"[bench] mujoco {mujoco.__version__}, paper S(5,6) timestep "
           f"{base.twin.timestep:g} s, control period {base.controller.period:g} s")
-    rtf = section_rtf(base, args.duration, args.steps) if "rtf" not in args.skip else None
+    rtf = (section_rtf(base, args.duration, args.steps, args.repeats) if "rtf" not in args.skip
+           else None)
     scal = (section_scaling(base, args.sizes, args.steps) if "scaling" not in args.skip
             else None)
     parts = []
     if rtf:
         bare, loop = rtf["as built"]
-        newton = rtf["Newton solver"][1]
-        # The CG-against-Newton speed-up that README, models/README.md and build.py quote.
-        parts.append(f"RTF S(5,6) {loop:.1f} closed loop ({bare:.1f} bare mj_step), Newton "
-                     f"{newton:.1f}: CG {loop / newton:.2f}x faster closed loop")
+        parts.append(f"RTF S(5,6) {loop:.1f} closed loop moving ({bare:.1f} bare mj_step at "
+                     f"the start), closed loop / bare {rtf['closed/bare']:.3f}")
     if scal:
         cells, times = scal
         parts.append("step us " + ", ".join(

@@ -115,31 +115,44 @@ class StepLog:
     """What `ConveyorTask` samples at every physics step of one control step, for its
     ``on_steps`` callback: ``time`` ``(k,)`` s, ``xy`` ``(k, N, 2)`` m (object positions),
     ``force`` ``(k, A)`` N (actuator forces), ``residual`` ``(k,)`` m (the largest
-    equality-constraint violation, `efc_pos` of the ``d.ne`` equality rows), and
-    ``warned``: the step, if any, after which MuJoCo raised a warning (stepping stops
-    there, so ``k`` is that step + 1)."""
+    equality-constraint violation), and ``warned``: the step, if any, after which MuJoCo
+    raised a warning (stepping stops there, so ``k`` is that step + 1)."""
 
-    def __init__(self, n_objects: int, n_actuators: int):
-        self._shape = (n_objects, n_actuators)
-        self._resize(0)
-        self.k = 0
+    def __init__(self, nq: int, nu: int, object_xy: np.ndarray, actuators: np.ndarray):
+        self._sizes, self._xy_adr, self._act = (nq, nu), object_xy, actuators
+        self.cap = self.k = 0
         self.warned: int | None = None
+        self._grow(0, 0)
 
-    def _resize(self, cap: int) -> None:
-        n, a = self._shape
-        self.cap = cap
-        self._time, self._xy = np.empty(cap), np.empty((cap, n, 2))
-        self._force, self._residual = np.empty((cap, a)), np.empty(cap)
+    def _grow(self, cap: int, ne: int) -> None:
+        nq, nu = self._sizes
+        self.cap, self.ne = cap, ne
+        self._time, self._qpos = np.empty(cap), np.empty((cap, nq))
+        self._force, self._efc = np.empty((cap, nu)), np.empty((cap, ne))
 
-    def start(self, nstep: int) -> None:
-        if nstep > self.cap:
-            self._resize(nstep)
+    def start(self, nstep: int, ne: int) -> None:
+        """Make room for ``nstep`` steps with ``ne`` equality rows each."""
+        if nstep > self.cap or ne != self.ne:
+            self._grow(max(nstep, self.cap), ne)
         self.k, self.warned = 0, None
 
-    time = property(lambda self: self._time[:self.k])
-    xy = property(lambda self: self._xy[:self.k])
-    force = property(lambda self: self._force[:self.k])
-    residual = property(lambda self: self._residual[:self.k])
+    @property
+    def time(self) -> np.ndarray:
+        return self._time[:self.k]
+
+    @property
+    def xy(self) -> np.ndarray:
+        return self._qpos[:self.k][:, self._xy_adr]
+
+    @property
+    def force(self) -> np.ndarray:
+        return self._force[:self.k][:, self._act]
+
+    @property
+    def residual(self) -> np.ndarray:
+        # Equality rows come first among the efc rows, d.ne of them (MuJoCo docs,
+        # "Constraint model"); efc_pos of a connect constraint is its violation, m.
+        return np.abs(self._efc[:self.k]).max(1, initial=0.0)
 
 
 class ConveyorTask(control.Task):
@@ -197,7 +210,7 @@ class ConveyorTask(control.Task):
         """Called with the `StepLog` of each control step in place of ``on_substep``,
         where no per-step work is due (no exit, no feed): the closed loop's bookkeeping,
         vectorized. Set it to None for ``on_substep`` at every step."""
-        self._log = StepLog(scenario.n_objects, len(self._act_ids))
+        self._log = StepLog(m.nq, m.nu, self._obj_q[:, :2], self._act_ids)
         self._physics = physics
         physics.stepper = self._steps
 
@@ -327,24 +340,25 @@ class ConveyorTask(control.Task):
                 mujoco.mj_step(m, d)
                 self._substep()
             return
-        log, q, act = self._log, self._obj_q[:, :2], self._act_ids
-        log.start(nstep)
-        t, xy, force, residual = log._time, log._xy, log._force, log._residual
-        qpos, warned = d.qpos, physics.data.warning.number
+        # Per step only copies (positions, forces, the equality rows); the indexing and
+        # reductions run once per control step (`StepLog`). d.ne stays the same within
+        # (no equality is switched during a run).
+        log, ne = self._log, d.ne
+        log.start(nstep, ne)
+        t, qbuf, fbuf, ebuf = log._time, log._qpos, log._force, log._efc
+        qpos, force, warned = d.qpos, d.actuator_force, physics.data.warning.number
         for i in range(nstep):
             mujoco.mj_step(m, d)
             t[i] = d.time
-            np.take(qpos, q, out=xy[i])
-            np.take(d.actuator_force, act, out=force[i])
-            # Equality rows come first among the efc rows, d.ne of them (MuJoCo docs,
-            # "Constraint model"); efc_pos of a connect constraint is its violation, m.
-            ne = d.ne
-            residual[i] = np.abs(d.efc_pos[:ne]).max() if ne else 0.0
+            qbuf[i] = qpos
+            fbuf[i] = force
+            ebuf[i] = d.efc_pos[:ne]
             if warned.any():
                 log.k, log.warned = i + 1, i
                 break
         else:
             log.k = nstep
+        xy = log.xy
         tracker = self.tracker
         for i in range(log.k):
             if t[i] >= tracker.next_capture - TIME_EPS:
