@@ -104,19 +104,18 @@ def test_a_feed_with_an_exit_in_one_batch_equals_the_per_run_loop():
 
 def test_a_divergence_ends_its_run_only(monkeypatch):
     # The twin's own scenarios do not diverge, so one is made to: from t = 0.2 s the task
-    # writes NaN into an object's qvel in the runs at mu 0.25 (the same code in both
-    # loops); MuJoCo warns at the next step and resets that run's state.
+    # writes NaN into an object's qvel with each action in the runs at mu 0.25 (the same
+    # code in both loops); MuJoCo warns at the next step and resets that run's state.
     from lsan_mj.twin.environment import ConveyorTask
 
-    substep = ConveyorTask._substep
+    before_step = ConveyorTask.before_step
 
-    def poisoned(self):
-        d = self._physics.data
-        if self.scenario.objects.friction == 0.25 and d.time >= 0.2:
-            d.qvel[self._obj_v[0, 0]] = np.nan
-        substep(self)
+    def poisoned(self, action, physics):
+        before_step(self, action, physics)
+        if self.scenario.objects.friction == 0.25 and physics.data.time >= 0.2:
+            physics.data.qvel[self._obj_v[0, 0]] = np.nan
 
-    monkeypatch.setattr(ConveyorTask, "_substep", poisoned)
+    monkeypatch.setattr(ConveyorTask, "before_step", poisoned)
     s = sc.load("prototype_t").with_contact("friction").replace(duration=0.5)
     bad = s.with_objects(friction=0.25)
     with pytest.raises(TwinDivergence) as single:
