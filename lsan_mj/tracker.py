@@ -74,6 +74,13 @@ class Tracker:
         # The next instant after t (a step longer than the interval skips instants).
         self._k = int(np.floor((t - self._t0 + TIME_EPS) / self.interval)) + 1
 
+    def capture_steps(self, times: np.ndarray, positions: np.ndarray) -> None:
+        """`capture` at each of ``times`` ``(K,)`` in turn, ``positions[i]`` at ``times[i]``
+        (the steps of a control step, sampled as a block)."""
+        for t, p in zip(times, positions, strict=True):
+            if t >= self.next_capture - TIME_EPS:
+                self.capture(t, p)
+
     def observe(self, t: float) -> np.ndarray:
         """The frame the controller has at time ``t``."""
         frames, delay = self._frames, self.config.delay

@@ -14,6 +14,7 @@ from feed_scenario import FEED
 from lsan_mj import scenario as sc
 from lsan_mj import twin
 from lsan_mj.errors import TwinDivergence
+from lsan_mj.scenario import TrackerConfig
 from lsan_mj.twin.batch_loop import run_batch
 from lsan_mj.validate import matrix
 
@@ -80,8 +81,11 @@ def test_seeds_mus_and_laws_in_one_batch_equal_the_per_run_loop():
               for law, mu, seed in (("wave", 0.1, 0), ("wave", 0.3, 1), ("funnel", 0.1, 1),
                                     ("funnel", 0.3, 0), ("wave", 0.1, 2))]
     runs = [matrix._point_scenario(s0, p) for p in points]
-    controllers = [None] * len(runs) + [OWN]
+    controllers = [None] * len(runs) + [OWN, None]
     runs.append(runs[0])
+    # A camera between the control instants (7 Hz against 11.1 Hz control), late, noisy.
+    runs.append(runs[1].replace(tracker=TrackerConfig(rate=7.0, delay=0.05, noise=1e-3,
+                                                      seed=3)))
     batched = run_batch(runs, controllers=controllers, nthread=2)
     for s, c, r in zip(runs, controllers, batched, strict=True):
         _assert_equal(twin.run(s, controller=c), r)

@@ -294,12 +294,7 @@ class _BatchLoop:
             if fault is None:
                 good.append(i)
                 continue
-            cl = self.loops[i]
-            self._hand_over(i)
-            message = f"twin diverged: {fault}".replace("\n", " ")
-            traj, summary = cl.results(message)
-            self._end(i, TwinDivergence(message, time=self.t_ok[i] + self.dt,
-                                        trajectory=traj, summary=summary))
+            self._diverged(i, fault)
         ids = np.array(sorted(good), int)
         if not len(ids):
             return ids
@@ -310,6 +305,72 @@ class _BatchLoop:
         self.peak_force[ids] = np.maximum(self.peak_force[ids], f)
         self.peak_residual[ids] = np.maximum(self.peak_residual[ids], self._residuals(ids))
         return ids
+
+    def block(self, ids: np.ndarray, nstep: int) -> None:
+        """``nstep`` physics steps of runs ``ids`` that need no work between their steps
+        (no exit, no feed), as the single loop's ``ConveyorTask._steps`` and
+        ``_Monitor.steps`` take them: per step only the rows are copied (a run whose MuJoCo
+        warns stops there); then per run the tracker's frames, the checks (the first step
+        with a warning or a non-finite position ends it) and, over the batch, the arrivals,
+        peak force and residual of the steps before."""
+        b, q_xy = len(ids), self.loops[ids[0]].task._obj_q[:, :2]
+        times, qpos = np.empty(nstep), np.empty((nstep, b, self._qpos.shape[1]))
+        force = np.empty((nstep, b, len(self.acts)))
+        residual = np.empty((nstep, b))
+        k = np.full(b, nstep)  # steps each run took (a warning stops it after that step)
+        warned = np.full(b, -1)
+        going = np.ones(b, bool)
+        for j in range(nstep):
+            sub = ids[going]
+            self._start_qpos[sub] = self._qpos[sub]
+            try:
+                self.batch.step(ids=sub, nstep=1)
+            except mujoco.batch.SimulationError as e:  # MuJoCo raised: those runs end
+                for i in e.ids:
+                    self._end(int(i), RuntimeError(f"MuJoCo error: {self.batch.error(int(i))}"))
+                going &= self.live[ids]
+                k[~self.live[ids]] = 0
+            times[j] = self.time[ids[going][0]] if going.any() else np.nan
+            qpos[j], force[j] = self._qpos[ids], self._force[ids][:, self.acts]
+            residual[j] = self._residuals(ids)
+            w = going & self.batch.warning[ids, :, _NUMBER].any(1)
+            warned[w], k[w] = j, j + 1
+            going &= ~w
+            if not going.any():
+                break
+        self._steps += 1
+        xy = qpos[..., q_xy]  # (steps, runs, N, 2)
+        seen = np.repeat(self.xy[None], nstep, 0)  # the arrivals' view: frozen but these
+        for r, i in enumerate(ids):
+            if not self.live[i]:
+                continue
+            cl, kr = self.loops[i], k[r]
+            cl.task.tracker.capture_steps(times[:kr], xy[:kr, r])
+            bad = ~np.isfinite(xy[:kr, r]).all(axis=(1, 2))
+            good = int(bad.argmax()) if bad.any() else kr
+            if warned[r] >= 0:
+                good = min(good, warned[r])
+            if good:
+                seen[:good, i], seen[good:, i] = xy[:good, r], xy[good - 1, r]
+                self.xy[i] = xy[good - 1, r]
+                self.peak_force[i] = max(self.peak_force[i], np.abs(force[:good, r]).max(
+                    initial=0.0))
+                self.peak_residual[i] = max(self.peak_residual[i], residual[:good, r].max())
+                self.t_ok[i] = times[good - 1]
+            if good < kr:  # a warning at that step comes first, as in the single loop
+                fault = step_fault(self.batch.warning[i, :, _NUMBER] if warned[r] == good
+                                   else np.zeros(0), xy[good, r], self.t_ok[i] + self.dt)
+                self._diverged(i, fault)
+        self.arrivals.observe_steps(times[:k.max(initial=0)], seen[:k.max(initial=0)])
+
+    def _diverged(self, i: int, fault: str) -> None:
+        """Run ``i`` ends in a divergence (``fault``), with what it recorded."""
+        cl = self.loops[i]
+        self._hand_over(i)
+        message = f"twin diverged: {fault}".replace("\n", " ")
+        traj, summary = cl.results(message)
+        self._end(i, TwinDivergence(message, time=self.t_ok[i] + self.dt, trajectory=traj,
+                                    summary=summary))
 
     def _hand_over(self, i: int) -> None:
         """Run ``i``'s figures the batch kept, as its single loop's monitor holds them."""
@@ -383,8 +444,12 @@ class _BatchLoop:
             ids = np.flatnonzero(self.live)
             left = np.maximum(0, np.minimum(self.k, np.round(
                 (self.end_time - self.time[ids]) / self.dt).astype(int)))
-            for j in range(int(left.max(initial=0))):
-                step = ids[(left > j) & self.live[ids]]
+            blocks = np.array([self.loops[i].task.exit is None
+                               and not self.loops[i].task._feeding for i in ids])
+            for n in np.unique(left[blocks & (left > 0)]):
+                self.block(ids[blocks & (left == n)], int(n))
+            for j in range(int(left[~blocks].max(initial=0))):
+                step = ids[~blocks & (left > j) & self.live[ids]]
                 if len(step):
                     self.substep(step)
             ids = np.flatnonzero(self.live)
