@@ -272,3 +272,16 @@ def test_track10_object_follows_the_full_twin_until_its_first_hop():
     moved = np.abs(xy["full"][-1, 0] - 19.0)
     assert moved > 0.5  # it was carried
     assert np.abs(xy["kinematic"] - xy["full"]).max() < 0.02
+
+
+def test_batched_closed_loop_runs_the_kinematic_surface_as_twin_run():
+    # validate and capacity batch their twin runs (`lsan_mj.twin.batch_loop`); a kinematic
+    # surface cannot step in a `mujoco.batch` (its panels are posed in Python), so it runs
+    # on its own: the same result as `twin.run`.
+    from lsan_mj.twin.batch_loop import run_batch
+
+    s = sc.load("track10").replace(duration=0.3)
+    s = s.replace(twin=dataclasses.replace(s.twin, surface="kinematic"))
+    (batched,) = run_batch([s])
+    np.testing.assert_array_equal(batched.trajectory.positions,
+                                  twin.run(s).trajectory.positions)

@@ -41,7 +41,7 @@ from dm_control.rl import control
 from dm_env import specs
 
 from lsan_mj.scenario import Scenario, ScenarioError
-from lsan_mj.tracker import Tracker
+from lsan_mj.tracker import TIME_EPS, Tracker
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
 
@@ -50,6 +50,7 @@ __all__ = [
     "Tracker",
     "TwinPhysics",
     "ConveyorTask",
+    "StepLog",
     "make_environment",
     "make_physics",
     "n_sub_steps",
@@ -89,30 +90,75 @@ def park_spot(layout) -> list[float]:
 
 
 class TwinPhysics(dm_mujoco.Physics):
-    """`dm_control.mujoco.Physics` that calls ``substep_hook()`` after every ``mj_step``.
-
-    ``step(nstep)`` runs ``nstep`` single ``mj_step`` calls (not one batched call) so the
-    twin can track arrivals and check for divergence at physics-step resolution.
+    """`dm_control.mujoco.Physics` whose ``step(nstep)`` hands the ``nstep`` physics steps
+    to ``stepper`` (`ConveyorTask` installs its own, which tracks arrivals and checks for
+    divergence at physics-step resolution); without one, a single ``mj_step(m, d, nstep)``.
     """
 
-    substep_hook: Callable[[], None] | None = None
-    advance: Callable[[mujoco.MjModel, mujoco.MjData], None] = staticmethod(mujoco.mj_step)
-    """One physics step; the kinematic surface's own (`lsan_mj.twin.model.KinematicSurface`)."""
+    stepper: Callable[[int], None] | None = None
+    advance: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None
+    """One physics step in place of ``mj_step`` (the kinematic surface's,
+    `lsan_mj.twin.model.KinematicSurface.step`); None: ``mj_step``."""
     end_time: float = np.inf
     """No step goes past this time, s (a run's last control step may be shorter)."""
 
     def step(self, nstep: int = 1) -> None:
         m, d = self.model.ptr, self.data.ptr
-        hook = self.substep_hook
         if np.isfinite(self.end_time):
             left = round((self.end_time - d.time) / m.opt.timestep)
             nstep = max(0, min(nstep, left))
         with self.check_invalid_state():
-            advance = self.advance
-            for _ in range(nstep):
-                advance(m, d)
-                if hook is not None:
-                    hook()
+            if self.stepper is not None:
+                self.stepper(nstep)
+            elif self.advance is not None:
+                for _ in range(nstep):
+                    self.advance(m, d)
+            elif nstep:
+                mujoco.mj_step(m, d, nstep)
+
+
+class StepLog:
+    """What `ConveyorTask` samples at every physics step of one control step, for its
+    ``on_steps`` callback: ``time`` ``(k,)`` s, ``xy`` ``(k, N, 2)`` m (object positions),
+    ``force`` ``(k, A)`` N (actuator forces), ``residual`` ``(k,)`` m (the largest
+    equality-constraint violation), and ``warned``: the step, if any, after which MuJoCo
+    raised a warning (stepping stops there, so ``k`` is that step + 1)."""
+
+    def __init__(self, nq: int, nu: int, object_xy: np.ndarray, actuators: np.ndarray):
+        self._sizes, self._xy_adr, self._act = (nq, nu), object_xy, actuators
+        self.cap = self.k = 0
+        self.warned: int | None = None
+        self._grow(0, 0)
+
+    def _grow(self, cap: int, ne: int) -> None:
+        nq, nu = self._sizes
+        self.cap, self.ne = cap, ne
+        self._time, self._qpos = np.empty(cap), np.empty((cap, nq))
+        self._force, self._efc = np.empty((cap, nu)), np.empty((cap, ne))
+
+    def start(self, nstep: int, ne: int) -> None:
+        """Make room for ``nstep`` steps with ``ne`` equality rows each."""
+        if nstep > self.cap or ne != self.ne:
+            self._grow(max(nstep, self.cap), ne)
+        self.k, self.warned = 0, None
+
+    @property
+    def time(self) -> np.ndarray:
+        return self._time[:self.k]
+
+    @property
+    def xy(self) -> np.ndarray:
+        return self._qpos[:self.k][:, self._xy_adr]
+
+    @property
+    def force(self) -> np.ndarray:
+        return self._force[:self.k][:, self._act]
+
+    @property
+    def residual(self) -> np.ndarray:
+        # Equality rows come first among the efc rows, d.ne of them (MuJoCo docs,
+        # "Constraint model"); efc_pos of a connect constraint is its violation, m.
+        return np.abs(self._efc[:self.k]).max(1, initial=0.0)
 
 
 class ConveyorTask(control.Task):
@@ -165,8 +211,14 @@ class ConveyorTask(control.Task):
         self.lost_at: dict[int, tuple[float, list[float]]] = {}
         """Object -> (time s, position [x, y, z] m) where it was first seen lost."""
         self.on_substep: Callable[[float, np.ndarray], None] | None = None
+        """Called ``(time s, xy (N, 2) m)`` after every physics step (videos, the gym)."""
+        self.on_steps: Callable[[StepLog], None] | None = None
+        """Called with the `StepLog` of each control step in place of ``on_substep``,
+        where no per-step work is due (no exit, no feed): the closed loop's bookkeeping,
+        vectorized. Set it to None for ``on_substep`` at every step."""
+        self._log = StepLog(m.nq, m.nu, self._obj_q[:, :2], self._act_ids)
         self._physics = physics
-        physics.substep_hook = self._substep
+        physics.stepper = self._steps
 
     def set_feed(self, spawn_time: np.ndarray, spawn_xy: np.ndarray) -> None:
         """Feed object ``k`` at ``spawn_xy[k]`` (m) at ``spawn_time[k]`` (s); objects with a
@@ -281,6 +333,45 @@ class ConveyorTask(control.Task):
         for k in np.flatnonzero(lost & ~self.lost_ever):
             self.lost_at[int(k)] = (float(physics.data.time), xyz[k].tolist())
         self.lost_ever |= lost
+
+    def _steps(self, nstep: int) -> None:
+        """``nstep`` physics steps: each followed by `_substep` where exits, the feed or
+        ``on_substep`` need the physics-step resolution (``on_steps`` None); otherwise
+        sampled into the `StepLog` (the tracker's frames taken from it), handed to
+        ``on_steps`` once."""
+        physics = self._physics
+        m, d = physics.model.ptr, physics.data.ptr
+        step = physics.advance or mujoco.mj_step
+        if self.exit is not None or self._feeding or self.on_steps is None:
+            for _ in range(nstep):
+                step(m, d)
+                self._substep()
+            return
+        # Per step only copies (positions, forces, the equality rows); the indexing and
+        # reductions run once per control step (`StepLog`). d.ne stays the same within
+        # (no equality is switched during a run).
+        log, ne = self._log, d.ne
+        log.start(nstep, ne)
+        t, qbuf, fbuf, ebuf = log._time, log._qpos, log._force, log._efc
+        qpos, force, warned = d.qpos, d.actuator_force, physics.data.warning.number
+        for i in range(nstep):
+            step(m, d)
+            t[i] = d.time
+            qbuf[i] = qpos
+            fbuf[i] = force
+            ebuf[i] = d.efc_pos[:ne]
+            if warned.any():
+                log.k, log.warned = i + 1, i
+                break
+        else:
+            log.k = nstep
+        xy = log.xy
+        tracker = self.tracker
+        for i in range(log.k):
+            if t[i] >= tracker.next_capture - TIME_EPS:
+                tracker.capture(t[i], xy[i])
+        if self.on_steps is not None:
+            self.on_steps(log)
 
     def _substep(self) -> None:
         physics = self._physics
@@ -401,7 +492,7 @@ def make_physics(scenario: Scenario) -> TwinPhysics:
     physics = TwinPhysics.from_model(wrapper.MjModel(m))
     if model_builder.is_kinematic(scenario):
         physics.advance = model_builder.KinematicSurface(physics.model.ptr,
-                                                           scenario.layout).step
+                                                         scenario.layout).step
     return physics
 
 
