@@ -13,7 +13,8 @@ script prices it against the full mechanism and measures how far it moves the re
 2. ``deviation``: kinematic against full on the closed-form cases (a box and a rolling
    sphere set on a fixed tilt, against g (sin - mu cos) t^2 / 2 and (5/7) g sin t^2 / 2;
    a box on a rising panel) and the cross-engine cases (arrival times on track10 with
-   one and two objects, and all ten; paper_s56_twin, 30 s).
+   one object, and all ten; paper_s56_twin, 30 s, beside the full twin against itself
+   with one object moved 1 um).
 
 The base scenario is ``paper_s56_twin`` (2 m cells, 1 m stroke, 0.5 s lag, 2.5 ms
 timestep); S(32,32) is `scripts/bench_twin.py`'s ``grid_scenario`` (objects uniform at
@@ -142,18 +143,31 @@ def deviation(quick: bool) -> list[benchlib.Figure]:
             100 * abs(kin / textbook - 1), "%", None, False,
             f"full mechanism {100 * abs(full / textbook - 1):.2f} %, kinematic vs full "
             f"{100 * abs(kin / full - 1):.2f} % (distance after 0.8 s)"))
-    gap = cases._lift("kinematic")
-    out.append(benchlib.Figure("box on a rising panel (0.4 m, 0.5 s lag): largest height "
-                               "change against rest, kinematic", 1e3 * np.abs(gap).max(), "mm",
-                               None, False, "first 0.5 s of the rise"))
+    sink = {m: -1e3 * cases._lift(m).min() for m in ("kinematic", "full")}
+    out.append(benchlib.Figure("box on a rising panel (0.4 m, 0.5 s lag): deepest sink below "
+                               "its resting height, kinematic", sink["kinematic"], "mm", None,
+                               False, f"full mechanism {sink['full']:.2f} mm; without the "
+                               f"plates' motion {-1e3 * cases._lift('kinematic', False).min():.1f}"
+                               " mm"))
     if quick:
         return out
     t10 = scenario_mod.load("track10").replace(duration=40.0)
     out.append(cross_engine("track10, one object at x = 19 m",
                             t10.with_objects(positions=[[19.0, 1.0]])))
     out.append(cross_engine("track10, ten objects", t10))
-    out.append(cross_engine("paper_s56_twin, 30 s",
-                            scenario_mod.load("paper_s56_twin").replace(duration=30.0)))
+    s56 = scenario_mod.load("paper_s56_twin").replace(duration=30.0)
+    out.append(cross_engine("paper_s56_twin, 30 s", s56))
+    # The control: the full twin against itself with one object's start moved 1 um (on
+    # a pile of colliding objects arrival times are chaotic, bench_twin.py's accuracy).
+    moved = s56.objects.positions.copy()
+    moved[0, 0] += 1e-6  # m
+    full, nudged = (_arrivals(with_surface(x, "full")) for x in (s56, s56.with_objects(
+        positions=moved)))
+    d = np.abs(nudged - full)
+    out.append(benchlib.Figure("paper_s56_twin, 30 s: full twin against itself, object 0 "
+                               "moved 1 um: arrival times, max |difference|",
+                               float(np.nanmax(d)), "s", None, False,
+                               f"median {np.nanmedian(d):.3g} s (context: the chaos of the pile)"))
     return out
 
 
