@@ -44,22 +44,6 @@ def table(title: str, cell) -> None:
         print(f"| {shape} | " + " | ".join(row) + " |", flush=True)
 
 
-# The object of the creep and slide tests on a square-celled surface: the break-away rig
-# (`friction_sweep.rig_scenario`) takes its object, gravity and twin settings from it.
-RIG_BASE = """
-[surface]
-columns = 2
-rows = 2
-cell = [0.3, 0.3]
-[reference]
-cell = [1, 1]
-[objects]
-positions = [[0.15, 0.15]]
-size = 0.1
-mass = 1.0
-"""
-
-
 def break_away() -> None:
     # The sweep's split a (share of the drop along x) of each direction on square cells.
     split = {d: 1.0 / (1.0 + math.tan(d)) for d in DIRECTIONS.values()}
@@ -67,8 +51,8 @@ def break_away() -> None:
     for shape in SHAPES:
         points = [{"shape": shape, "mu": mu, "a": a, "slope": r * mu}
                   for mu in MUS for a in split.values() for r in BREAK_RATIOS]
-        out = fs.break_away_task(RIG_BASE, "friction", points, 1)
-        records += [{**p, **r} for p, r in zip(points, out)]
+        out = fs.break_away_task(fs.RIG_BASE, "friction", points, 1)
+        records += [{**p, **r} for p, r in zip(points, out, strict=True)]
     bounds = {(b["shape"], b["mu"], b["a"]): b for b in fs.boundaries(records)}
 
     def cell(shape, mu, d):

@@ -256,20 +256,8 @@ def test_friction_sweep_breaks_away_within_one_percent_of_the_angle():
     # off the axis: split a = 1 / (1 + tan 0.3)), which the earlier speed-ratio test missed.
     from lsan_mj.validate import friction_sweep as fs
 
-    base = """
-[surface]
-columns = 2
-rows = 2
-cell = [0.3, 0.3]
-[reference]
-cell = [1, 1]
-[objects]
-positions = [[0.15, 0.15]]
-size = 0.1
-mass = 1.0
-"""
     for shape, mu, a in (("box", 0.6, 1.0), ("half-sphere", 0.6, 0.5), ("box", 0.6, 0.5),
                          ("cylinder", 1.0, 1.0 / (1.0 + np.tan(0.3)))):
         points = [{"shape": shape, "mu": mu, "a": a, "slope": r * mu} for r in (0.99, 1.01)]
-        rest, slide = fs.break_away_task(base, "friction", points, 1)
+        rest, slide = fs.break_away_task(fs.RIG_BASE, "friction", points, 1)
         assert (rest["moves"], slide["moves"]) == (False, True), (shape, rest, slide)

@@ -45,8 +45,8 @@ import numpy as np
 from lsan_mj import scenario as sc
 from lsan_mj.validate.recommend import largest_mu_line, recommend, recommendation_markdown
 
-__all__ = ["DEFAULT_RATIOS", "DEFAULT_SPLITS", "grid", "rig_scenario", "break_away_task",
-           "boundaries", "slides", "G_REF", "T_REF"]
+__all__ = ["DEFAULT_RATIOS", "DEFAULT_SPLITS", "grid", "RIG_BASE", "rig_scenario",
+           "break_away_task", "boundaries", "slides", "G_REF", "T_REF"]
 
 DEFAULT_RATIOS = (0.5, 0.8, 0.9, 0.95, 0.98, 1.02, 1.05, 1.1, 1.25, 1.5)
 """Default slopes as multiples of each mu: dense within 5 % of tan theta = mu."""
@@ -87,6 +87,23 @@ def rig_side(scenario: sc.Scenario) -> float:
 def duration(scenario: sc.Scenario) -> float:
     """Simulated seconds per point."""
     return T_REF * math.sqrt(G_REF / scenario.gravity)
+
+
+RIG_BASE = """
+[surface]
+columns = 2
+rows = 2
+cell = [0.3, 0.3]
+[reference]
+cell = [1, 1]
+[objects]
+positions = [[0.15, 0.15]]
+size = 0.1
+mass = 1.0
+"""
+"""A scenario (TOML text) for studies and tests of the rig (`break_away_task`): a 0.1 m,
+1 kg object on square cells; the rig takes its object, gravity and twin settings from it
+(scripts/friction_study.py, tests/test_contact_physics.py)."""
 
 
 def rig_scenario(scenario: sc.Scenario, shape: str) -> sc.Scenario:
