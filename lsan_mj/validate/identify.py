@@ -83,6 +83,10 @@ _Z95 = 1.959963984540054  # two-sided 95 % normal quantile
 FD_STEP = 1e-2
 """The least squares' finite-difference step, relative (the parameters are fitted in
 units of their start): a rollout through contacts is smooth on this scale only."""
+HOLD_RATIO = 10.0
+"""A parameter whose 95 % interval at stage 2's start is wider than this many times its
+value is held there (`_Fit.determined`); the final intervals report one wider than the
+value as undetermined."""
 XTOL = 1e-3
 """The least squares stops when its step is below this fraction of the parameters (far
 inside their intervals; the step still left widens them)."""
@@ -311,8 +315,9 @@ class _Replay:
         self.h_cols = 1 + addresses.slide_qpos
         self.pos_cols = (1 + addresses.object_qpos[:, None] + np.arange(2)).reshape(-1)
         self.seen = self._seen_times(scenario) if with_objects else None
-        # The heights' residual (mm) of each rollout of the positions, by its column.
+        # The heights' residual (mm) of each rollout of the positions, by `point_key`.
         self.heights: dict[bytes, np.ndarray] = {}
+        self._fns: dict[str, object] = {}  # signal -> its cached residual function
 
     def _seen_times(self, scenario: Scenario) -> np.ndarray:
         """When the positions logged at each row were captured: an engine's log through
@@ -337,9 +342,12 @@ class _Replay:
 
     def residual_fn(self, signal: str):
         """sysid's residual function of ``"heights"`` or ``"positions"`` (millimetres),
-        with a cache: a column (a parameter vector) already rolled out is not rolled out
-        again, and each rollout with the objects also keeps its heights' residual
-        (`heights_at`), so that stage 3 needs no rollout of its own."""
+        with a cache shared by every fit of the signal on this replay: a parameter point
+        (free and frozen values, `point_key`) already rolled out is not rolled out again,
+        and each rollout with the objects also keeps its heights' residual (`heights`), so
+        that stage 3 needs no rollout of its own."""
+        if signal in self._fns:
+            return self._fns[signal]
         sysid, log = self.sysid, self.log
         h_meas = log.heights
         if signal == "heights":
@@ -375,7 +383,7 @@ class _Replay:
 
         def cached(x, params, **kw):
             cols_x = np.asarray(x, float).reshape(len(x), -1)
-            keys = [cols_x[:, i].tobytes() for i in range(cols_x.shape[1])]
+            keys = [point_key(params, cols_x[:, i]) for i in range(cols_x.shape[1])]
             first: dict[bytes, int] = {}
             for i, k in enumerate(keys):
                 if k not in done:
@@ -392,7 +400,18 @@ class _Replay:
             out = np.column_stack([done[k] for k in keys])
             return [out if np.ndim(x) > 1 else out[:, 0]], None, None
 
+        self._fns[signal] = cached
         return cached
+
+
+def point_key(params, free: np.ndarray) -> bytes:
+    """The cache's key of a parameter point: every parameter of ``params`` in its order,
+    the free ones from ``free`` (sysid's vector of the non-frozen values), the frozen ones
+    at their values."""
+    free = iter(np.asarray(free, float).reshape(-1))
+    return np.array([next(free) if not params[k].frozen else float(params[k].value[0])
+                     for k in params.keys()]).tobytes()
+
 
 def _intervals(res: np.ndarray, jac: np.ndarray, rows: int, segments: int
                ) -> tuple[np.ndarray, list[str | None]]:
@@ -672,6 +691,71 @@ class _Fit:
             pd[k].value = np.atleast_1d(current[k] / self.ref[k])
         return start_from, dict(candidates[start_from])
 
+    def determined(self, replay: _Replay, names: list[str]) -> list[str]:
+        """The parameters of ``names`` the log determines, from the Jacobian at stage 2's
+        start (the least squares' own first finite differences, so cached for it). One
+        whose 95 % interval there is wider than `HOLD_RATIO` times its value (a log whose
+        objects mostly rest says little about b_f) is held at its start and reported
+        without an interval: fitting it only wanders along a flat valley (a 20 s log of
+        3 boxes spent 30 of its 52 rollouts so)."""
+        from mujoco import minimize
+
+        pd, fn = self.residuals(replay, "positions", names)
+        x = pd.as_vector().reshape(-1, 1)
+        lo, hi = (b.reshape(-1, 1) for b in pd.get_bounds())
+
+        def residual(z):
+            return np.concatenate(fn(z, pd)[0])
+
+        r0 = residual(x)
+        jac, _ = minimize.jacobian_fd(residual, x, r0, np.float64(FD_STEP), 0, [lo, hi])
+        half, reasons = _intervals(r0[:, 0], jac, replay.rows, self.segments)
+        free = []
+        for k, v, ci, why in zip(names, x[:, 0], half, reasons, strict=True):
+            if why is None and not ci > HOLD_RATIO * abs(v):
+                free.append(k)
+                continue
+            if why is None:
+                why = (f"the log does not determine it: its 95 % interval at the start "
+                       f"(+/- {ci * self.ref[k]:.3g}) is {ci / abs(v):.0f} times the value; "
+                       "held at the start")
+            self.estimate(k, math.nan, why)
+        if not free:
+            self.rms["positions"] = float(np.sqrt(np.mean((r0 * _SCALE) ** 2)))
+        return free
+
+    def probe(self, replay: _Replay, names: list[str], opt, res, jac, fn) -> np.ndarray:
+        """Central differences at the estimate over +/- its interval (at least
+        2 `FD_STEP`), one batch of rollouts, and the intervals again from them, widened by
+        the replay's jitter: the second differences (the part of the rollouts' change no
+        straight line through the estimate explains: an object's contacts come and go
+        with the parameters in the default contact mode, docs/identify.md), each moved
+        through the least squares' solution, root-sum-square. Returns the central
+        Jacobian."""
+        x = opt.as_vector().astype(float)
+        lo, hi = opt.get_bounds()
+        p = len(names)
+        half = np.array([self.estimates[k].interval or math.nan for k in names])
+        half = half / np.array([self.ref[k] for k in names])
+        h = np.where(np.isfinite(half), half, 0.25 * np.abs(x))
+        h = np.clip(h, 2 * FD_STEP * np.maximum(1.0, np.abs(x)), 0.5 * np.abs(x))
+        h = np.minimum(h, np.minimum(x - lo, hi - x))  # inside the search box
+        pts = np.column_stack([x + s * h[i] * np.eye(p)[i] for i in range(p) for s in (1, -1)])
+        got = np.asarray(fn(pts, opt)[0][0], float)
+        plus, minus = got[:, 0::2], got[:, 1::2]
+        jac_c = (plus - minus) / (2 * h)
+        second = (plus + minus) / 2 - res[:, None]
+        if not (np.isfinite(jac_c).all() and np.isfinite(second).all()):
+            return jac
+        half, reasons = _intervals(res, jac_c, replay.rows, self.segments)
+        hess = jac_c.T @ jac_c
+        if np.linalg.cond(hess) <= 1e14:
+            shifts = np.linalg.solve(hess, jac_c.T @ second)  # (p, p): one column a sample
+            half = half + np.sqrt((shifts ** 2).sum(1))
+        for k, ci, why in zip(names, half, reasons, strict=True):
+            self.estimate(k, float(ci) * self.ref[k], why)
+        return jac_c
+
     def run(self) -> Identification:
         # Stage 1: the lag from the heights, on the surface alone.
         bare = self._replay(with_objects=False, timestep=self.dt)
@@ -683,13 +767,18 @@ class _Fit:
         names = ["friction", "viscous_friction"]
         pd, fn = self.residuals(full, "positions", names)
         start_from, stage2_start = self.start_of_stage2(fn, pd, names)
-        opt, res, jac = self.solve(full, "positions", names, fn, pd)
-        fine = self._replay(with_objects=True, timestep=self.scenario.twin.timestep,
-                            smooth=False)
-        self.replay_error(fine, opt, res, jac, names)
+        free = self.determined(full, names)
+        if free:
+            pd, fn = self.residuals(full, "positions", free)
+            opt, res, jac = self.solve(full, "positions", free, fn, pd)
+            jac = self.probe(full, free, opt, res, jac, fn)
+            fine = self._replay(with_objects=True, timestep=self.scenario.twin.timestep,
+                                smooth=False)
+            self.replay_error(fine, opt, res, jac, free)
+            pd = opt
         # Stage 3: the lag on the full model (the objects load the actuators: the bare
         # surface's estimate is off by about 0.1 %), from stage 2's last rollout.
-        self.refine_lag(full, full.heights[opt.as_vector().tobytes()], jac_lag)
+        self.refine_lag(full, full.heights[point_key(pd, pd.as_vector())], jac_lag)
         return Identification(
             estimates={k: self.estimates[k] for k in ("friction", "viscous_friction",
                                                       "time_constant")},
