@@ -15,15 +15,12 @@ Prints markdown; with ``--json FILE`` writes the rows too.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import time
 
 import numpy as np
 
-from lsan_mj import runlog
 from lsan_mj import scenario as sc
-from lsan_mj.twin import run as twin_run
 from lsan_mj.validate import identify
 
 SLIDE = """
@@ -88,16 +85,12 @@ NAMES = ("friction", "viscous_friction", "time_constant")
 
 
 def _log(scenario, path):
-    result = twin_run(scenario)
-    runlog.write_trajectory(path, result.trajectory, scenario.layout)
+    identify.synthetic_log(scenario, path)
     return path
 
 
 def _fit(scenario, path, truth, factor):
-    start = scenario.with_objects(friction=truth["friction"] * factor,
-                                  viscous_friction=truth["viscous_friction"] * factor)
-    start = start.replace(actuators=dataclasses.replace(
-        start.actuators, time_constant=truth["time_constant"] * factor))
+    start = identify.with_parameters(scenario, {k: v * factor for k, v in truth.items()})
     t0, w0 = time.process_time(), time.perf_counter()
     res = identify.identify(start, identify.read_log(path, start))
     row = {"start": factor, "cpu_s": time.process_time() - t0,

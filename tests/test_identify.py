@@ -11,7 +11,6 @@ import pytest
 from lsan_mj import runlog
 from lsan_mj import scenario as sc
 from lsan_mj.cli import main
-from lsan_mj.twin import run as twin_run
 from lsan_mj.validate import identify
 
 # A box sliding down one long cell (funnel law on S(2,1)): tan 0.1 > mu 0.05, so it slides
@@ -54,9 +53,7 @@ TRUE = {"friction": 0.05, "viscous_friction": 1.0, "time_constant": 0.3}
 def slide_log(tmp_path_factory):
     scenario = sc.parse(SLIDE)
     path = tmp_path_factory.mktemp("ident") / "slide.csv"
-    result = twin_run(scenario)
-    runlog.write_trajectory(path, result.trajectory, scenario.layout)
-    return scenario, path, result.trajectory
+    return scenario, path, identify.synthetic_log(scenario, path)
 
 
 @pytest.mark.parametrize("engine", ["analytic", "mujoco"])
@@ -80,14 +77,6 @@ def test_run_log_holds_every_control_step_of_either_engine(tmp_path, engine):
     np.testing.assert_array_equal(values[:, 1 + 2 * a:], traj.observed.reshape(len(traj), -1))
 
 
-def _started(scenario, factor):
-    """``scenario`` with the three parameters at ``factor`` x their true values."""
-    start = scenario.with_objects(friction=TRUE["friction"] * factor,
-                                  viscous_friction=TRUE["viscous_friction"] * factor)
-    return start.replace(actuators=dataclasses.replace(
-        start.actuators, time_constant=TRUE["time_constant"] * factor))
-
-
 @pytest.mark.parametrize("factor", [1.4, 0.7])
 def test_identify_from_above_and_below_recovers_the_truth_inside_its_intervals(
         slide_log, factor):
@@ -95,7 +84,7 @@ def test_identify_from_above_and_below_recovers_the_truth_inside_its_intervals(
     # The log's positions carry the tracker's noise (1 mm), the commands are the loop's.
     noise = traj.observed - traj.positions
     assert 0.7e-3 < noise[1:].std() < 1.3e-3
-    start = _started(scenario, factor)
+    start = identify.with_parameters(scenario, {k: v * factor for k, v in TRUE.items()})
     result = identify.identify(start, identify.read_log(path, start))
     for name, true in TRUE.items():
         e = result.estimates[name]
@@ -116,18 +105,12 @@ def test_intervals_hold_the_truth_on_seeded_logs_of_other_parameters(tmp_path):
     for i in range(3):
         true = {"friction": rng.uniform(0.03, 0.07), "viscous_friction": rng.uniform(0.4, 1.5),
                 "time_constant": rng.uniform(0.2, 0.45)}
-        scenario = sc.parse(SLIDE.replace("noise = 0.001", f"noise = 0.001\nseed = {i}"))
-        scenario = scenario.with_objects(friction=true["friction"],
-                                         viscous_friction=true["viscous_friction"])
-        scenario = scenario.replace(actuators=dataclasses.replace(
-            scenario.actuators, time_constant=true["time_constant"]))
+        scenario = identify.with_parameters(
+            sc.parse(SLIDE.replace("noise = 0.001", f"noise = 0.001\nseed = {i}")), true)
         path = tmp_path / f"log{i}.csv"
-        runlog.write_trajectory(path, twin_run(scenario).trajectory, scenario.layout)
+        identify.synthetic_log(scenario, path)
         f = 1.3 if i % 2 else 0.7
-        start = scenario.with_objects(friction=true["friction"] * f,
-                                      viscous_friction=true["viscous_friction"] * f)
-        start = start.replace(actuators=dataclasses.replace(
-            start.actuators, time_constant=true["time_constant"] * f))
+        start = identify.with_parameters(scenario, {k: v * f for k, v in true.items()})
         result = identify.identify(start, identify.read_log(path, start))
         for name, v in true.items():
             e = result.estimates[name]
@@ -140,7 +123,7 @@ def test_a_log_without_motion_reports_friction_unidentifiable_in_plain_json(
     scenario = sc.parse(SLIDE.replace("friction = 0.05", "friction = 0.2"))
     log, scen, out = tmp_path / "still.csv", tmp_path / "still.toml", tmp_path / "o.json"
     scen.write_text(scenario.to_toml())
-    runlog.write_trajectory(log, twin_run(scenario).trajectory, scenario.layout)
+    identify.synthetic_log(scenario, log)
     assert main(["identify", str(log), str(scen), "--json", "--out", str(out)]) == 0
     cap = capsys.readouterr()
     assert cap.err == ""  # no sysid/numpy warning, no log line

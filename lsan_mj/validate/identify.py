@@ -53,8 +53,9 @@ from lsan_mj.errors import UserError
 from lsan_mj.scenario import Scenario
 
 __all__ = ["LogData", "Estimate", "Identification", "read_log", "require_sysid", "identify",
-           "direct_estimate", "PARAMETERS", "TAU_START", "REPLAY_TIMESTEP", "SEGMENTS",
-           "MAX_LOG_SECONDS"]
+           "direct_estimate", "with_parameters", "synthetic_log", "PARAMETERS", "TAU_START",
+           "REPLAY_TIMESTEP", "SEGMENTS", "MAX_LOG_SECONDS", "HOLD_RATIO",
+           "START_FACTORS"]
 
 PARAMETERS = {
     # name: (unit, lower bound, upper bound); bounds are the search box, wide on purpose.
@@ -83,10 +84,17 @@ _Z95 = 1.959963984540054  # two-sided 95 % normal quantile
 FD_STEP = 1e-2
 """The least squares' finite-difference step, relative (the parameters are fitted in
 units of their start): a rollout through contacts is smooth on this scale only."""
+START_FACTORS = (0.5, 0.7, 1.4, 2.0)
+"""Stage 2's global stage also tries mu at these multiples of the scenario's value."""
 HOLD_RATIO = 10.0
 """A parameter whose 95 % interval at stage 2's start is wider than this many times its
 value is held there (`_Fit.determined`); the final intervals report one wider than the
 value as undetermined."""
+STOP_CHI2 = 1.0
+"""The least squares also stops at a step that lowers chi^2 (the cost in units of the
+noise variance, estimated from the residuals) by less than this: a change far inside the
+95 % interval (chi^2 3.84 for one parameter), whose rest the intervals add. A 20 s log of
+3 boxes spent 10 rollouts on two steps of 0.9 each."""
 XTOL = 1e-3
 """The least squares stops when its step is below this fraction of the parameters (far
 inside their intervals; the step still left widens them)."""
@@ -217,6 +225,32 @@ def read_log(path: str | Path, scenario: Scenario) -> LogData:
                    position_time=got["positions"][0],
                    positions=got["positions"][1].reshape(-1, scenario.n_objects, 2),
                    engine=all(events[r] == "step" for r in pos_rows))
+
+
+def with_parameters(scenario: Scenario, values: dict[str, float]) -> Scenario:
+    """``scenario`` with the named `PARAMETERS` set (e.g. an identification's estimates:
+    ``{k: e.value for k, e in result.estimates.items()}``, or the truth of a synthetic
+    log); the others as they are."""
+    unknown = sorted(set(values) - set(PARAMETERS))
+    if unknown:
+        raise ValueError(f"unknown parameters {unknown}: identify fits {list(PARAMETERS)}")
+    objects = {k: float(values[k]) for k in ("friction", "viscous_friction") if k in values}
+    out = scenario.with_objects(**objects) if objects else scenario
+    if "time_constant" in values:
+        out = out.replace(actuators=dataclasses.replace(
+            out.actuators, time_constant=float(values["time_constant"])))
+    return out
+
+
+def synthetic_log(scenario: Scenario, path: str | Path):
+    """Run ``scenario`` closed loop on the twin and write its run log to ``path`` (the
+    positions as its ``[tracker]`` saw them, `lsan_mj.runlog.write_trajectory`): a log of
+    known parameters, for checking a fit. Returns the run's `Trajectory`."""
+    from lsan_mj.twin import run as twin_run
+
+    trajectory = twin_run(scenario).trajectory
+    runlog.write_trajectory(path, trajectory, scenario.layout)
+    return trajectory
 
 
 def direct_estimate(scenario: Scenario, log: LogData) -> tuple[float, float] | None:
@@ -524,6 +558,11 @@ def _modifiers(scenario: Scenario, ref: dict[str, float]) -> dict:
             "viscous_friction": set_viscous}
 
 
+class _Converged(Exception):
+    """Raised from the least squares' iteration callback: its last step lowered the cost
+    by less than `STOP_CHI2` noise variances."""
+
+
 class _Fit:
     """One identification, in named steps: the stages of the module docstring (`run`), the
     residual functions of sysid (`residuals`), one least squares (`solve`), the intervals'
@@ -614,16 +653,33 @@ class _Fit:
         step: with sysid's defaults (1e-6, 10^0.1) a 20 s log of 3 boxes took over 100
         rejected rollouts to damp the step along the flat b_f direction."""
         name = self.scenario.name
+        n = replay.rows * replay.width
+
+        def stop(trace):
+            last = trace[-1]
+            noise = 2 * float(last.objective) / max(n - len(names), 1)  # sigma^2, mm^2
+            if float(last.reduction) < STOP_CHI2 / 2 * noise:
+                raise _Converged(last)
+
         try:
             opt, result = self.sysid.optimize(
                 pd, fn_built, optimizer="mujoco", verbose=False, max_iters=self.max_iters,
                 eps=FD_STEP, xtol=XTOL, x_scale="jac", mu_min=1e-3, mu_factor=10.0,
-                output=io.StringIO())
+                output=io.StringIO(), iter_callback=stop)
+            x = np.asarray(result.x, float).reshape(-1)
+            jac = np.asarray(result.jac, float)
+        except _Converged as done:
+            # The accepted step's end; the Jacobian of its start (a step inside Delta
+            # chi^2 < STOP_CHI2, whose rest the intervals add).
+            lo, hi = pd.get_bounds()
+            last = done.args[0]
+            x = np.clip((last.candidate + last.step).reshape(-1), lo, hi)
+            jac = np.asarray(last.jacobian, float)
+            opt = pd.copy()
+            opt.update_from_vector(x)
         except ValueError as e:
             raise UserError(f"cannot fit the log's {signal} with {name}: {e}") from None
-        x = np.asarray(result.x, float).reshape(-1)
         res = np.asarray(fn_built(x, opt)[0][0], float)  # cached: no rollout
-        jac = np.asarray(result.jac, float)
         if not (np.isfinite(x).all() and np.isfinite(res).all() and np.isfinite(jac).all()):
             raise UserError(f"cannot fit the log's {signal} with {name}: the replay "
                             "is not finite at the estimate")
@@ -675,12 +731,19 @@ class _Fit:
         self.rms["heights"] = float(np.sqrt(np.mean((r * _SCALE) ** 2)))
 
     def start_of_stage2(self, fn, pd, names: list[str]) -> tuple[str, dict[str, float]]:
-        """The global stage: the direct estimate against the scenario's values (one batch);
-        the better of the two becomes the least squares' start."""
+        """The global stage, one batch of rollouts: the scenario's values, mu at each of
+        `START_FACTORS` times them (b_f as it is) and the direct estimate; the one that
+        fits the log best becomes the least squares' start. The cost is rugged in mu
+        where objects break away or not (a 20 s log of 3 boxes started at 1.4x mu stayed
+        there, 41 % high, without it)."""
         current, box = self.current, self.box
         candidates = {"scenario": {k: current[k] for k in names}}
+        for f in START_FACTORS:
+            candidates[f"scenario, mu x {f:g}"] = {
+                **candidates["scenario"],
+                "friction": float(np.clip(f * current["friction"], *box["friction"]))}
         direct = direct_estimate(self.scenario, self.log)
-        if direct is not None:
+        if direct is not None and min(direct) > 0:  # a negative coefficient: no start
             candidates["direct estimate"] = {
                 k: float(np.clip(v, *box[k])) for k, v in zip(names, direct, strict=True)}
         costs = self.cost_of(fn, pd, list(candidates.values()), names)
