@@ -85,7 +85,7 @@ FD_STEP = 1e-2
 """The least squares' finite-difference step, relative (the parameters are fitted in
 units of their start): a rollout through contacts is smooth on this scale only."""
 START_FACTORS = (0.5, 0.7, 1.4, 2.0)
-"""Stage 2's global stage also tries mu at these multiples of the scenario's value."""
+"""Stage 2's global stage also tries mu and b_f at these multiples of the scenario's."""
 HOLD_RATIO = 10.0
 """A parameter whose 95 % interval at stage 2's start is wider than this many times its
 value is held there (`_Fit.determined`); the final intervals report one wider than the
@@ -657,6 +657,8 @@ class _Fit:
 
         def stop(trace):
             last = trace[-1]
+            if last.step is None:  # the entry after the last iteration: no step of its own
+                return
             noise = 2 * float(last.objective) / max(n - len(names), 1)  # sigma^2, mm^2
             if float(last.reduction) < STOP_CHI2 / 2 * noise:
                 raise _Converged(last)
@@ -731,17 +733,16 @@ class _Fit:
         self.rms["heights"] = float(np.sqrt(np.mean((r * _SCALE) ** 2)))
 
     def start_of_stage2(self, fn, pd, names: list[str]) -> tuple[str, dict[str, float]]:
-        """The global stage, one batch of rollouts: the scenario's values, mu at each of
-        `START_FACTORS` times them (b_f as it is) and the direct estimate; the one that
+        """The global stage, one batch of rollouts: the scenario's values, each of
+        `START_FACTORS` times them and the direct estimate; the one that
         fits the log best becomes the least squares' start. The cost is rugged in mu
         where objects break away or not (a 20 s log of 3 boxes started at 1.4x mu stayed
         there, 41 % high, without it)."""
         current, box = self.current, self.box
         candidates = {"scenario": {k: current[k] for k in names}}
         for f in START_FACTORS:
-            candidates[f"scenario, mu x {f:g}"] = {
-                **candidates["scenario"],
-                "friction": float(np.clip(f * current["friction"], *box["friction"]))}
+            candidates[f"scenario x {f:g}"] = {
+                k: float(np.clip(f * current[k], *box[k])) for k in names}
         direct = direct_estimate(self.scenario, self.log)
         if direct is not None and min(direct) > 0:  # a negative coefficient: no start
             candidates["direct estimate"] = {
