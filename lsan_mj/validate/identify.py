@@ -651,7 +651,10 @@ class _Fit:
         differences one batch of rollouts in parallel); its trace goes to a buffer.
         Columns scaled to unit norm and the damping from 1e-3 up by 10x per rejected
         step: with sysid's defaults (1e-6, 10^0.1) a 20 s log of 3 boxes took over 100
-        rejected rollouts to damp the step along the flat b_f direction."""
+        rejected rollouts to damp the step along the flat b_f direction. It gives up at
+        a damping of 100 (a step of about 1 % of Gauss-Newton's; sysid's 1e8 cost that
+        log 11 rejected rollouts where the rugged cost has no better point near), and
+        at a step worth less than `STOP_CHI2`."""
         name = self.scenario.name
         n = replay.rows * replay.width
 
@@ -666,8 +669,8 @@ class _Fit:
         try:
             opt, result = self.sysid.optimize(
                 pd, fn_built, optimizer="mujoco", verbose=False, max_iters=self.max_iters,
-                eps=FD_STEP, xtol=XTOL, x_scale="jac", mu_min=1e-3, mu_factor=10.0,
-                output=io.StringIO(), iter_callback=stop)
+                eps=FD_STEP, xtol=XTOL, x_scale="jac", mu_min=1e-3, mu_max=1e2,
+                mu_factor=10.0, output=io.StringIO(), iter_callback=stop)
             x = np.asarray(result.x, float).reshape(-1)
             jac = np.asarray(result.jac, float)
         except _Converged as done:
