@@ -90,11 +90,12 @@ HOLD_RATIO = 10.0
 """A parameter whose 95 % interval at stage 2's start is wider than this many times its
 value is held there (`_Fit.determined`); the final intervals report one wider than the
 value as undetermined."""
-STOP_CHI2 = 1.0
+STOP_CHI2 = 2.0
 """The least squares also stops at a step that lowers chi^2 (the cost in units of the
-noise variance, estimated from the residuals) by less than this: a change far inside the
+noise variance, estimated from the residuals) by less than this: a change inside the
 95 % interval (chi^2 3.84 for one parameter), whose rest the intervals add. A 20 s log of
-3 boxes spent 10 rollouts on two steps of 0.9 each."""
+3 boxes spent 10 rollouts on two steps of 0.9 each, and from another start 8 on a step
+of 1.1 and a last one that found nothing better."""
 XTOL = 1e-3
 """The least squares stops when its step is below this fraction of the parameters (far
 inside their intervals; the step still left widens them)."""
