@@ -90,12 +90,15 @@ def test_identify_from_above_and_below_recovers_the_truth_inside_its_intervals(
         e = result.estimates[name]
         assert e.start == pytest.approx(true * factor)
         assert abs(e.value - true) <= 0.05 * true, (name, e)
-        # The 95 % interval: finite, informative, and it holds the truth.
-        assert e.unidentifiable is None and 0 < e.interval < 0.1 * true, (name, e)
+        # The 95 % interval: finite, informative, and it holds the truth. b_f's carries
+        # most of the replay's jitter (docs/identify.md: +/- 28 % median in the study).
+        width = 0.3 if name == "viscous_friction" else 0.1
+        assert e.unidentifiable is None and 0 < e.interval < width * true, (name, e)
         assert abs(e.value - true) <= e.interval, (name, e)
     # The fit explains the positions down to the tracker's noise.
     assert result.rms_position < 1.2e-3
-    assert result.timestep == 0.005 and result.start_from in ("direct estimate", "scenario")
+    starts = ["direct estimate", "scenario"] + [f"scenario x {f:g}" for f in identify.START_FACTORS]
+    assert result.timestep == 0.005 and result.start_from in starts
 
 
 def test_intervals_hold_the_truth_on_seeded_logs_of_other_parameters(tmp_path):
@@ -178,3 +181,11 @@ def test_a_bridge_style_log_with_one_signal_per_row_reads_the_same(slide_log, tm
     assert a.engine and not b.engine
     np.testing.assert_array_equal(b.commands, traj.commands[:, mask])
     np.testing.assert_array_equal(b.position_time, traj.time)
+
+
+def test_with_parameters_sets_the_three_and_refuses_others():
+    s = identify.with_parameters(sc.parse(SLIDE), {"friction": 0.2, "time_constant": 0.5})
+    assert (s.objects.friction, s.objects.viscous_friction, s.actuators.time_constant) == (
+        0.2, 1.0, 0.5)
+    with pytest.raises(ValueError, match=r"unknown parameters \['mass'\]"):
+        identify.with_parameters(s, {"mass": 1.0})

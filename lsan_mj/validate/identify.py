@@ -145,7 +145,7 @@ class Identification:
     rollouts: int  # model rollouts run
     timestep: float  # s, the replay's physics timestep
     stage2_start: dict[str, float]  # where the least squares of stage 2 started
-    start_from: str  # "direct estimate" or "scenario"
+    start_from: str  # "direct estimate", "scenario" or "scenario x F" (`START_FACTORS`)
 
     def to_dict(self) -> dict:
         return {
