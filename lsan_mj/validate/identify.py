@@ -14,10 +14,14 @@ squares on the difference between the simulated and the logged signals, in stage
    stage 2's last rollout, no rollout of its own);
 2. ``friction`` (the objects' Coulomb coefficient mu) and ``viscous_friction`` (the
    paper's ``b_f``, 1/s) from the tracked positions, with ``tau`` fixed at stage 1's value.
-   A global stage comes first: a direct estimate (`direct_estimate`: the paper's
+   A global stage comes first, one batch of rollouts: the scenario's values, those times
+   each of `START_FACTORS`, and a direct estimate (`direct_estimate`: the paper's
    equation of motion with Coulomb friction, linear in mu and b_f, regressed on the
-   log's own accelerations and slopes, no rollout), and the least squares starts from
-   whichever of it and the scenario's values fits the log better.
+   log's own accelerations and slopes, no rollout); the least squares starts from the
+   one that fits the log best. A parameter the log does not determine there (its
+   interval wider than `HOLD_RATIO` times its value: boxes that mostly rest say little
+   about b_f) is held at that start. The least squares stops at a step worth less than
+   `STOP_CHI2`.
 
 The replay runs at `REPLAY_TIMESTEP` (or the scenario's timestep if coarser): the cost is
 the objects' contacts at every physics step (docs/identify.md, measured). The positions
@@ -31,7 +35,12 @@ residuals correlated in time) and a delete-one-segment
 jackknife over `SEGMENTS` consecutive pieces of the log, linearized at the optimum (the
 spread of the estimate when a piece of the log is left out; correlated residuals, the
 signature of a model that does not fit the log, widen it), plus the Gauss-Newton step
-still left where the least squares stopped. A parameter the log does not
+still left where the least squares stopped. For mu and b_f the Jacobian is a central
+difference over +/- the interval, and the replay's jitter is added (`_Fit.probe`: in the
+default contact mode a box's contacts come and go with the parameters, so a rollout
+jumps by 0.5-3 mm where b_f changes by 2 %; the second differences, moved through the
+least squares), and the shift a rollout at the scenario's own timestep and solver
+causes. A parameter the log does not
 determine (a log without motion) has no interval: `Estimate.unidentifiable` says why.
 
 Needs the ``mujoco[sysid]`` extra (scipy and friends); without it ``import mujoco.sysid``
