@@ -1,6 +1,6 @@
 """Coverage, starts and speed of `lsan identify` (docs/identify.md, "Measured").
 
-    python scripts/identify_study.py coverage [--logs 10]   # seeded twin logs, two starts each
+    python scripts/identify_study.py coverage [--logs 20]   # seeded twin logs, two starts each
     python scripts/identify_study.py folds                  # a box crossing a fold
     python scripts/identify_study.py timing                 # a 20 s log of 3 boxes
 
@@ -164,7 +164,7 @@ def main() -> None:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("what", choices=["coverage", "folds", "timing"])
-    ap.add_argument("--logs", type=int, default=10)
+    ap.add_argument("--logs", type=int, default=20)
     ap.add_argument("--json", default=None)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
