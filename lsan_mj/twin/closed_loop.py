@@ -25,7 +25,7 @@ from lsan_mj.scenario import Scenario
 from lsan_mj.stall import DEFAULT_REST_SPEED
 from lsan_mj.twin.environment import ConveyorTask, TwinPhysics, make_environment, n_sub_steps
 
-__all__ = ["AIRBORNE_TIME", "RESIDUAL_BOUND", "TwinDivergence", "run"]
+__all__ = ["AIRBORNE_TIME", "RESIDUAL_BOUND", "TwinDivergence", "run", "step_fault"]
 
 _TIME_EPS = 1e-9  # s, time comparisons (lsan_mj.tracker.TIME_EPS)
 AIRBORNE_TIME = 0.2
@@ -54,17 +54,30 @@ class _Monitor:
         self.t_ok = float(physics.data.time)
         """Time of the last physics step that passed the checks, s."""
 
+    def steps(self, log) -> None:
+        """The checks and samples of one control step's physics steps (`StepLog`), as
+        `__call__` at each of them: the steps before a divergence are recorded, then it
+        raises."""
+        t, xy = log.time, log.xy
+        bad = ~np.isfinite(xy).all(axis=(1, 2))
+        good = int(bad.argmax()) if bad.any() else log.k  # steps that pass the checks
+        if log.warned is not None:
+            good = min(good, log.warned)
+        if good:
+            self.arrivals.observe_steps(t[:good], xy[:good, None])
+            self.peak_force = max(self.peak_force,
+                                  float(np.abs(log.force[:good]).max(initial=0.0)))
+            self.peak_residual = max(self.peak_residual, float(log.residual[:good].max()))
+            self.t_ok = float(t[good - 1])
+        if good < log.k:  # a warning at that step comes first, as in `__call__`
+            warned = self._warnings if log.warned == good else np.zeros(0)
+            raise _Diverged(step_fault(warned, log.xy[good], self.t_ok + self.dt))
+
     def __call__(self, t: float, xy: np.ndarray) -> None:
         d = self.physics.data
-        # MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so the step's
-        # time is taken from the last good step.
-        if self._warnings.any():
-            names = [w for w, c in zip(mujoco.mjtWarning.__members__, self._warnings,
-                                       strict=False) if c]
-            raise _Diverged(f"MuJoCo warning {', '.join(names)} in the step ending at "
-                            f"t = {self.t_ok + self.dt:.4f} s")
-        if not np.isfinite(xy).all():
-            raise _Diverged(f"non-finite object position at t = {self.t_ok + self.dt:.4f} s")
+        fault = step_fault(self._warnings, xy, self.t_ok + self.dt)
+        if fault is not None:
+            raise _Diverged(fault)
         self.t_ok = float(t)
         self.arrivals.observe(t, xy[None])
         f = np.abs(d.actuator_force[self.task.addresses.actuators]).max(initial=0.0)
@@ -77,6 +90,21 @@ class _Monitor:
             r = np.abs(d.efc_pos[:ne]).max()
             if r > self.peak_residual:
                 self.peak_residual = float(r)
+
+
+def step_fault(warnings: np.ndarray, xy: np.ndarray, t_end: float) -> str | None:
+    """Why a physics step ending at ``t_end`` (s) diverged, or None: any MuJoCo warning
+    (``warnings``: the counts by `mujoco.mjtWarning`) or a non-finite object position
+    ``xy``. MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so ``t_end``
+    is the last good step's time plus a timestep. Shared by `run` and
+    `lsan_mj.twin.batch_loop`."""
+    if warnings.any():
+        names = [w for w, c in zip(mujoco.mjtWarning.__members__, warnings, strict=False)
+                 if c]
+        return f"MuJoCo warning {', '.join(names)} in the step ending at t = {t_end:.4f} s"
+    if not np.isfinite(xy).all():
+        return f"non-finite object position at t = {t_end:.4f} s"
+    return None
 
 
 class _Diverged(Exception):
@@ -201,7 +229,9 @@ class _ClosedLoop:
     (one control instant: the law and the samples), `results` (the trajectory and the
     summary), `run` (the loop)."""
 
-    def __init__(self, plan, wall0: float):
+    def __init__(self, plan, wall0: float, physics: Callable | None = None):
+        """``physics``: the scenario (feed pool placed) -> its `TwinPhysics`, instead of
+        `make_physics` (`lsan_mj.twin.batch_loop` compiles one model per batch)."""
         self.law, self.wall0 = plan.law, wall0
         scenario, self.default_actuator = plan.scenario, plan.default_applied
         self.original = scenario  # what the run saves (with its [feed])
@@ -221,7 +251,8 @@ class _ClosedLoop:
             scenario = scenario.replace(objects=dataclasses.replace(scenario.objects,
                                                                     positions=start), feed=None)
         self.scenario = scenario
-        self.env = make_environment(scenario)
+        self.env = make_environment(scenario, physics=None if physics is None
+                                    else physics(scenario))
         self.physics, self.task = self.env.physics, self.env.task
         if spawn_times is not None:
             self.task.set_feed(spawn_times, inlets)
@@ -240,10 +271,15 @@ class _ClosedLoop:
 
     def record(self, ts: dm_env.TimeStep) -> np.ndarray:
         """The law at one control instant, and the samples: the action to step with."""
+        command = self.law.controller(ts.observation["positions"][None])
+        return self.sample(ts, np.asarray(command.heights, float)[0])
+
+    def sample(self, ts: dm_env.TimeStep, cmd: np.ndarray) -> np.ndarray:
+        """The samples of one control instant whose law gave ``cmd`` (the ``(n+1, m+1)``
+        heights): the action to step with (`lsan_mj.twin.batch_loop` evaluates the law for
+        a whole batch and calls this per simulation)."""
         task, physics, rec, layout = self.task, self.physics, self.rec, self.scenario.layout
         obs = ts.observation["positions"]
-        command = self.law.controller(obs[None])
-        cmd = np.asarray(command.heights, float)[0]
         h = self.grid.copy()
         h[layout.actuator_mask] = ts.observation["heights"]
         rec["time"].append(physics.data.time)
@@ -326,8 +362,10 @@ class _ClosedLoop:
         ts = env.reset()
         monitor = self.monitor = _Monitor(scenario, task, physics)
         monitor.arrivals.observe(physics.data.time, task.object_xyz(physics)[None, :, :2])
-        task.on_substep = monitor
+        task.on_substep = monitor  # where exits or the feed need every physics step
+        task.on_steps = monitor.steps  # elsewhere, once per control step
         if observer is not None:
+            task.on_steps = None
             observer(physics, float(physics.data.time))
 
             def on_substep(t: float, xy: np.ndarray) -> None:
@@ -367,7 +405,7 @@ class _ClosedLoop:
             raise Interrupted(message, time=float(rec["time"][-1]), trajectory=traj,
                               summary=summary) from None
         finally:
-            task.on_substep = None
+            task.on_substep = task.on_steps = None
         if progress is not None:
             progress(float(physics.data.time))
         traj, summary = self.results(None)
