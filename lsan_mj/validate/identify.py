@@ -575,7 +575,9 @@ class _Converged(Exception):
 
 class _Fit:
     """One identification, in named steps: the stages of the module docstring (`run`), the
-    residual functions of sysid (`residuals`), one least squares (`solve`), the intervals'
+    residual functions of sysid (`residuals`), the global stage (`start_of_stage2`), the
+    parameters held for lack of information (`determined`), one least squares (`solve`),
+    the intervals from central differences and the replay's jitter (`probe`), their
     widening by the replay's own error (`replay_error`) and the lag's refinement on the
     full model (`refine_lag`). ``current`` holds each parameter's value as the stages
     move it; ``estimates`` what each stage concluded."""
