@@ -112,17 +112,19 @@ def _table(rows):
         for k in NAMES:
             e = r[k]
             ci = "unidentifiable" if e["interval"] is None else f"+/- {e['interval']:.2g}"
-            mark = "" if e["covered"] else " **miss**"
+            mark = "" if e["covered"] or e["interval"] is None else " **miss**"
             cells += [f"{e['true']:.4g}", f"{e['value']:.4g} {ci}{mark}"]
         cells += [str(r["rollouts"]), f"{r['cpu_s']:.1f}"]
         lines.append("| " + " | ".join(cells) + " |")
     n = len(rows)
     cover = {k: sum(r[k]["covered"] for r in rows) for k in NAMES}
+    shown = {k: sum(r[k]["interval"] is not None for r in rows) for k in NAMES}  # reported
     within = sum(abs(r["friction"]["value"] / r["friction"]["true"] - 1) <= 0.05 for r in rows)
     lines.append("")
-    lines.append(f"coverage of the 95 % intervals over {n} fits: mu {cover['friction']}/{n}, "
-                 f"b_f {cover['viscous_friction']}/{n}, tau {cover['time_constant']}/{n}; "
-                 f"mu within 5 %: {within}/{n}")
+    lines.append(f"coverage of the reported 95 % intervals over {n} fits: mu "
+                 f"{cover['friction']}/{shown['friction']}, b_f {cover['viscous_friction']}/"
+                 f"{shown['viscous_friction']}, tau {cover['time_constant']}/"
+                 f"{shown['time_constant']}; mu within 5 %: {within}/{n}")
     return "\n".join(lines)
 
 
