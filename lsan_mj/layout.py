@@ -274,7 +274,15 @@ class Layout:
         `cell_of`), the arrival times (`lsan_mj.metrics`), the twin's reward and the plots
         all ask this function "is this object inside the reference cell?".
         """
-        return (self.cell_of(xy) == np.asarray(cell)).all(-1)
+        xy = np.asarray(xy, float)
+        i, j = cell
+        if not (0 <= i < self.n and 0 <= j < self.m and self.mask[i, j]):
+            return (self.cell_of(xy) == np.asarray(cell)).all(-1)  # (-1, -1): off the cells
+        # `cell_of`'s arithmetic for the one cell (its clip and NaN rule change no answer
+        # here), in fewer array passes: the twin asks every control step.
+        q = np.floor(xy / self.cell_size)
+        q -= xy == self.extent
+        return (q == cell).all(-1)
 
     def contains(self, xy: np.ndarray) -> np.ndarray:
         """True where a point lies on a cell of the surface, ``(...,)`` bool."""

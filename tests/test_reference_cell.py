@@ -95,3 +95,18 @@ def test_observe_steps_equals_observe_at_each_step():
     np.testing.assert_array_equal(many.last_entry, one.last_entry)
     np.testing.assert_array_equal(many.first_all_inside, one.first_all_inside)
     assert np.isfinite(one.first_all_inside[2]) and one.inside[2].all()
+
+
+def test_in_cell_is_cell_of():
+    # in_cell has its own arithmetic (fewer passes); it must answer as cell_of does, on
+    # edges, margins, holes, far off and non-finite points.
+    lay = Layout.from_text("###\n#.#", cell_size=(2.0, 0.5))
+    rng = np.random.default_rng(1)
+    xy = np.concatenate([rng.uniform(-1.5, 7.5, (500, 2)),
+                         rng.integers(-1, 8, (200, 2)) * np.array([1.0, 0.25]),
+                         [[6.0, 1.0], [np.nan, 0.2], [np.inf, 0.2], [-np.inf, 0.2], [1e300, 0.2],
+                          [-1e300, 0.2], [-0.0, 0.0], [-2.0, 0.7]]])
+    for cell in [(i, j) for i in range(-1, 4) for j in range(-1, 3)]:
+        np.testing.assert_array_equal(lay.in_cell(xy, cell),
+                                      (lay.cell_of(xy) == cell).all(-1), str(cell))
+    assert not lay.in_cell(xy, (1, 0)).any() and lay.in_cell(xy, (1, 1)).any()  # (1, 0): a hole

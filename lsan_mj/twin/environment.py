@@ -178,6 +178,8 @@ class ConveyorTask(control.Task):
             (count,), np.float64, lo.copy(), hi.copy(), name="heights")
         self.tracker = Tracker(scenario.tracker, period=scenario.controller.period)
         self._plates = adr.plate_geoms if layout.cells.size else np.zeros(0, int)
+        self._is_plate = np.zeros(m.ngeom, bool)
+        self._is_plate[self._plates] = True
         self._object_of_geom = np.full(m.ngeom, -1)
         if scenario.n_objects:
             self._object_of_geom[adr.object_geoms] = np.arange(scenario.n_objects)
@@ -274,7 +276,7 @@ class ConveyorTask(control.Task):
         if not ncon:
             return touching
         pairs = np.asarray(d.contact.geom[:ncon])
-        plate = np.isin(pairs, self._plates)
+        plate = self._is_plate[pairs]
         for a, b in ((0, 1), (1, 0)):
             hit = plate[:, b]
             if hit.any():
@@ -353,7 +355,7 @@ class ConveyorTask(control.Task):
             qbuf[i] = qpos
             fbuf[i] = force
             ebuf[i] = d.efc_pos[:ne]
-            if warned.any():
+            if np.count_nonzero(warned):  # C-level (ndarray.any() goes through Python)
                 log.k, log.warned = i + 1, i
                 break
         else:
