@@ -27,7 +27,7 @@ actuator lag and a 2.5 ms timestep; its comments give the reasons). The last lin
 fitted exponent and the panel/open-chain ratio.
 
 Usage: ``python scripts/bench_twin.py [--timestep 0.0025] [--sizes 4 8 16 32] [--steps 40]
-[--duration 60] [--repeats 3] [--accuracy [--accuracy-duration 30] [--laws wave]]
+[--duration 60] [--repeats 2] [--accuracy [--accuracy-duration 30] [--laws wave]]
 [--profile]``.
 """
 
@@ -125,10 +125,17 @@ def fit_exponent(cells, times) -> float:
     return float(np.polyfit(np.log(cells), np.log(times), 1)[0])
 
 
-def _replay(sc, commands: np.ndarray) -> tuple[float, np.ndarray]:
+def _clocks() -> np.ndarray:
+    """Wall and this process's CPU seconds now. On a shared machine the wall clock counts
+    the time other jobs held the core; the CPU clock is what a free core would take."""
+    return np.array([time.perf_counter(), time.process_time()])
+
+
+def _replay(sc, commands: np.ndarray) -> np.ndarray:
     """The bare ``mj_step`` loop under a closed loop's recorded commands (same model, same
-    start, so the same physics bit for bit): wall seconds from the first simulated second
-    on (as `_closed_loop` times it), and the objects' final ``(N, 2)`` positions, m."""
+    start, so the same physics bit for bit): ``(wall, CPU)`` seconds from the first
+    simulated second on (the span `_closed_loop` times), and the objects' final ``(N, 2)``
+    positions, m."""
     env = twin.make_environment(sc)
     physics, task = env.physics, env.task
     m, d = physics.model.ptr, physics.data.ptr
@@ -136,52 +143,50 @@ def _replay(sc, commands: np.ndarray) -> tuple[float, np.ndarray]:
     k = twin.n_sub_steps(sc)
     mask, act = sc.layout.actuator_mask, task.addresses.actuators
     first = round(1.0 / sc.controller.period)
-    t0 = None
+    c0 = None
     for p, grid in enumerate(commands[:-1]):
         if p == first:
-            t0 = time.perf_counter()
+            c0 = _clocks()
         d.ctrl[act] = grid[mask]
         mujoco.mj_step(m, d, k)
-    return time.perf_counter() - t0, task.object_xyz(physics)[:, :2].copy()
+    return _clocks() - c0, task.object_xyz(physics)[:, :2].copy()
 
 
 def _closed_loop(sc):
-    """`twin.run` with the wall clock read at every simulated second (its progress
-    callback): ``(result, [(sim s, wall s)])``."""
+    """`twin.run` with the clocks read at every simulated second (its progress callback):
+    ``(result, sim times (T,) s, clocks (T, 2) s)``."""
     stamps = []
-    res = twin.run(sc, progress=lambda t: stamps.append((t, time.perf_counter())))
-    return res, stamps
+    res = twin.run(sc, progress=lambda t: stamps.append((t, _clocks())))
+    return res, np.array([t for t, _ in stamps]), np.array([c for _, c in stamps])
 
 
-def _rtf(stamps, lo: float, hi: float) -> float:
-    """Simulated over wall seconds between the stamps at ``lo`` and ``hi`` s."""
-    t = np.array([s for s, _ in stamps])
-    w = np.array([w for _, w in stamps])
-    i, j = np.searchsorted(t, lo - 1e-9), np.searchsorted(t, hi - 1e-9)
-    j = min(j, len(t) - 1)
-    return float((t[j] - t[i]) / (w[j] - w[i]))
+def _rtf(t: np.ndarray, clocks: np.ndarray, lo: float, hi: float) -> np.ndarray:
+    """Simulated seconds over ``(wall, CPU)`` seconds between the stamps at ``lo``, ``hi``."""
+    i = np.searchsorted(t, lo - 1e-9)
+    j = min(np.searchsorted(t, hi - 1e-9), len(t) - 1)
+    return (t[j] - t[i]) / (clocks[j] - clocks[i])
 
 
 def measure_rtf(base, duration: float, repeats: int) -> dict:
     """Real-time factors of `twin.run` on ``base`` for ``duration`` s, best of ``repeats``
-    interleaved with the bare replay of its commands: moving (1 s to converged_at) and
-    after every object is in (converged_at + 5 s to the end); the closed loop's wall
-    against the bare loop's over the same span (1 s to the end)."""
+    interleaved with the bare replay of its commands, each ``(wall, CPU)``: ``moving`` (1 s
+    to converged_at), ``in`` (converged_at + 5 s to the end: every object in the reference
+    cell); ``closed`` and ``bare`` seconds over the same span (1 s to the end)."""
     sc = base.replace(duration=duration)
-    best = {"moving": 0.0, "in": 0.0, "closed": np.inf, "bare": np.inf}
+    best = {"moving": np.zeros(2), "in": np.zeros(2), "closed": np.full(2, np.inf),
+            "bare": np.full(2, np.inf)}
     for _ in range(repeats):
-        res, stamps = _closed_loop(sc)
+        res, t, clocks = _closed_loop(sc)
         conv = res.summary["converged_at"]
-        end = stamps[-1][0]
-        best["moving"] = max(best["moving"], _rtf(stamps, 1.0, conv or end))
-        if conv is not None and conv + 5.0 < end - 1.0:
-            best["in"] = max(best["in"], _rtf(stamps, conv + 5.0, end))
-        best["closed"] = min(best["closed"], stamps[-1][1] - stamps[0][1])
+        best["moving"] = np.maximum(best["moving"], _rtf(t, clocks, 1.0, conv or t[-1]))
+        if conv is not None and conv + 5.0 < t[-1] - 1.0:
+            best["in"] = np.maximum(best["in"], _rtf(t, clocks, conv + 5.0, t[-1]))
+        best["closed"] = np.minimum(best["closed"], clocks[-1] - clocks[0])
         bare, xy = _replay(sc, res.trajectory.commands)
-        best["bare"] = min(best["bare"], bare)
+        best["bare"] = np.minimum(best["bare"], bare)
     best.update(converged_at=conv,
                 identical=bool(np.array_equal(res.trajectory.positions[-1], xy)),
-                span=end - 1.0, summary=res.summary)
+                span=float(t[-1] - t[0]), summary=res.summary)
     return best
 
 
@@ -207,24 +212,31 @@ def halving(laws, duration: float | None = None) -> dict:
 
 
 def figures(quick: bool = False) -> list:
-    """Issue 15 item 1's figures (scripts/benchlib.Figure), measured in one run."""
+    """Issue 15 item 1's figures (scripts/benchlib.Figure), measured in one run. The
+    real-time factors are CPU-clock ones (what a free core gives; the wall clock's are in
+    the note: the machine is shared)."""
     from benchlib import Figure
 
     base = scenario_mod.load("paper_s56_twin")
     dt = base.twin.timestep
-    r = measure_rtf(base, 30.0 if quick else 60.0, 1 if quick else 3)
+    # 40 s: the wave law has every object in by about 22 s (converged_at); two repeats
+    # keep the whole measurement near 2 minutes of CPU on this machine.
+    r = measure_rtf(base, 30.0 if quick else 40.0, 1 if quick else 2)
     h = halving(["wave"] if quick else ["funnel", "distributed", "wave"])
-    reps = "1 run" if quick else "best of 3 interleaved runs"
+    reps = "1 run" if quick else "best of 2 interleaved runs"
+    ratio = r["closed"] / r["bare"]
     return [
         Figure(f"twin closed-loop real-time factor, S(5,6) 20 objects, {dt * 1e3:g} ms, "
-               "1 thread, objects moving", r["moving"], "x", 10.0, True,
-               f"1 s to converged_at {r['converged_at']} s of paper_s56_twin, {reps}"),
-        Figure("the same, every object in the reference cell (at rest: goal)", r["in"], "x",
-               20.0, True, "converged_at + 5 s to the end; the objects still roll at about "
-               "1 cm/s there, so no island sleeps (docs/twin.md#speed)"),
-        Figure("closed loop / bare mj_step loop, same commands", r["closed"] / r["bare"], "x",
-               1.10, False, f"{r['span']:g} s simulated each; bare = the recorded commands "
-               f"replayed, final state identical: {r['identical']}"),
+               "1 thread, objects moving", r["moving"][1], "x", 10.0, True,
+               f"CPU clock (wall {r['moving'][0]:.2f}), 1 s to converged_at "
+               f"{r['converged_at']} s of paper_s56_twin, {reps}"),
+        Figure("the same, every object in the reference cell (goal: at rest)", r["in"][1], "x",
+               20.0, True, f"CPU clock (wall {r['in'][0]:.2f}), converged_at + 5 s to the "
+               "end; the objects still roll at about 1 cm/s there, so no island sleeps "
+               "(docs/twin.md#speed)"),
+        Figure("closed loop / bare mj_step loop, same commands", ratio[1], "x", 1.10, False,
+               f"CPU clock (wall {ratio[0]:.3f}), {r['span']:g} s simulated each; bare = "
+               f"the recorded commands replayed, final state identical: {r['identical']}"),
         Figure(f"halving check at {dt * 1e3:g} ms: largest arrival change", max(h.values()),
                "%", 2.0, False, "tests/test_twin.py track, " + ", ".join(
                    f"{k} {v:.2f} %" for k, v in h.items())),
@@ -242,14 +254,17 @@ def section_rtf(base, duration: float, steps: int, repeats: int = 3) -> dict:
           f"-> real-time factor {dt / r0['step']:.1f}")
     r = measure_rtf(base, duration, repeats)
     s = r["summary"]
+    ratio = r["closed"] / r["bare"]
     print(f"[rtf]   twin.run closed loop ({base.controller.name}, {duration:g} s, best of "
-          f"{repeats}): real-time factor {r['moving']:.2f} moving (1 s to converged_at "
-          f"{s['converged_at']}), {r['in']:.2f} with every object in; closed loop "
-          f"{r['closed']:.2f} s / bare replay {r['bare']:.2f} s = {r['closed'] / r['bare']:.3f} "
-          f"(final state identical: {r['identical']}); peak force "
-          f"{s['peak_actuator_force']:.0f} N, residual {s['max_constraint_residual']:.2e} m, "
-          f"lost {s['objects_lost']}, warnings {s['warnings']}")
-    return {"as built": (dt / r0["step"], r["moving"]), "closed/bare": r["closed"] / r["bare"]}
+          f"{repeats}, CPU clock / wall): real-time factor {r['moving'][1]:.2f} / "
+          f"{r['moving'][0]:.2f} moving (1 s to converged_at {s['converged_at']}), "
+          f"{r['in'][1]:.2f} / {r['in'][0]:.2f} with every object in")
+    print(f"[rtf]   closed loop {r['closed'][1]:.2f} s / bare replay of its commands "
+          f"{r['bare'][1]:.2f} s = {ratio[1]:.3f} (wall {ratio[0]:.3f}; final state "
+          f"identical: {r['identical']}); peak force {s['peak_actuator_force']:.0f} N, "
+          f"residual {s['max_constraint_residual']:.2e} m, lost {s['objects_lost']}, "
+          f"warnings {s['warnings']}")
+    return {"as built": (dt / r0["step"], r["moving"][1]), "closed/bare": ratio[1]}
 
 
 def section_scaling(base, sizes, steps: int) -> None:
@@ -386,12 +401,14 @@ def main() -> None:
     p.add_argument("--steps", type=int, default=200, help="timed steps per size")
     p.add_argument("--duration", type=float, default=60.0,
                    help="simulated seconds of the closed-loop real-time-factor run")
-    p.add_argument("--repeats", type=int, default=3,
+    p.add_argument("--repeats", type=int, default=2,
                    help="interleaved closed-loop / bare runs, best of them")
     p.add_argument("--accuracy", action="store_true", help="run the timestep check")
     p.add_argument("--accuracy-duration", type=float, default=600.0)
     p.add_argument("--laws", nargs="+", default=["funnel", "distributed", "wave"])
     p.add_argument("--profile", action="store_true")
+    p.add_argument("--figures", action="store_true",
+                   help="also print figures() (what scripts/bench.py prints) as a table")
     p.add_argument("--skip", nargs="*", default=[], choices=["rtf", "scaling"])
     p.add_argument("--timestep", type=float, default=None,
                    help="physics timestep, s (default: the scenario's [twin] timestep)")
@@ -431,6 +448,11 @@ def main() -> None:
         section_accuracy(base, args.accuracy_duration, args.laws)
     if args.profile:
         section_profile(base, [args.sizes[0], args.sizes[-1]], args.steps)
+    if args.figures:
+        import benchlib
+
+        print(f"[figures] {benchlib.load()}")
+        print(benchlib.table(figures()))
 
 
 if __name__ == "__main__":
