@@ -69,6 +69,8 @@ class ArrivalTracker:
         if not k:
             return
         inside = self.is_inside(positions)  # (K, B, N)
+        if (inside == self.inside).all():
+            return  # no entry, no exit: nothing changes (all inside: first_all_inside set)
         before = np.concatenate([self.inside[None], inside[:-1]])
         # Index of the latest entry at or before each step (-1: none in this block).
         last = np.maximum.accumulate(

@@ -184,6 +184,7 @@ class ConveyorTask(control.Task):
         if scenario.n_objects:
             self._object_of_geom[adr.object_geoms] = np.arange(scenario.n_objects)
         self.reference = np.array(scenario.reference)
+        self._full = layout.is_full
         # Exit (`lsan_mj.exits`): objects past the opening are delivered, then parked.
         self.exit = scenario.exit_opening()
         self._object_geoms = adr.object_geoms if scenario.n_objects else np.zeros(0, int)
@@ -264,7 +265,8 @@ class ConveyorTask(control.Task):
         lx, ly = self.layout.extent
         x, y = xyz[:, 0], xyz[:, 1]
         outside = (x < -size) | (x > lx + size) | (y < -size) | (y > ly + size)
-        outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
+        if not self._full:  # on a full grid every clipped point is on a cell
+            outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
         return ((outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP)))
                 & ~self.delivered & self.spawned)
 
