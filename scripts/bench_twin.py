@@ -229,7 +229,7 @@ def figures(quick: bool = False) -> list:
         Figure(f"twin closed-loop real-time factor, S(5,6) 20 objects, {dt * 1e3:g} ms, "
                "1 thread, objects moving", r["moving"][1], "x", 10.0, True,
                f"CPU clock (wall {r['moving'][0]:.2f}), 1 s to converged_at "
-               f"{r['converged_at']} s of paper_s56_twin, {reps}"),
+               f"{r['converged_at'] or np.nan:.2f} s of paper_s56_twin, {reps}"),
         Figure("the same, every object in the reference cell (goal: at rest)", r["in"][1], "x",
                20.0, True, f"CPU clock (wall {r['in'][0]:.2f}), converged_at + 5 s to the "
                "end; the objects still roll at about 1 cm/s there, so no island sleeps "
