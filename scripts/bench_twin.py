@@ -227,14 +227,16 @@ def figures(quick: bool = False) -> list:
     ratio = r["closed"] / r["bare"]
     return [
         Figure(f"twin closed-loop real-time factor, S(5,6) 20 objects, {dt * 1e3:g} ms, "
-               "1 thread, objects moving", r["moving"][1], "x", 10.0, True,
+               "1 thread, objects moving", float(r["moving"][1]), "x", 10.0, True,
                f"CPU clock (wall {r['moving'][0]:.2f}), 1 s to converged_at "
                f"{r['converged_at'] or np.nan:.2f} s of paper_s56_twin, {reps}"),
-        Figure("the same, every object in the reference cell (goal: at rest)", r["in"][1], "x",
+        Figure("the same, every object in the reference cell (goal: at rest)", float(r["in"][1]),
+               "x",
                20.0, True, f"CPU clock (wall {r['in'][0]:.2f}), converged_at + 5 s to the "
                "end; the objects still roll at about 1 cm/s there, so no island sleeps "
                "(docs/twin.md#speed)"),
-        Figure("closed loop / bare mj_step loop, same commands", ratio[1], "x", 1.10, False,
+        Figure("closed loop / bare mj_step loop, same commands", float(ratio[1]), "x", 1.10,
+               False,
                f"CPU clock (wall {ratio[0]:.3f}), {r['span']:g} s simulated each; bare = "
                f"the recorded commands replayed, final state identical: {r['identical']}"),
         Figure(f"halving check at {dt * 1e3:g} ms: largest arrival change", max(h.values()),
