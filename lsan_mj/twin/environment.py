@@ -41,7 +41,7 @@ from dm_control.rl import control
 from dm_env import specs
 
 from lsan_mj.scenario import Scenario, ScenarioError
-from lsan_mj.tracker import TIME_EPS, Tracker
+from lsan_mj.tracker import Tracker
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
 
@@ -362,11 +362,7 @@ class ConveyorTask(control.Task):
                 break
         else:
             log.k = nstep
-        xy = log.xy
-        tracker = self.tracker
-        for i in range(log.k):
-            if t[i] >= tracker.next_capture - TIME_EPS:
-                tracker.capture(t[i], xy[i])
+        self.tracker.capture_steps(log.time, log.xy)
         if self.on_steps is not None:
             self.on_steps(log)
 
