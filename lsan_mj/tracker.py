@@ -76,10 +76,18 @@ class Tracker:
 
     def capture_steps(self, times: np.ndarray, positions: np.ndarray) -> None:
         """`capture` at each of ``times`` ``(K,)`` in turn, ``positions[i]`` at ``times[i]``
-        (the steps of a control step, sampled as a block)."""
-        for t, p in zip(times, positions, strict=True):
-            if t >= self.next_capture - TIME_EPS:
-                self.capture(t, p)
+        (the steps of a control step, sampled as a block). The instants are found by
+        bisection (``times`` increase): a frame or two per block, not a test per step."""
+        times = np.asarray(times)
+        if len(positions) != len(times):
+            raise ValueError(f"{len(times)} times but {len(positions)} positions")
+        i = 0
+        while True:
+            i += int(np.searchsorted(times[i:], self.next_capture - TIME_EPS))
+            if i >= len(times):
+                return
+            self.capture(times[i], positions[i])
+            i += 1
 
     def observe(self, t: float) -> np.ndarray:
         """The frame the controller has at time ``t``."""

@@ -233,6 +233,28 @@ def test_same_seed_same_trajectory():
     assert a.summary["arrival_times"] == b.summary["arrival_times"]
 
 
+@pytest.mark.parametrize("rate", [0.0, 7.0, 130.0])
+def test_tracker_capture_steps_equals_capture_at_each_step(rate):
+    # The twin hands the tracker a control step's physics steps at once (several frames
+    # per block at 130 Hz, one every few blocks at 7 Hz): the same frames, times and noise
+    # as one capture per step.
+    from lsan_mj.scenario import TrackerConfig
+    from lsan_mj.tracker import Tracker
+
+    config = TrackerConfig(rate=rate, delay=0.02, noise=0.01, seed=3)
+    one, block = (Tracker(config, period=0.05) for _ in range(2))
+    xy = np.random.default_rng(2).normal(size=(400, 4, 2))
+    times = 0.0025 * np.arange(1, 401)
+    for t, p in zip(times, xy, strict=True):
+        one.capture(t, p)
+    for lo in range(0, 400, 20):
+        block.capture_steps(times[lo:lo + 20], xy[lo:lo + 20])
+    assert len(one._frames) == len(block._frames) >= 7  # 1 s: 7 frames at 7 Hz
+    for (ta, fa), (tb, fb) in zip(one._frames, block._frames, strict=True):
+        assert ta == tb
+        np.testing.assert_array_equal(fa, fb)
+
+
 def test_per_control_step_bookkeeping_equals_per_physics_step():
     # twin.run checks and samples once per control step (ConveyorTask.on_steps, a
     # StepLog); with an observer it does so at every physics step (on_substep). Same run,
