@@ -265,7 +265,9 @@ class ConveyorTask(control.Task):
         lx, ly = self.layout.extent
         x, y = xyz[:, 0], xyz[:, 1]
         outside = (x < -size) | (x > lx + size) | (y < -size) | (y > ly + size)
-        if not self._full:  # on a full grid every clipped point is on a cell
+        if self._full:  # every clipped point is on a cell, but for NaN (as `cell_of`)
+            outside |= ~np.isfinite(xyz[:, :2]).all(-1)
+        else:
             outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
         return ((outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP)))
                 & ~self.delivered & self.spawned)
