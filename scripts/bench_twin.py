@@ -230,15 +230,15 @@ def figures(quick: bool = False) -> list:
                "1 thread, objects moving", float(r["moving"][1]), "x", 10.0, True,
                f"CPU clock (wall {r['moving'][0]:.2f}), 1 s to converged_at "
                f"{r['converged_at'] or np.nan:.2f} s of paper_s56_twin, {reps}"),
-        Figure("the same, every object in the reference cell (goal: at rest)", float(r["in"][1]),
-               "x",
-               20.0, True, f"CPU clock (wall {r['in'][0]:.2f}), converged_at + 5 s to the "
+        Figure("the same, every object in the reference cell (goal: at rest)",
+               float(r["in"][1]), "x", 20.0, True,
+               f"CPU clock (wall {r['in'][0]:.2f}), converged_at + 5 s to the "
                "end; the objects still roll at about 1 cm/s there, so no island sleeps "
                "(docs/twin.md#speed)"),
-        Figure("closed loop / bare mj_step loop, same commands", float(ratio[1]), "x", 1.10,
-               False,
-               f"CPU clock (wall {ratio[0]:.3f}), {r['span']:g} s simulated each; bare = "
-               f"the recorded commands replayed, final state identical: {r['identical']}"),
+        Figure("closed loop / bare mj_step loop, same commands", float(ratio[1]), "x",
+               1.10, False, f"CPU clock (wall {ratio[0]:.3f}), {r['span']:g} s simulated "
+               "each; bare = the recorded commands replayed, final state identical: "
+               f"{r['identical']}"),
         Figure(f"halving check at {dt * 1e3:g} ms: largest arrival change", max(h.values()),
                "%", 2.0, False, "tests/test_twin.py track, " + ", ".join(
                    f"{k} {v:.2f} %" for k, v in h.items())),
