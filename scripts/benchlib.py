@@ -35,7 +35,8 @@ class Figure:
     def met(self) -> bool | None:
         if self.goal is None:
             return None
-        return self.value >= self.goal if self.higher_is_better else self.value <= self.goal
+        met = self.value >= self.goal if self.higher_is_better else self.value <= self.goal
+        return bool(met)  # a numpy bool is not `False` to bench.py's count
 
     def row(self) -> str:
         sign = ">=" if self.higher_is_better else "<="
