@@ -138,8 +138,9 @@ class TwinConfig:
 
     contact: str = "default"
     """Contact preset, one of `CONTACT_MODES`: "default" (fast; soft contacts creep below the
-    friction angle: a box at tan 0.95 mu 0.9-9 mm/s, mu 0.3-1.0) or "friction" (impratio 10 and the noslip solver:
-    creep-free statics for friction studies, costlier; docs/twin.md "Contact modes")."""
+    friction angle: a box at tan 0.95 mu 0.9-9 mm/s, mu 0.3-1.0) or "friction" (impratio 10
+    and the noslip solver: creep-free statics for friction studies, costlier; docs/twin.md
+    "Contact modes")."""
     timestep: float = 0.002
     """Physics timestep, seconds."""
     cone: str = "elliptic"

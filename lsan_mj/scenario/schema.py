@@ -72,7 +72,7 @@ def _items(*items):
     def check(v):
         if not isinstance(v, list) or len(v) != len(items):
             raise _Bad(f"a list of {len(items)} values")
-        return tuple(item(x) for item, x in zip(items, v))
+        return tuple(item(x) for item, x in zip(items, v, strict=True))
 
     return check
 

@@ -17,8 +17,9 @@ batch does at once, over the runs still going: the physics step, the arrival tra
 constraints' residual, and the registry's laws (one call per law and control settings:
 they are vectorized over a leading batch axis). As in the single loop, runs with no exit
 and no feed are checked once per control step (`_BatchLoop.block`: per physics step only
-the rows are copied); the others get the task's work after every physics step. A run ends where its single loop would
-(its duration, every object lost, a divergence) and stops stepping then.
+the rows are copied); the others get the task's work after every physics step. A run ends
+where its single loop would (its duration, every object lost, a divergence) and stops
+stepping then.
 
 Equal to the per-run loop (tests/test_batch_loop.py): trajectories and summaries
 bit-identical but for ``wall_time`` and ``max_constraint_residual``. The residual is the
