@@ -14,10 +14,14 @@ squares on the difference between the simulated and the logged signals, in stage
    stage 2's last rollout, no rollout of its own);
 2. ``friction`` (the objects' Coulomb coefficient mu) and ``viscous_friction`` (the
    paper's ``b_f``, 1/s) from the tracked positions, with ``tau`` fixed at stage 1's value.
-   A global stage comes first: a direct estimate (`direct_estimate`: the paper's
+   A global stage comes first, one batch of rollouts: the scenario's values, those times
+   each of `START_FACTORS`, and a direct estimate (`direct_estimate`: the paper's
    equation of motion with Coulomb friction, linear in mu and b_f, regressed on the
-   log's own accelerations and slopes, no rollout), and the least squares starts from
-   whichever of it and the scenario's values fits the log better.
+   log's own accelerations and slopes, no rollout); the least squares starts from the
+   one that fits the log best. A parameter the log does not determine there (its
+   interval wider than `HOLD_RATIO` times its value: boxes that mostly rest say little
+   about b_f) is held at that start. The least squares stops at a step worth less than
+   `STOP_CHI2`.
 
 The replay runs at `REPLAY_TIMESTEP` (or the scenario's timestep if coarser): the cost is
 the objects' contacts at every physics step (docs/identify.md, measured). The positions
@@ -31,7 +35,12 @@ residuals correlated in time) and a delete-one-segment
 jackknife over `SEGMENTS` consecutive pieces of the log, linearized at the optimum (the
 spread of the estimate when a piece of the log is left out; correlated residuals, the
 signature of a model that does not fit the log, widen it), plus the Gauss-Newton step
-still left where the least squares stopped. A parameter the log does not
+still left where the least squares stopped. For mu and b_f the Jacobian is a central
+difference over +/- the interval, and the replay's jitter is added (`_Fit.probe`: in the
+default contact mode a box's contacts come and go with the parameters, so a rollout
+jumps by 0.5-3 mm where b_f changes by 2 %; the second differences, moved through the
+least squares), and the shift a rollout at the scenario's own timestep and solver
+causes. A parameter the log does not
 determine (a log without motion) has no interval: `Estimate.unidentifiable` says why.
 
 Needs the ``mujoco[sysid]`` extra (scipy and friends); without it ``import mujoco.sysid``
@@ -53,8 +62,9 @@ from lsan_mj.errors import UserError
 from lsan_mj.scenario import Scenario
 
 __all__ = ["LogData", "Estimate", "Identification", "read_log", "require_sysid", "identify",
-           "direct_estimate", "PARAMETERS", "TAU_START", "REPLAY_TIMESTEP", "SEGMENTS",
-           "MAX_LOG_SECONDS"]
+           "direct_estimate", "with_parameters", "synthetic_log", "PARAMETERS", "TAU_START",
+           "REPLAY_TIMESTEP", "SEGMENTS", "MAX_LOG_SECONDS", "HOLD_RATIO",
+           "START_FACTORS"]
 
 PARAMETERS = {
     # name: (unit, lower bound, upper bound); bounds are the search box, wide on purpose.
@@ -83,6 +93,18 @@ _Z95 = 1.959963984540054  # two-sided 95 % normal quantile
 FD_STEP = 1e-2
 """The least squares' finite-difference step, relative (the parameters are fitted in
 units of their start): a rollout through contacts is smooth on this scale only."""
+START_FACTORS = (0.5, 0.7, 1.4, 2.0)
+"""Stage 2's global stage also tries mu and b_f at these multiples of the scenario's."""
+HOLD_RATIO = 10.0
+"""A parameter whose 95 % interval at stage 2's start is wider than this many times its
+value is held there (`_Fit.determined`); the final intervals report one wider than the
+value as undetermined."""
+STOP_CHI2 = 2.0
+"""The least squares also stops at a step that lowers chi^2 (the cost in units of the
+noise variance, estimated from the residuals) by less than this: a change inside the
+95 % interval (chi^2 3.84 for one parameter), whose rest the intervals add. A 20 s log of
+3 boxes spent 10 rollouts on two steps of 0.9 each, and from another start 8 on a step
+of 1.1 and a last one that found nothing better."""
 XTOL = 1e-3
 """The least squares stops when its step is below this fraction of the parameters (far
 inside their intervals; the step still left widens them)."""
@@ -132,7 +154,7 @@ class Identification:
     rollouts: int  # model rollouts run
     timestep: float  # s, the replay's physics timestep
     stage2_start: dict[str, float]  # where the least squares of stage 2 started
-    start_from: str  # "direct estimate" or "scenario"
+    start_from: str  # "direct estimate", "scenario" or "scenario x F" (`START_FACTORS`)
 
     def to_dict(self) -> dict:
         return {
@@ -213,6 +235,32 @@ def read_log(path: str | Path, scenario: Scenario) -> LogData:
                    position_time=got["positions"][0],
                    positions=got["positions"][1].reshape(-1, scenario.n_objects, 2),
                    engine=all(events[r] == "step" for r in pos_rows))
+
+
+def with_parameters(scenario: Scenario, values: dict[str, float]) -> Scenario:
+    """``scenario`` with the named `PARAMETERS` set (e.g. an identification's estimates:
+    ``{k: e.value for k, e in result.estimates.items()}``, or the truth of a synthetic
+    log); the others as they are."""
+    unknown = sorted(set(values) - set(PARAMETERS))
+    if unknown:
+        raise ValueError(f"unknown parameters {unknown}: identify fits {list(PARAMETERS)}")
+    objects = {k: float(values[k]) for k in ("friction", "viscous_friction") if k in values}
+    out = scenario.with_objects(**objects) if objects else scenario
+    if "time_constant" in values:
+        out = out.replace(actuators=dataclasses.replace(
+            out.actuators, time_constant=float(values["time_constant"])))
+    return out
+
+
+def synthetic_log(scenario: Scenario, path: str | Path):
+    """Run ``scenario`` closed loop on the twin and write its run log to ``path`` (the
+    positions as its ``[tracker]`` saw them, `lsan_mj.runlog.write_trajectory`): a log of
+    known parameters, for checking a fit. Returns the run's `Trajectory`."""
+    from lsan_mj.twin import run as twin_run
+
+    trajectory = twin_run(scenario).trajectory
+    runlog.write_trajectory(path, trajectory, scenario.layout)
+    return trajectory
 
 
 def direct_estimate(scenario: Scenario, log: LogData) -> tuple[float, float] | None:
@@ -311,8 +359,9 @@ class _Replay:
         self.h_cols = 1 + addresses.slide_qpos
         self.pos_cols = (1 + addresses.object_qpos[:, None] + np.arange(2)).reshape(-1)
         self.seen = self._seen_times(scenario) if with_objects else None
-        # The heights' residual (mm) of each rollout of the positions, by its column.
+        # The heights' residual (mm) of each rollout of the positions, by `point_key`.
         self.heights: dict[bytes, np.ndarray] = {}
+        self._fns: dict[str, object] = {}  # signal -> its cached residual function
 
     def _seen_times(self, scenario: Scenario) -> np.ndarray:
         """When the positions logged at each row were captured: an engine's log through
@@ -337,9 +386,12 @@ class _Replay:
 
     def residual_fn(self, signal: str):
         """sysid's residual function of ``"heights"`` or ``"positions"`` (millimetres),
-        with a cache: a column (a parameter vector) already rolled out is not rolled out
-        again, and each rollout with the objects also keeps its heights' residual
-        (`heights_at`), so that stage 3 needs no rollout of its own."""
+        with a cache shared by every fit of the signal on this replay: a parameter point
+        (free and frozen values, `point_key`) already rolled out is not rolled out again,
+        and each rollout with the objects also keeps its heights' residual (`heights`), so
+        that stage 3 needs no rollout of its own."""
+        if signal in self._fns:
+            return self._fns[signal]
         sysid, log = self.sysid, self.log
         h_meas = log.heights
         if signal == "heights":
@@ -375,7 +427,7 @@ class _Replay:
 
         def cached(x, params, **kw):
             cols_x = np.asarray(x, float).reshape(len(x), -1)
-            keys = [cols_x[:, i].tobytes() for i in range(cols_x.shape[1])]
+            keys = [point_key(params, cols_x[:, i]) for i in range(cols_x.shape[1])]
             first: dict[bytes, int] = {}
             for i, k in enumerate(keys):
                 if k not in done:
@@ -392,7 +444,18 @@ class _Replay:
             out = np.column_stack([done[k] for k in keys])
             return [out if np.ndim(x) > 1 else out[:, 0]], None, None
 
+        self._fns[signal] = cached
         return cached
+
+
+def point_key(params, free: np.ndarray) -> bytes:
+    """The cache's key of a parameter point: every parameter of ``params`` in its order,
+    the free ones from ``free`` (sysid's vector of the non-frozen values), the frozen ones
+    at their values."""
+    free = iter(np.asarray(free, float).reshape(-1))
+    return np.array([next(free) if not params[k].frozen else float(params[k].value[0])
+                     for k in params.keys()]).tobytes()
+
 
 def _intervals(res: np.ndarray, jac: np.ndarray, rows: int, segments: int
                ) -> tuple[np.ndarray, list[str | None]]:
@@ -505,9 +568,16 @@ def _modifiers(scenario: Scenario, ref: dict[str, float]) -> dict:
             "viscous_friction": set_viscous}
 
 
+class _Converged(Exception):
+    """Raised from the least squares' iteration callback: its last step lowered the cost
+    by less than `STOP_CHI2` noise variances."""
+
+
 class _Fit:
     """One identification, in named steps: the stages of the module docstring (`run`), the
-    residual functions of sysid (`residuals`), one least squares (`solve`), the intervals'
+    residual functions of sysid (`residuals`), the global stage (`start_of_stage2`), the
+    parameters held for lack of information (`determined`), one least squares (`solve`),
+    the intervals from central differences and the replay's jitter (`probe`), their
     widening by the replay's own error (`replay_error`) and the lag's refinement on the
     full model (`refine_lag`). ``current`` holds each parameter's value as the stages
     move it; ``estimates`` what each stage concluded."""
@@ -593,18 +663,40 @@ class _Fit:
         differences one batch of rollouts in parallel); its trace goes to a buffer.
         Columns scaled to unit norm and the damping from 1e-3 up by 10x per rejected
         step: with sysid's defaults (1e-6, 10^0.1) a 20 s log of 3 boxes took over 100
-        rejected rollouts to damp the step along the flat b_f direction."""
+        rejected rollouts to damp the step along the flat b_f direction. It gives up at
+        a damping of 100 (a step of about 1 % of Gauss-Newton's; sysid's 1e8 cost that
+        log 11 rejected rollouts where the rugged cost has no better point near), and
+        at a step worth less than `STOP_CHI2`."""
         name = self.scenario.name
+        n = replay.rows * replay.width
+
+        def stop(trace):
+            last = trace[-1]
+            if last.step is None:  # the entry after the last iteration: no step of its own
+                return
+            noise = 2 * float(last.objective) / max(n - len(names), 1)  # sigma^2, mm^2
+            if float(last.reduction) < STOP_CHI2 / 2 * noise:
+                raise _Converged(last)
+
         try:
             opt, result = self.sysid.optimize(
                 pd, fn_built, optimizer="mujoco", verbose=False, max_iters=self.max_iters,
-                eps=FD_STEP, xtol=XTOL, x_scale="jac", mu_min=1e-3, mu_factor=10.0,
-                output=io.StringIO())
+                eps=FD_STEP, xtol=XTOL, x_scale="jac", mu_min=1e-3, mu_max=1e2,
+                mu_factor=10.0, output=io.StringIO(), iter_callback=stop)
+            x = np.asarray(result.x, float).reshape(-1)
+            jac = np.asarray(result.jac, float)
+        except _Converged as done:
+            # The accepted step's end; the Jacobian of its start (a step inside Delta
+            # chi^2 < STOP_CHI2, whose rest the intervals add).
+            lo, hi = pd.get_bounds()
+            last = done.args[0]
+            x = np.clip((last.candidate + last.step).reshape(-1), lo, hi)
+            jac = np.asarray(last.jacobian, float)
+            opt = pd.copy()
+            opt.update_from_vector(x)
         except ValueError as e:
             raise UserError(f"cannot fit the log's {signal} with {name}: {e}") from None
-        x = np.asarray(result.x, float).reshape(-1)
         res = np.asarray(fn_built(x, opt)[0][0], float)  # cached: no rollout
-        jac = np.asarray(result.jac, float)
         if not (np.isfinite(x).all() and np.isfinite(res).all() and np.isfinite(jac).all()):
             raise UserError(f"cannot fit the log's {signal} with {name}: the replay "
                             "is not finite at the estimate")
@@ -656,12 +748,18 @@ class _Fit:
         self.rms["heights"] = float(np.sqrt(np.mean((r * _SCALE) ** 2)))
 
     def start_of_stage2(self, fn, pd, names: list[str]) -> tuple[str, dict[str, float]]:
-        """The global stage: the direct estimate against the scenario's values (one batch);
-        the better of the two becomes the least squares' start."""
+        """The global stage, one batch of rollouts: the scenario's values, each of
+        `START_FACTORS` times them and the direct estimate; the one that
+        fits the log best becomes the least squares' start. The cost is rugged in mu
+        where objects break away or not (a 20 s log of 3 boxes started at 1.4x mu stayed
+        there, 41 % high, without it)."""
         current, box = self.current, self.box
         candidates = {"scenario": {k: current[k] for k in names}}
+        for f in START_FACTORS:
+            candidates[f"scenario x {f:g}"] = {
+                k: float(np.clip(f * current[k], *box[k])) for k in names}
         direct = direct_estimate(self.scenario, self.log)
-        if direct is not None:
+        if direct is not None and min(direct) > 0:  # a negative coefficient: no start
             candidates["direct estimate"] = {
                 k: float(np.clip(v, *box[k])) for k, v in zip(names, direct, strict=True)}
         costs = self.cost_of(fn, pd, list(candidates.values()), names)
@@ -671,6 +769,71 @@ class _Fit:
             current[k] = candidates[start_from][k]
             pd[k].value = np.atleast_1d(current[k] / self.ref[k])
         return start_from, dict(candidates[start_from])
+
+    def determined(self, replay: _Replay, names: list[str]) -> list[str]:
+        """The parameters of ``names`` the log determines, from the Jacobian at stage 2's
+        start (the least squares' own first finite differences, so cached for it). One
+        whose 95 % interval there is wider than `HOLD_RATIO` times its value (a log whose
+        objects mostly rest says little about b_f) is held at its start and reported
+        without an interval: fitting it only wanders along a flat valley (a 20 s log of
+        3 boxes spent 30 of its 52 rollouts so)."""
+        from mujoco import minimize
+
+        pd, fn = self.residuals(replay, "positions", names)
+        x = pd.as_vector().reshape(-1, 1)
+        lo, hi = (b.reshape(-1, 1) for b in pd.get_bounds())
+
+        def residual(z):
+            return np.concatenate(fn(z, pd)[0])
+
+        r0 = residual(x)
+        jac, _ = minimize.jacobian_fd(residual, x, r0, np.float64(FD_STEP), 0, [lo, hi])
+        half, reasons = _intervals(r0[:, 0], jac, replay.rows, self.segments)
+        free = []
+        for k, v, ci, why in zip(names, x[:, 0], half, reasons, strict=True):
+            if why is None and not ci > HOLD_RATIO * abs(v):
+                free.append(k)
+                continue
+            if why is None:
+                why = (f"the log does not determine it: its 95 % interval at the start "
+                       f"(+/- {ci * self.ref[k]:.3g}) is {ci / abs(v):.0f} times the value; "
+                       "held at the start")
+            self.estimate(k, math.nan, why)
+        if not free:
+            self.rms["positions"] = float(np.sqrt(np.mean((r0 * _SCALE) ** 2)))
+        return free
+
+    def probe(self, replay: _Replay, names: list[str], opt, res, jac, fn) -> np.ndarray:
+        """Central differences at the estimate over +/- its interval (at least
+        2 `FD_STEP`), one batch of rollouts, and the intervals again from them, widened by
+        the replay's jitter: the second differences (the part of the rollouts' change no
+        straight line through the estimate explains: an object's contacts come and go
+        with the parameters in the default contact mode, docs/identify.md), each moved
+        through the least squares' solution, root-sum-square. Returns the central
+        Jacobian."""
+        x = opt.as_vector().astype(float)
+        lo, hi = opt.get_bounds()
+        p = len(names)
+        half = np.array([self.estimates[k].interval or math.nan for k in names])
+        half = half / np.array([self.ref[k] for k in names])
+        h = np.where(np.isfinite(half), half, 0.25 * np.abs(x))
+        h = np.clip(h, 2 * FD_STEP * np.maximum(1.0, np.abs(x)), 0.5 * np.abs(x))
+        h = np.minimum(h, np.minimum(x - lo, hi - x))  # inside the search box
+        pts = np.column_stack([x + s * h[i] * np.eye(p)[i] for i in range(p) for s in (1, -1)])
+        got = np.asarray(fn(pts, opt)[0][0], float)
+        plus, minus = got[:, 0::2], got[:, 1::2]
+        jac_c = (plus - minus) / (2 * h)
+        second = (plus + minus) / 2 - res[:, None]
+        if not (np.isfinite(jac_c).all() and np.isfinite(second).all()):
+            return jac
+        half, reasons = _intervals(res, jac_c, replay.rows, self.segments)
+        hess = jac_c.T @ jac_c
+        if np.linalg.cond(hess) <= 1e14:
+            shifts = np.linalg.solve(hess, jac_c.T @ second)  # (p, p): one column a sample
+            half = half + np.sqrt((shifts ** 2).sum(1))
+        for k, ci, why in zip(names, half, reasons, strict=True):
+            self.estimate(k, float(ci) * self.ref[k], why)
+        return jac_c
 
     def run(self) -> Identification:
         # Stage 1: the lag from the heights, on the surface alone.
@@ -683,13 +846,18 @@ class _Fit:
         names = ["friction", "viscous_friction"]
         pd, fn = self.residuals(full, "positions", names)
         start_from, stage2_start = self.start_of_stage2(fn, pd, names)
-        opt, res, jac = self.solve(full, "positions", names, fn, pd)
-        fine = self._replay(with_objects=True, timestep=self.scenario.twin.timestep,
-                            smooth=False)
-        self.replay_error(fine, opt, res, jac, names)
+        free = self.determined(full, names)
+        if free:
+            pd, fn = self.residuals(full, "positions", free)
+            opt, res, jac = self.solve(full, "positions", free, fn, pd)
+            jac = self.probe(full, free, opt, res, jac, fn)
+            fine = self._replay(with_objects=True, timestep=self.scenario.twin.timestep,
+                                smooth=False)
+            self.replay_error(fine, opt, res, jac, free)
+            pd = opt
         # Stage 3: the lag on the full model (the objects load the actuators: the bare
         # surface's estimate is off by about 0.1 %), from stage 2's last rollout.
-        self.refine_lag(full, full.heights[opt.as_vector().tobytes()], jac_lag)
+        self.refine_lag(full, full.heights[point_key(pd, pd.as_vector())], jac_lag)
         return Identification(
             estimates={k: self.estimates[k] for k in ("friction", "viscous_friction",
                                                       "time_constant")},
