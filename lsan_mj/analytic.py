@@ -117,6 +117,7 @@ def simulate(
     spawn_times: np.ndarray | None = None,
     record: bool = True,
     progress: Callable[[float], None] | None = None,
+    kernel: str = "auto",
 ) -> BatchRollout:
     """Simulate a batch of surfaces under one control law.
 
@@ -156,6 +157,8 @@ def simulate(
         object from t = 0.
       record: keep the sampled time series.
       progress: called with the simulated time now and then.
+      kernel: ``"auto"`` (the compiled kernel, `lsan_mj.kernel`, when numba imports, else
+        numpy), ``"numba"`` or ``"numpy"`` (the oracle); they agree to 1e-12 m.
     """
     x0 = np.array(positions, float)
     if x0.ndim != 3 or x0.shape[-1] != 2:
@@ -174,7 +177,8 @@ def simulate(
         pieces = max(pieces, math.ceil(period / min(0.005, period)))
     b = np.broadcast_to(np.asarray(viscous_friction, float), (bsz,))
     stepper = make_stepper(layout, gravity, b, x0, reference, period, friction=friction,
-                           static_friction=static_friction, footprint=footprint)
+                           static_friction=static_friction, footprint=footprint,
+                           kernel=kernel)
     stepper.exit = exit
     rollout = _Rollout(layout, law, stepper, x0, spawn_at, reference=reference,
                        duration=duration, period=period, pieces=pieces,
@@ -474,19 +478,20 @@ def make_stepper(layout: Layout, gravity: float, b: np.ndarray, x: np.ndarray,
                  reference: tuple[int, int], period: float, *,
                  friction: float | np.ndarray | None = None,
                  static_friction: float | np.ndarray | None = None,
-                 footprint: float = 0.0) -> Stepper:
+                 footprint: float = 0.0, kernel: str = "auto") -> Stepper:
     """The stepper of a batch: `Stepper` (the paper's viscous model) when ``friction`` is
     None, else `lsan_mj.coulomb.CoulombStepper` with mu = ``friction`` and mu_s =
     ``static_friction`` (default mu), scalars or ``(B,)``, and the objects' ``footprint``
-    (m). ``b (B,)`` viscous friction 1/s, ``x (B, N, 2)`` initial positions m."""
+    (m). ``b (B,)`` viscous friction 1/s, ``x (B, N, 2)`` initial positions m;
+    ``kernel`` as `simulate`'s."""
     if friction is None:
-        return Stepper(layout, gravity, b, x, reference, period)
+        return Stepper(layout, gravity, b, x, reference, period, kernel=kernel)
     bsz = x.shape[0]
     mu = np.broadcast_to(np.asarray(friction, float), (bsz,))
     mu_s = mu if static_friction is None else np.broadcast_to(
         np.asarray(static_friction, float), (bsz,))
     return CoulombStepper(layout, gravity, b, x, reference, period, friction=mu,
-                          static_friction=mu_s, footprint=footprint)
+                          static_friction=mu_s, footprint=footprint, kernel=kernel)
 
 
 _any = np.logical_or.reduce  # ndarray.any without its Python-level wrapper (hot loop)

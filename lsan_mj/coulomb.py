@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from lsan_mj import kernel as _kernel
 from lsan_mj.closed_form import BT_SERIES
 from lsan_mj.stepper import Stepper
 
@@ -48,18 +49,20 @@ class CoulombStepper(Stepper):
     and a static threshold ``static_friction (B,)`` (mu_s >= mu); see the module doc."""
 
     def __init__(self, layout, gravity, b, x, reference, period, *, friction, static_friction,
-                 footprint: float = 0.0):
-        super().__init__(layout, gravity, b, x, reference, period)
+                 footprint: float = 0.0, kernel: str = "auto"):
+        super().__init__(layout, gravity, b, x, reference, period, kernel=kernel)
         nobj = self.nobj
-        self.mu = np.repeat(np.asarray(friction, float), nobj)  # (K,)
-        self.mu_s = np.repeat(np.asarray(static_friction, float), nobj)
+        self.mu = self._f[:, _kernel.MU]  # (K,), views into the packed state
+        self.mu_s = self._f[:, _kernel.MU_S]
+        self.mu[:] = np.repeat(np.asarray(friction, float), nobj)
+        self.mu_s[:] = np.repeat(np.asarray(static_friction, float), nobj)
         if (self.mu < 0).any() or (self.mu_s < self.mu).any():
             raise ValueError("Coulomb friction needs 0 <= mu <= mu_s")
         if not footprint >= 0:
             raise ValueError(f"footprint must be >= 0, got {footprint}")
         # Half length of a flat object's face, m, at most half a cell.
         self.r = min(float(footprint), 0.5 * min(layout.cell_size))
-        self.zone = np.zeros(self.x.shape, int)  # per axis: -1/+1 in the low/high band, 0
+        self.zone = self._i[:, _kernel.ZONE:_kernel.ZONE + 2]  # per axis: -1/+1 in the low/high band, 0
         # valley[cell, axis, side]: the fold on that side of the cell is a valley (concave)
         # towards an existing neighbour.
         self.valley = np.zeros((len(self.accel), 2, 2), bool)
@@ -146,6 +149,8 @@ class CoulombStepper(Stepper):
         return np.where((sp > 0) & (ad < 0) & np.isfinite(s), self.ta[sl] + s, np.inf)
 
     def advance(self, t0: float, t1: float, t_end: float):
+        if self.compiled:
+            return self._advance_compiled(t0, t1, t_end, coulomb=True)
         if self.r > 0 and self.stale.any():
             # The surface changed under these: their folds' bands moved; anchor them anew.
             st = np.flatnonzero(self.stale)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from lsan_mj import kernel as _kernel
 from lsan_mj import kinematics
 from lsan_mj.closed_form import first_exit, kernels, reflect
 from lsan_mj.exits import Exit
@@ -37,24 +38,43 @@ class Stepper:
     """
 
     def __init__(self, layout: Layout, gravity: float, b: np.ndarray, x: np.ndarray,
-                 reference: tuple[int, int], period: float):
-        """``b (B,)`` viscous friction of each run, ``x (B, N, 2)`` initial positions."""
+                 reference: tuple[int, int], period: float, *, kernel: str = "auto"):
+        """``b (B,)`` viscous friction of each run, ``x (B, N, 2)`` initial positions;
+        ``kernel``: ``"auto"`` (numba when it imports, `lsan_mj.kernel`), ``"numba"`` or
+        ``"numpy"`` (this module's code, the oracle)."""
+        if kernel not in _kernel.ENGINES:
+            raise ValueError(f"kernel must be one of {_kernel.ENGINES}, got {kernel!r}")
+        if kernel == "numba" and not _kernel.available():
+            raise ValueError("kernel='numba' needs numba (pip install 'lsan-mj[fast]')")
+        self.compiled = kernel == "numba" or (kernel == "auto" and _kernel.available())
         self.layout = layout
         self.g = gravity
         bsz, nobj, _ = x.shape
         self.nobj = nobj
-        self.b = np.repeat(b, nobj)  # (K,) per object, 1/s
+        k = bsz * nobj
+        # Per-object state in packed arrays (`lsan_mj.kernel`'s columns); the names below
+        # are views into them, shared by the numpy path and the compiled one.
+        self._f = np.zeros((k, _kernel.NF))
+        self._i = np.zeros((k, _kernel.NI), np.int64)
+        f, i = self._f, self._i
+        self.x, self.v = f[:, _kernel.X:_kernel.X + 2], f[:, _kernel.V:_kernel.V + 2]
+        self.xa, self.va = f[:, _kernel.XA:_kernel.XA + 2], f[:, _kernel.VA:_kernel.VA + 2]
+        self.aa = f[:, _kernel.AA:_kernel.AA + 2]
+        self.lo, self.hi = f[:, _kernel.LO:_kernel.LO + 2], f[:, _kernel.HI:_kernel.HI + 2]
+        self.b, self.ta = f[:, _kernel.B], f[:, _kernel.TA]  # (K,) 1/s; s
+        self.t_entry = f[:, _kernel.T_ENTRY]  # time of the last entry into the reference cell
+        self.exit_time = f[:, _kernel.EXIT_TIME]  # s, when each object left; NaN: not
+        self.ij = i[:, _kernel.IJ:_kernel.IJ + 2]
+        self.b[:] = np.repeat(b, nobj)  # per object
         self.size = np.array(layout.cell_size)
-        self.x = x.reshape(-1, 2).copy()  # (K, 2) state at the current time
-        self.v = np.zeros_like(self.x)
-        self.ij = layout.cell_of(self.x)
-        self.lo, self.hi = self.ij * self.size, (self.ij + 1) * self.size  # cell bounds
+        self.x[:] = x.reshape(-1, 2)  # (K, 2) state at the current time
+        self.ij[:] = layout.cell_of(self.x)
+        self.lo[:], self.hi[:] = self.ij * self.size, (self.ij + 1) * self.size  # cell bounds
         self.crossed = np.ones(bsz, bool)  # a run's object changed cell since last cleared
-        self.xa, self.va = self.x.copy(), self.v.copy()
-        self.ta = np.zeros(len(self.b))
-        self.aa = np.full_like(self.x, np.nan)  # NaN: anchor at the first advance
+        self.xa[:] = self.x
+        self.aa[:] = np.nan  # NaN: anchor at the first advance
+        self.exit_time[:] = np.nan
         self.ref = np.array(reference)
-        self.t_entry = np.zeros(len(self.b))  # time of the last entry into the reference cell
         self.events = self.overflows = 0
         n, m = layout.n, layout.m
         mask = np.pad(layout.mask, 1)
@@ -64,14 +84,18 @@ class Stepper:
         self.open[..., 0, 1] = mask[2:, 1:-1]
         self.open[..., 1, 0] = mask[1:-1, :-2]
         self.open[..., 1, 1] = mask[1:-1, 2:]
-        self.run_of = np.arange(len(self.b)) // nobj
-        self.cell_offset = self.run_of * (n * m)
-        self.accel = np.zeros((bsz * n * m, 2))  # per cell of every run, m/s^2
-        self.slope = np.zeros((bsz * n * m, 2))  # (DZ1/W, DZ2/L) per cell of every run
-        self.stale = np.zeros(len(self.b), bool)  # anchor may not match the surface
+        self.run_of = i[:, _kernel.RUN]
+        self.run_of[:] = np.arange(k) // nobj
+        self.cell_offset = i[:, _kernel.CELL_OFFSET]
+        self.cell_offset[:] = self.run_of * (n * m)
+        self._c = np.zeros((bsz * n * m, _kernel.NC))  # per cell of every run
+        self.accel = self._c[:, _kernel.ACCEL:_kernel.ACCEL + 2]  # m/s^2
+        self.slope = self._c[:, _kernel.SLOPE:_kernel.SLOPE + 2]  # (DZ1/W, DZ2/L)
+        self.stale = np.zeros(k, bool)  # anchor may not match the surface
         self.period = period
         self.exit: Exit | None = None  # the reference cell's exit (`simulate` sets it)
-        self.exit_time = np.full(len(self.b), np.nan)  # s, when each object left; NaN: not
+        self._counts = np.zeros(2, np.int64)  # the compiled path's events, overflows
+        self._p = self._p_exit = None  # its constants (`_params`), for this exit
 
     def hold_out(self, idx: np.ndarray) -> None:
         """Take objects ``idx`` out of play (not yet fed): NaN position, no motion, as
@@ -98,10 +122,11 @@ class Stepper:
         dz1, dz2 = kinematics.drops(heights[rows])
         theta, phi = kinematics.tilt(dz1, dz2, lay.cell_size)
         cells = lay.n * lay.m
-        accel = self.accel.reshape(-1, cells, 2)
-        slope = self.slope.reshape(-1, cells, 2)
-        accel[rows] = kinematics.eom(theta, phi, gravity=self.g).reshape(-1, cells, 2)
-        slope[rows] = np.stack([dz1 / lay.width, dz2 / lay.length], -1).reshape(-1, cells, 2)
+        per_run = self._c.reshape(-1, cells, _kernel.NC)  # a view: the runs' cells
+        per_run[rows, :, _kernel.ACCEL:_kernel.ACCEL + 2] = kinematics.eom(
+            theta, phi, gravity=self.g).reshape(-1, cells, 2)
+        per_run[rows, :, _kernel.SLOPE:_kernel.SLOPE + 2] = np.stack(
+            [dz1 / lay.width, dz2 / lay.length], -1).reshape(-1, cells, 2)
         self.stale.reshape(-1, self.nobj)[rows] = True
 
     def _cell(self, idx):
@@ -170,6 +195,8 @@ class Stepper:
         cell happened in this interval (time in ``t_entry``) and of objects inside it now;
         ``(None, None)`` when no object crossed the reference cell's edge.
         """
+        if self.compiled:
+            return self._advance_compiled(t0, t1, t_end, coulomb=False)
         # Fast path: re-anchor where the surface changed, jump to t1; objects whose jump
         # may leave the cell (end outside, or a turning point in between) take `_events`.
         if _any(self.stale):
@@ -192,6 +219,38 @@ class Stepper:
         calm = ~suspect
         self.x[calm], self.v[calm] = xn[calm], vn[calm]
         return self._events(np.flatnonzero(suspect), t0, t1, t_end)
+
+    def _params(self) -> np.ndarray:
+        """The constants `lsan_mj.kernel` reads (``P``), from this stepper's settings."""
+        p = np.zeros(_kernel.NP)
+        ex = self.exit
+        p[_kernel.P_PERIOD] = self.period
+        p[_kernel.P_SIZE0], p[_kernel.P_SIZE1] = self.size
+        p[_kernel.P_REF0], p[_kernel.P_REF1] = self.ref
+        p[_kernel.P_M] = self.layout.m
+        if ex is not None:
+            p[_kernel.P_HAS_EXIT], p[_kernel.P_EXIT_AXIS], p[_kernel.P_EXIT_SIDE] = \
+                1, ex.axis, ex.side
+            p[_kernel.P_SPAN0], p[_kernel.P_SPAN1] = ex.span
+        p[_kernel.P_G] = self.g
+        p[_kernel.P_R] = getattr(self, "r", 0.0)
+        p[_kernel.P_REST] = REST_SPEED
+        p[_kernel.P_MAX_EVENTS] = MAX_EVENTS
+        return p
+
+    def _advance_compiled(self, t0, t1, t_end, *, coulomb: bool):
+        """`advance` by `lsan_mj.kernel` (the same arithmetic, one object at a time)."""
+        valley = getattr(self, "valley", _NO_VALLEY)
+        counts = self._counts
+        counts[:] = 0
+        if self._p is None or self._p_exit is not self.exit:
+            self._p, self._p_exit = self._params(), self.exit
+        any_, entered, inside = _kernel.advance(
+            self._f, self._i, self._c, self.stale, self.crossed, self.open, valley,
+            self._p, counts, float(t0), float(t1), float(t_end), coulomb)
+        self.events += int(counts[0])
+        self.overflows += int(counts[1])
+        return (entered, inside) if any_ else (None, None)
 
     def _events(self, idx, t0, t1, t_end):
         """Objects ``idx`` from ``t0`` to ``t1`` event by event: cross or bounce, repeat."""
@@ -279,4 +338,5 @@ class Stepper:
         return entered, inside
 
 
+_NO_VALLEY = np.zeros((1, 2, 2), bool)  # the viscous model has no footprint bands
 _any = np.logical_or.reduce  # ndarray.any without its Python-level wrapper (hot loop)
