@@ -396,13 +396,14 @@ class _Rollout:
         )
 
 
-def run(scenario, *, controller=None, progress: Callable[[float], None] | None = None
-        ) -> RunResult:
+def run(scenario, *, controller=None, progress: Callable[[float], None] | None = None,
+        kernel: str = "auto") -> RunResult:
     """Run one scenario (`lsan_mj.scenario.Scenario`, or its `lsan_mj.plan.RunPlan`) on
     the analytic engine.
 
     ``controller``: None (the scenario's law) or any controller `lsan_mj.laws.prepare`
     takes (a spec string, a factory, a `Controller` object); with a plan, its own law.
+    ``kernel``: as `simulate`'s (``"numpy"``: the oracle).
 
     Raises `lsan_mj.limits.OutOfBounds` before any work if the run passes a size limit,
     and `lsan_mj.errors.Interrupted` (a KeyboardInterrupt) with the trajectory and summary
@@ -428,7 +429,7 @@ def run(scenario, *, controller=None, progress: Callable[[float], None] | None =
             friction=mu, static_friction=mu_s, footprint=scenario.analytic.footprint,
             exit=p.exit,
             spawn_times=spawn_times if scenario.feed is not None else None,
-            progress=progress,
+            progress=progress, kernel=kernel,
         )
     except Interrupted as e:
         if e.partial is None:

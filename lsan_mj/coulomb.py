@@ -62,7 +62,8 @@ class CoulombStepper(Stepper):
             raise ValueError(f"footprint must be >= 0, got {footprint}")
         # Half length of a flat object's face, m, at most half a cell.
         self.r = min(float(footprint), 0.5 * min(layout.cell_size))
-        self.zone = self._i[:, _kernel.ZONE:_kernel.ZONE + 2]  # per axis: -1/+1 in the low/high band, 0
+        # per axis: -1/+1 in the low/high band, 0 (a view into the packed state)
+        self.zone = self._i[:, _kernel.ZONE:_kernel.ZONE + 2]
         # valley[cell, axis, side]: the fold on that side of the cell is a valley (concave)
         # towards an existing neighbour.
         self.valley = np.zeros((len(self.accel), 2, 2), bool)

@@ -9,7 +9,7 @@ What the profile of ``scripts/bench_analytic.py`` showed: `Stepper._events` with
 ~90 % of a run); the laws are not compiled (``controllers/`` stays pure numpy).
 
 The stepper's per-object state lives in a few packed arrays (one numba call per advance
-costs ~0.2 us per argument): ``F (K, NF)`` floats, ``I (K, NI)`` ints, ``C (cells, 4)``
+costs ~0.2 us per argument): ``F (K, NF)`` floats, ``N (K, NI)`` ints, ``C (cells, 4)``
 per cell of every run, the columns named below; `lsan_mj.stepper.Stepper` keeps its named
 views (``x``, ``v``, ...) into them, so the numpy path and this one share one state.
 
@@ -20,12 +20,12 @@ fans out (docs/analytic.md#the-compiled-kernel).
 
 from __future__ import annotations
 
-import math
+import contextlib
+import hashlib
 import os
+import tempfile
 
 import numpy as np
-
-from lsan_mj.closed_form import BT_SERIES, NEWTON_ITERATIONS
 
 __all__ = ["available", "warm_up", "advance", "FORCE_NUMPY_ENV", "ENGINES"]
 
@@ -33,7 +33,7 @@ __all__ = ["available", "warm_up", "advance", "FORCE_NUMPY_ENV", "ENGINES"]
 X, V, XA, VA, AA, LO, HI = 0, 2, 4, 6, 8, 10, 12  # each two columns (axis 0, 1)
 B, TA, T_ENTRY, EXIT_TIME, MU, MU_S = 14, 15, 16, 17, 18, 19
 NF = 20
-# Columns of I (K, NI): the cell (i, j), the Coulomb footprint zone per axis, the run's
+# Columns of N (K, NI): the cell (i, j), the Coulomb footprint zone per axis, the run's
 # first cell in the per-cell arrays, the run.
 IJ, ZONE, CELL_OFFSET, RUN = 0, 2, 4, 5
 NI = 6
@@ -64,397 +64,66 @@ def available() -> bool:
     return True
 
 
-def advance(F, I, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb):
+def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb):
     """One `Stepper.advance` from ``t0`` to ``t1`` in the period ending at ``t_end``, in
-    place on the packed state; ``counts (2,)`` += events, overflows. Returns
-    ``(any, entered (K,), inside (K,))``: ``any`` False when no object crossed the
-    reference cell's edge (then the masks are empty)."""
+    place on the packed state. ``counts (2 + 2K,)`` int: += events, overflows; then, when
+    it returns True (some object crossed the reference cell's edge), the masks entered
+    ``(K,)`` and inside ``(K,)`` as 0/1 (`lsan_mj.stepper.Stepper.advance`'s)."""
     if _compiled is None:
         _compile()
-    return _compiled(F, I, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb)
+    return _compiled(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb)
 
 
-def warm_up() -> None:
-    """Compile (or load from the cache) both variants now: call it once in the parent
-    before a joblib or Dask pool fans out, so the workers only read the cache."""
+def warm_up() -> float:
+    """Compile the kernel now, or load it from numba's cache; returns the seconds it took
+    (0 when already done in this process). Safe in many processes at once (joblib, Dask
+    workers): one compiles under a file lock while the others wait, then load its cache."""
+    import time
+
+    start = time.perf_counter()
     if _compiled is None:
         _compile()
-    k = 1
-    F = np.zeros((k, NF))
-    F[:, LO:LO + 2], F[:, HI:HI + 2] = 0.0, 1.0
-    F[:, X:X + 2] = F[:, XA:XA + 2] = 0.5
-    F[:, AA:AA + 2] = 1.0
-    I = np.zeros((k, NI), np.int64)
-    C = np.zeros((1, NC))
-    P = np.zeros(NP)
-    P[[P_PERIOD, P_SIZE0, P_SIZE1, P_M, P_G, P_MAX_EVENTS]] = 1.0, 1.0, 1.0, 1, 9.81, 10
-    opn = np.zeros((1, 1, 2, 2), np.bool_)
-    valley = np.zeros((1, 2, 2), np.bool_)
-    for coulomb in (False, True):
-        _compiled(F.copy(), I.copy(), C, np.ones(k, np.bool_), np.zeros(1, np.bool_), opn,
-                  valley, P, np.zeros(2, np.int64), 0.0, 1.0, 1.0, coulomb)
+    return time.perf_counter() - start
 
 
-def _compile():
+def _compile() -> None:
     global _compiled
-    import numba
+    from lsan_mj import kernel_jit
 
-    # error_model="numpy": a division by zero gives inf / nan as in the numpy oracle.
-    jit = numba.njit(cache=True, nogil=True, error_model="numpy")
-    inline = numba.njit(cache=True, inline="always", error_model="numpy")
-    _compiled = _build(jit, inline)
+    with _compile_lock(kernel_jit.__file__):
+        _first_call(kernel_jit.advance)  # compiles, or loads numba's cache
+    _compiled = kernel_jit.advance
 
 
-def _build(jit, inline):  # noqa: C901  (the engine's advance, one object at a time)
-    """The compiled functions, built by ``jit`` (numba.njit with the cache options)."""
+def _first_call(fn) -> None:
+    """Call ``fn`` once on a one-object, one-cell stepper (arrays of the types
+    `lsan_mj.stepper.Stepper` passes), so numba compiles the one signature it uses."""
+    F = np.zeros((1, NF))
+    F[:, HI:HI + 2] = 1.0
+    N = np.zeros((1, NI), np.int64)
+    P = np.zeros(NP)
+    P[[P_PERIOD, P_SIZE0, P_SIZE1, P_M, P_MAX_EVENTS]] = 1.0
+    for coulomb in (False, True):
+        fn(F, N, np.zeros((1, NC)), np.ones(1, np.bool_), np.zeros(1, np.bool_),
+           np.zeros((1, 1, 2, 2), np.bool_), np.zeros((1, 2, 2), np.bool_), P,
+           np.zeros(4, np.int64), 0.0, 1.0, 1.0, coulomb)
 
-    @inline
-    def kern(b, t):
-        # closed_form.kernels, one element.
-        bt = b * t
-        decay = math.exp(-bt)
-        if bt < BT_SERIES:
-            e1 = t * (1 - bt * (1 / 2 - bt * (1 / 6 - bt / 24)))
-            e2 = t * t * (1 / 2 - bt * (1 / 6 - bt * (1 / 24 - bt / 120)))
-        else:
-            e1 = -math.expm1(-bt) / b
-            e2 = (t - e1) / b
-        return e1, e2, decay
 
-    @inline
-    def cell(I, P, k):
-        return I[k, CELL_OFFSET] + I[k, IJ] * int(P[P_M]) + I[k, IJ + 1]
-
-    @inline
-    def state(F, k, t, out_x, out_v):
-        e1, e2, decay = kern(F[k, B], t - F[k, TA])
-        for a in range(2):
-            xa, va, aa = F[k, XA + a], F[k, VA + a], F[k, AA + a]
-            out_x[a] = xa + va * e1 + aa * e2
-            out_v[a] = va * decay + aa * e1
-
-    @inline
-    def forcing(F, I, C, P, k, coulomb, out):
-        c = cell(I, P, k)
-        if not coulomb:
-            out[0], out[1] = C[c, ACCEL], C[c, ACCEL + 1]
-            return
-        # CoulombStepper._forcing, one object.
-        vx, vy = F[k, V], F[k, V + 1]
-        speed = math.sqrt(vx * vx + vy * vy)
-        moving = speed > 0
-        m = int(P[P_M])
-        zx, zy = I[k, ZONE], I[k, ZONE + 1]
-        wx = 0.5 if zx != 0 else 1.0
-        wy = 0.5 if zy != 0 else 1.0
-        cells = (c, c + zx * m, c + zy, c + zx * m + zy)
-        weights = (wx * wy, (1 - wx) * wy, wx * (1 - wy), (1 - wx) * (1 - wy))
-        a0 = 0.0
-        a1 = 0.0
-        for q in range(4):
-            a0 = a0 + weights[q] * C[cells[q], ACCEL]
-            a1 = a1 + weights[q] * C[cells[q], ACCEL + 1]
-        norm_a = math.sqrt(a0 * a0 + a1 * a1)
-        if moving:
-            d0, d1 = vx / speed, vy / speed
-        else:
-            d0, d1 = a0 / norm_a, a1 / norm_a
-        if not math.isfinite(d0):
-            d0 = 0.0
-        if not math.isfinite(d1):
-            d1 = 0.0
-        cap = 0.0
-        for q in range(4):
-            s0, s1 = C[cells[q], SLOPE], C[cells[q], SLOPE + 1]
-            nz = 1.0 / math.sqrt(1.0 + (s0 * s0 + s1 * s1))
-            sd = s0 * d0 + s1 * d1
-            cap += weights[q] * nz / math.sqrt(1.0 + sd * sd)
-        cap *= P[P_G]
-        f = F[k, MU] * cap
-        if not moving and norm_a <= F[k, MU_S] * cap * (1 + 1e-12):
-            out[0], out[1] = 0.0, 0.0
-        else:
-            out[0], out[1] = a0 - f * d0, a1 - f * d1
-
-    @inline
-    def reanchor(F, I, C, opn, P, k, t, coulomb, a, vv):
-        # Stepper._reanchor, one object: a (2,) and vv (2,) are scratch.
-        forcing(F, I, C, P, k, coulomb, a)
-        rest_speed = P[P_REST]
-        i, j = I[k, IJ], I[k, IJ + 1]
-        moved = False
-        for ax in range(2):
-            x, v = F[k, X + ax], F[k, V + ax]
-            if math.isnan(x):  # out of play (not yet fed, or gone): no motion
-                a[ax] = 0.0
-            size = P[P_SIZE0 + ax]
-            lo, hi = I[k, IJ + ax] * size, (I[k, IJ + ax] + 1) * size
-            if ((x <= lo and not opn[i, j, ax, 0] and v <= rest_speed and a[ax] < 0)
-                    or (x >= hi and not opn[i, j, ax, 1] and v >= -rest_speed
-                        and a[ax] > 0)):
-                a[ax] = 0.0
-                v = 0.0
-            vv[ax] = v
-            if a[ax] != F[k, AA + ax] or v != F[k, V + ax]:
-                moved = True
-        if moved:
-            for ax in range(2):
-                F[k, V + ax] = vv[ax]
-                F[k, XA + ax], F[k, VA + ax], F[k, AA + ax] = F[k, X + ax], vv[ax], a[ax]
-            F[k, TA] = t
-
-    @inline
-    def set_bounds(F, I, C, valley, P, k, coulomb):
-        # Stepper._set_bounds and CoulombStepper's, one object.
-        r = P[P_R]
-        c = cell(I, P, k)
-        for ax in range(2):
-            size = P[P_SIZE0 + ax]
-            lo, hi = I[k, IJ + ax] * size, (I[k, IJ + ax] + 1) * size
-            if not coulomb or r <= 0:
-                F[k, LO + ax], F[k, HI + ax] = lo, hi
-                continue
-            b1 = lo + r if valley[c, ax, 0] else lo
-            b2 = hi - r if valley[c, ax, 1] else hi
-            x, v = F[k, X + ax], F[k, V + ax]
-            up = v > 0 if v != 0 else C[c, ACCEL + ax] >= 0
-            low = b1 > lo and (x < b1 or (x == b1 and not up))
-            high = not low and b2 < hi and (x > b2 or (x == b2 and up))
-            if low:
-                F[k, LO + ax], F[k, HI + ax], I[k, ZONE + ax] = lo, b1, -1
-            elif high:
-                F[k, LO + ax], F[k, HI + ax], I[k, ZONE + ax] = b2, hi, 1
-            else:
-                F[k, LO + ax], F[k, HI + ax], I[k, ZONE + ax] = b1, b2, 0
-
-    @inline
-    def stop_time(F, k):
-        # CoulombStepper._stop_time, one object: absolute time, inf if it does not stop.
-        va0, va1, aa0, aa1, b = F[k, VA], F[k, VA + 1], F[k, AA], F[k, AA + 1], F[k, B]
-        sp = math.sqrt(va0 * va0 + va1 * va1)
-        if not sp > 0:
-            return np.inf
-        ad = (aa0 * va0 + aa1 * va1) / sp
-        if not ad < 0:
-            return np.inf
-        r = sp / -ad
-        bt = b * r
-        if bt < BT_SERIES:
-            s = r * (1 - bt / 2 + bt * bt / 3)
-        else:
-            s = math.log1p(bt) / (b if b > 0 else 1.0)
-        return F[k, TA] + s if math.isfinite(s) else np.inf
-
-    @inline
-    def position(xa, va, aa, b, s):
-        e1, e2, _ = kern(b, s)
-        return xa + va * e1 + aa * e2
-
-    @inline
-    def root(xa, va, aa, b, bound, up, lo_s, hi_s):
-        # closed_form.root, one element.
-        sign = 1.0 if up else -1.0
-        s = 0.5 * (lo_s + hi_s)
-        for _ in range(NEWTON_ITERATIONS):
-            e1, e2, decay = kern(b, s)
-            f = sign * (xa + va * e1 + aa * e2 - bound)
-            df = sign * (va * decay + aa * e1)
-            if f <= 0:
-                lo_s = s
-            if f > 0:
-                hi_s = s
-            newton = s - f / df
-            ok = newton > lo_s and newton < hi_s
-            new = newton if ok else 0.5 * (lo_s + hi_s)
-            a = abs(s)
-            if not (f != 0 and abs(new - s) > 2 * (np.nextafter(a, np.inf) - a)):
-                break
-            s = new
-        return s
-
-    @inline
-    def first_exit(F, k, s0, s1, w0, w1):
-        # closed_form.first_exit, one object: (s, axis, side), s inf if it stays.
-        b = F[k, B]
-        best, best_ax, best_side = np.inf, 0, 0
-        for ax in range(2):
-            xa, va, aa = F[k, XA + ax], F[k, VA + ax], F[k, AA + ax]
-            lo, hi = F[k, LO + ax], F[k, HI + ax]
-            r = -va / aa
-            s_turn = math.log1p(b * r) / b if b > 0 else r
-            if not (r > 0 and math.isfinite(s_turn)):
-                s_turn = np.inf
-            ahead = s_turn > s0
-            sm = min(s_turn, s1) if ahead else s1
-            x1 = position(xa, va, aa, b, sm)
-            x2 = position(xa, va, aa, b, s1)
-            out1 = x1 > hi or x1 < lo
-            out2 = x2 > hi or x2 < lo
-            s_hit, sd = np.inf, 0
-            if out1 or out2:
-                xe = x1 if out1 else x2
-                sd = 1 if xe > hi else 0
-                bound = hi if sd == 1 else lo
-                before = ahead and out1
-                piece_lo = max(0.0 if (before or not math.isfinite(s_turn)) else s_turn, w0)
-                piece_hi = min(s_turn if before else np.inf, w1)
-                s_hit = root(xa, va, aa, b, bound, sd == 1, piece_lo, piece_hi)
-            if ax == 0 or s_hit < best:  # argmin: the first axis on a tie
-                best, best_ax, best_side = s_hit, ax, sd
-        return best, best_ax, best_side
-
-    @inline
-    def reflect(C, c, ax, v):
-        # closed_form.reflect, one object on cell c, in place on v (2,).
-        s0, s1 = C[c, SLOPE], C[c, SLOPE + 1]
-        nn = math.sqrt(s0 * s0 + s1 * s1 + 1.0)
-        n0, n1, n2 = s0 / nn, s1 / nn, 1.0 / nn
-        w0, w1, w2 = v[0], v[1], -(s0 * v[0] + s1 * v[1])
-        en = n0 if ax == 0 else n1
-        u0 = (1.0 if ax == 0 else 0.0) - en * n0
-        u1 = (1.0 if ax == 1 else 0.0) - en * n1
-        u2 = 0.0 - en * n2
-        un = math.sqrt(u0 * u0 + u1 * u1 + u2 * u2)
-        u0, u1, u2 = u0 / un, u1 / un, u2 / un
-        dot = w0 * u0 + w1 * u1 + w2 * u2
-        v[0] = w0 - 2 * dot * u0
-        v[1] = w1 - 2 * dot * u1
-
-    @inline
-    def leaving(I, P, k, ax, sd, xq):
-        if P[P_HAS_EXIT] == 0:
-            return False
-        other = xq[1 - ax]
-        return (I[k, IJ] == int(P[P_REF0]) and I[k, IJ + 1] == int(P[P_REF1])
-                and ax == int(P[P_EXIT_AXIS]) and sd == int(P[P_EXIT_SIDE])
-                and other >= P[P_SPAN0] and other <= P[P_SPAN1])
-
-    @inline
-    def is_in(I, P, k):
-        return I[k, IJ] == int(P[P_REF0]) and I[k, IJ + 1] == int(P[P_REF1])
-
-    @inline
-    def events(F, I, C, crossed, opn, valley, P, counts, entered, k, t0, t1, t_end,
-               coulomb, a, vv, xq, vq):
-        # Stepper._events, one object. Returns whether it crossed the reference cell's edge.
-        tc = t0
-        period = P[P_PERIOD]
-        transition = False
-        for _ in range(int(P[P_MAX_EVENTS])):
-            reanchor(F, I, C, opn, P, k, tc, coulomb, a, vv)
-            ta = F[k, TA]
-            s_hit, ax, sd = first_exit(F, k, tc - ta, t1 - ta, (t_end - period) - ta,
-                                       t_end - ta)
-            rests = False
-            if coulomb:  # coming to rest is an event too
-                s_stop = stop_time(F, k) - ta
-                rests = s_stop <= min(s_hit, t1 - ta)
-                if rests:
-                    s_hit = s_stop
-            if not math.isfinite(s_hit):
-                state(F, k, t1, xq, vq)
-                F[k, X], F[k, X + 1], F[k, V], F[k, V + 1] = xq[0], xq[1], vq[0], vq[1]
-                return transition
-            t_ev = ta + s_hit
-            state(F, k, t_ev, xq, vq)
-            wall = not rests
-            bound = F[k, HI + ax] if sd == 1 else F[k, LO + ax]
-            if wall:
-                xq[ax] = bound
-            i, j = I[k, IJ], I[k, IJ + 1]
-            edge = bound == (I[k, IJ + ax] + sd) * P[P_SIZE0 + ax]
-            crossing = opn[i, j, ax, sd] and wall and edge
-            if wall and edge and not crossing and leaving(I, P, k, ax, sd, xq):
-                F[k, EXIT_TIME] = t_ev
-                for q in range(2):
-                    F[k, X + q], F[k, V + q] = np.nan, 0.0
-                    F[k, XA + q], F[k, VA + q], F[k, AA + q] = np.nan, 0.0, 0.0
-                crossed[I[k, RUN]] = True
-                counts[0] += 1
-                return transition
-            was_in = is_in(I, P, k)
-            if wall and not crossing and edge:
-                reflect(C, cell(I, P, k), ax, vq)
-            if not wall:
-                for q in range(2):
-                    xq[q] = min(max(xq[q], F[k, LO + q]), F[k, HI + q])
-                    vq[q] = 0.0
-            if crossing:
-                I[k, IJ + ax] += 2 * sd - 1
-            now_in = is_in(I, P, k)
-            if was_in != now_in:
-                transition = True
-                entered[k] = now_in
-                if now_in:
-                    F[k, T_ENTRY] = t_ev
-            F[k, X], F[k, X + 1], F[k, V], F[k, V + 1] = xq[0], xq[1], vq[0], vq[1]
-            set_bounds(F, I, C, valley, P, k, coulomb)
-            if crossing:
-                crossed[I[k, RUN]] = True
-            F[k, AA], F[k, AA + 1] = np.nan, np.nan  # re-anchor at the event
-            counts[0] += 1
-            tc = t_ev
-        # Out of events: keep the rest of the interval inside the cell.
-        counts[1] += 1
-        reanchor(F, I, C, opn, P, k, tc, coulomb, a, vv)
-        state(F, k, t1, xq, vq)
-        for q in range(2):
-            size = P[P_SIZE0 + q]
-            F[k, X + q] = min(max(xq[q], I[k, IJ + q] * size), (I[k, IJ + q] + 1) * size)
-            F[k, V + q] = vq[q]
-        return transition
-
-    @jit
-    def advance(F, I, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb):
-        K = F.shape[0]
-        a = np.empty(2)
-        vv = np.empty(2)
-        xq = np.empty(2)
-        vq = np.empty(2)
-        if coulomb:
-            # CoulombStepper.advance: bands moved under a changed surface; sliding objects
-            # re-freeze their friction's direction at every piece.
-            if P[P_R] > 0:
-                for k in range(K):
-                    if stale[k]:
-                        set_bounds(F, I, C, valley, P, k, coulomb)
-                        F[k, AA], F[k, AA + 1] = np.nan, np.nan
-            for k in range(K):
-                if F[k, V] != 0 or F[k, V + 1] != 0:
-                    stale[k] = True
-        for k in range(K):
-            if stale[k]:
-                c = cell(I, P, k)
-                if C[c, ACCEL] != F[k, AA] or C[c, ACCEL + 1] != F[k, AA + 1]:
-                    reanchor(F, I, C, opn, P, k, t0, coulomb, a, vv)
-                stale[k] = False
-        entered = np.zeros(0, np.bool_)
-        transition = False
-        for k in range(K):
-            e1, e2, decay = kern(F[k, B], t1 - F[k, TA])
-            suspect = False
-            for ax in range(2):
-                xa, va, aa = F[k, XA + ax], F[k, VA + ax], F[k, AA + ax]
-                xq[ax] = xa + va * e1 + aa * e2
-                vq[ax] = va * decay + aa * e1
-                if xq[ax] < F[k, LO + ax] or xq[ax] > F[k, HI + ax] \
-                        or F[k, V + ax] * vq[ax] < 0:
-                    suspect = True
-            if coulomb and not suspect:
-                suspect = stop_time(F, k) <= t1
-            if not suspect:
-                F[k, X], F[k, X + 1], F[k, V], F[k, V + 1] = xq[0], xq[1], vq[0], vq[1]
-                continue
-            if entered.size == 0:
-                entered = np.zeros(K, np.bool_)
-            if events(F, I, C, crossed, opn, valley, P, counts, entered, k, t0, t1, t_end,
-                      coulomb, a, vv, xq, vq):
-                transition = True
-        if not transition:
-            return False, np.zeros(0, np.bool_), np.zeros(0, np.bool_)
-        inside = np.empty(K, np.bool_)
-        for k in range(K):
-            inside[k] = is_in(I, P, k)
-        return True, entered, inside
-
-    return advance
+@contextlib.contextmanager
+def _compile_lock(source: str):
+    """An exclusive lock on this machine for compiling ``source``'s kernel (a file in the
+    temporary folder; no lock where ``fcntl`` is missing: numba's cache writes are atomic
+    anyway, the workers would only compile twice)."""
+    try:
+        import fcntl
+    except ImportError:
+        yield
+        return
+    tag = hashlib.sha1(os.path.abspath(source).encode()).hexdigest()[:12]
+    path = os.path.join(tempfile.gettempdir(), f"lsan_mj-kernel-{tag}.lock")
+    with open(path, "a") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)

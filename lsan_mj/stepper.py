@@ -94,7 +94,8 @@ class Stepper:
         self.stale = np.zeros(k, bool)  # anchor may not match the surface
         self.period = period
         self.exit: Exit | None = None  # the reference cell's exit (`simulate` sets it)
-        self._counts = np.zeros(2, np.int64)  # the compiled path's events, overflows
+        # The compiled path's events, overflows, entered (K,), inside (K,).
+        self._counts = np.zeros(2 + 2 * k, np.int64)
         self._p = self._p_exit = None  # its constants (`_params`), for this exit
 
     def hold_out(self, idx: np.ndarray) -> None:
@@ -242,15 +243,18 @@ class Stepper:
         """`advance` by `lsan_mj.kernel` (the same arithmetic, one object at a time)."""
         valley = getattr(self, "valley", _NO_VALLEY)
         counts = self._counts
-        counts[:] = 0
+        counts[:2] = 0
         if self._p is None or self._p_exit is not self.exit:
             self._p, self._p_exit = self._params(), self.exit
-        any_, entered, inside = _kernel.advance(
+        crossed = _kernel.advance(
             self._f, self._i, self._c, self.stale, self.crossed, self.open, valley,
             self._p, counts, float(t0), float(t1), float(t_end), coulomb)
         self.events += int(counts[0])
         self.overflows += int(counts[1])
-        return (entered, inside) if any_ else (None, None)
+        if not crossed:
+            return None, None
+        k = len(self.x)
+        return counts[2:2 + k] != 0, counts[2 + k:] != 0
 
     def _events(self, idx, t0, t1, t_end):
         """Objects ``idx`` from ``t0`` to ``t1`` event by event: cross or bounce, repeat."""
