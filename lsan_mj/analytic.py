@@ -285,9 +285,7 @@ class _Rollout:
             return
         entered, inside = self.stepper.advance(ta, tb, t_end)
         if entered is not None:
-            bsz, nobj = self.bsz, self.nobj
-            self.arrivals.update(self.stepper.t_entry.reshape(bsz, nobj),
-                                 inside.reshape(bsz, nobj), entered=entered.reshape(bsz, nobj))
+            self.arrive(entered, inside)
 
     def control(self, k: int, t0: float) -> np.ndarray:
         """The law at control instant ``k`` (time ``t0``) and its samples: the ``(B,)`` runs
@@ -334,6 +332,8 @@ class _Rollout:
         # Control instants are k * period exactly, however the period is cut; the last
         # period ends at t_final (shorter when the duration is not whole periods).
         t_stop = (k + 1) * period if k < steps - 1 else self.t_final
+        if self.actuator is None and self.stepper.compiled and self.uncut(t_stop):
+            return self.held_period(k, t0, t_stop, changed)
         for p in range(self.pieces):
             ts = t0 + p * dt
             if ts >= t_stop - TIME_EPS:
@@ -349,6 +349,34 @@ class _Rollout:
             elif p == 0 and _any(changed):
                 self.stepper.set_surface(self.heights, np.flatnonzero(changed))
             self.advance(ts, t1, (k + 1) * period)
+
+    def uncut(self, t_stop: float) -> bool:
+        """No spawn instant and no tracker frame before ``t_stop``: `advance` cuts none of
+        the pieces that end by then."""
+        eps = t_stop - TIME_EPS
+        return self.next_spawn() >= eps and not (self.seeing
+                                                 and self.camera.next_capture < eps)
+
+    def held_period(self, k: int, t0: float, t_stop: float, changed: np.ndarray) -> None:
+        """`period_from` under a held surface with nothing to cut at, its pieces in the
+        compiled kernel (`lsan_mj.stepper.Stepper.advance_pieces`: the same pieces, each
+        the same `advance`), back here only to book an entry into the reference cell."""
+        if t0 >= t_stop - TIME_EPS:
+            return
+        if _any(changed):
+            self.stepper.set_surface(self.heights, np.flatnonzero(changed))
+        p, t_end = 0, (k + 1) * self.period
+        while p < self.pieces:
+            p, entered, inside = self.stepper.advance_pieces(
+                t0, self.dt, p, self.pieces, t_stop, t_end, TIME_EPS)
+            if entered is not None:
+                self.arrive(entered, inside)
+
+    def arrive(self, entered: np.ndarray, inside: np.ndarray) -> None:
+        """Book the entries into the reference cell of one `Stepper.advance`."""
+        bsz, nobj = self.bsz, self.nobj
+        self.arrivals.update(self.stepper.t_entry.reshape(bsz, nobj),
+                             inside.reshape(bsz, nobj), entered=entered.reshape(bsz, nobj))
 
     def run(self, progress: Callable[[float], None] | None) -> BatchRollout:
         """The control loop; Ctrl-C midway raises `Interrupted` with what was recorded."""

@@ -51,6 +51,7 @@ class CoulombStepper(Stepper):
     def __init__(self, layout, gravity, b, x, reference, period, *, friction, static_friction,
                  footprint: float = 0.0, kernel: str = "auto"):
         super().__init__(layout, gravity, b, x, reference, period, kernel=kernel)
+        self._coulomb = True
         nobj = self.nobj
         self.mu = self._f[:, _kernel.MU]  # (K,), views into the packed state
         self.mu_s = self._f[:, _kernel.MU_S]

@@ -27,7 +27,7 @@ import tempfile
 
 import numpy as np
 
-__all__ = ["available", "warm_up", "advance", "FORCE_NUMPY_ENV", "ENGINES"]
+__all__ = ["available", "warm_up", "advance", "advance_pieces", "FORCE_NUMPY_ENV", "ENGINES"]
 
 # Columns of F (K, NF): state, anchor, region (lo, hi), per-object constants.
 X, V, XA, VA, AA, LO, HI = 0, 2, 4, 6, 8, 10, 12  # each two columns (axis 0, 1)
@@ -50,7 +50,7 @@ ENGINES = ("auto", "numba", "numpy")
 FORCE_NUMPY_ENV = "LSAN_KERNEL"
 """Environment variable: ``numpy`` makes ``kernel="auto"`` take the numpy path."""
 
-_compiled = None  # the compiled advance, set by `_compile` on first use
+_compiled = _pieces = None  # the compiled functions, set by `_compile` on first use
 
 
 def available() -> bool:
@@ -74,6 +74,19 @@ def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coul
     return _compiled(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb)
 
 
+def advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, t0, dt, p0, pieces, t_stop,
+                   t_end, time_eps, coulomb):
+    """`advance` over pieces ``p0..`` of a control period from ``t0`` (piece ``p`` from
+    ``t0 + p dt`` to the next, the last ending at ``t_end``, none past ``t_stop``: the cuts
+    of `lsan_mj.analytic`), in one call; it stops after the first piece in which an object
+    crossed the reference cell's edge (masks in ``counts`` as `advance`'s). Returns
+    ``(next piece, crossed)``."""
+    if _compiled is None:
+        _compile()
+    return _pieces(F, N, C, stale, crossed, opn, valley, P, counts, t0, dt, p0, pieces,
+                   t_stop, t_end, time_eps, coulomb)
+
+
 def warm_up() -> float:
     """Compile the kernel now, or load it from numba's cache; returns the seconds it took
     (0 when already done in this process). Safe in many processes at once (joblib, Dask
@@ -87,26 +100,28 @@ def warm_up() -> float:
 
 
 def _compile() -> None:
-    global _compiled
+    global _compiled, _pieces
     from lsan_mj import kernel_jit
 
     with _compile_lock(kernel_jit.__file__):
-        _first_call(kernel_jit.advance)  # compiles, or loads numba's cache
-    _compiled = kernel_jit.advance
+        _first_call(kernel_jit.advance, kernel_jit.advance_pieces)  # compiles, or loads
+    _compiled, _pieces = kernel_jit.advance, kernel_jit.advance_pieces
 
 
-def _first_call(fn) -> None:
-    """Call ``fn`` once on a one-object, one-cell stepper (arrays of the types
+def _first_call(fn, pieces) -> None:
+    """Call ``fn`` and ``pieces`` once on a one-object, one-cell stepper (arrays of the types
     `lsan_mj.stepper.Stepper` passes), so numba compiles the one signature it uses."""
     F = np.zeros((1, NF))
     F[:, HI:HI + 2] = 1.0
     N = np.zeros((1, NI), np.int64)
     P = np.zeros(NP)
     P[[P_PERIOD, P_SIZE0, P_SIZE1, P_M, P_MAX_EVENTS]] = 1.0
+    arrays = (F, N, np.zeros((1, NC)), np.ones(1, np.bool_), np.zeros(1, np.bool_),
+              np.zeros((1, 1, 2, 2), np.bool_), np.zeros((1, 2, 2), np.bool_), P,
+              np.zeros(4, np.int64))
     for coulomb in (False, True):
-        fn(F, N, np.zeros((1, NC)), np.ones(1, np.bool_), np.zeros(1, np.bool_),
-           np.zeros((1, 1, 2, 2), np.bool_), np.zeros((1, 2, 2), np.bool_), P,
-           np.zeros(4, np.int64), 0.0, 1.0, 1.0, coulomb)
+        fn(*arrays, 0.0, 1.0, 1.0, coulomb)
+        pieces(*arrays, 1.0, 0.5, 0, 2, 2.0, 2.0, 1e-9, coulomb)
 
 
 @contextlib.contextmanager

@@ -406,3 +406,24 @@ def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coul
             inside[k] = is_in(N, P, k)
     return transition
 
+
+
+@_jit
+def advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, t0, dt, p0, pieces,
+                   t_stop, t_end, time_eps, coulomb):
+    # Pieces p0.. of a control period from t0 under a held surface, cut as
+    # analytic._Rollout.period_from cuts them (piece p: [t0 + p dt, min(nominal, t_stop)],
+    # the last one's nominal end t_end), each one `advance`. Stops after the first piece
+    # in which an object crossed the reference cell's edge (its masks then in counts).
+    # Returns (the next piece, pieces when done; whether it stopped on a crossing).
+    for p in range(p0, pieces):
+        ts = t0 + p * dt
+        if ts >= t_stop - time_eps:
+            break
+        nominal = t_end if p == pieces - 1 else t0 + (p + 1) * dt
+        t1 = min(nominal, t_stop)
+        if t1 <= ts:
+            continue
+        if advance(F, N, C, stale, crossed, opn, valley, P, counts, ts, t1, t_end, coulomb):
+            return p + 1, True
+    return pieces, False

@@ -97,6 +97,7 @@ class Stepper:
         # The compiled path's events, overflows, entered (K,), inside (K,).
         self._counts = np.zeros(2 + 2 * k, np.int64)
         self._p = self._p_exit = None  # its constants (`_params`), for this exit
+        self._coulomb = False  # the compiled path's Coulomb option (`CoulombStepper`)
 
     def hold_out(self, idx: np.ndarray) -> None:
         """Take objects ``idx`` out of play (not yet fed): NaN position, no motion, as
@@ -255,6 +256,28 @@ class Stepper:
             return None, None
         k = len(self.x)
         return counts[2:2 + k] != 0, counts[2 + k:] != 0
+
+    def advance_pieces(self, t0: float, dt: float, p0: int, pieces: int, t_stop: float,
+                       t_end: float, time_eps: float):
+        """The compiled path only (``compiled``): `advance` over pieces ``p0..`` of the
+        period ending at ``t_end`` under a held surface, cut as `lsan_mj.analytic` cuts
+        them (`lsan_mj.kernel.advance_pieces`), up to the first piece in which an object
+        crossed the reference cell's edge. Returns ``(next piece, entered, inside)``,
+        the masks as `advance`'s."""
+        counts = self._counts
+        counts[:2] = 0
+        if self._p is None or self._p_exit is not self.exit:
+            self._p, self._p_exit = self._params(), self.exit
+        p, crossed = _kernel.advance_pieces(
+            self._f, self._i, self._c, self.stale, self.crossed, self.open,
+            getattr(self, "valley", _NO_VALLEY), self._p, counts, float(t0), float(dt),
+            p0, pieces, float(t_stop), float(t_end), time_eps, self._coulomb)
+        self.events += int(counts[0])
+        self.overflows += int(counts[1])
+        if not crossed:
+            return p, None, None
+        k = len(self.x)
+        return p, counts[2:2 + k] != 0, counts[2 + k:] != 0
 
     def _events(self, idx, t0, t1, t_end):
         """Objects ``idx`` from ``t0`` to ``t1`` event by event: cross or bounce, repeat."""
