@@ -379,8 +379,14 @@ def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coul
     transition = False
     entered = counts[2:2 + K]
     cleared = False
+    last_b, last_s, e1, e2, decay = np.nan, np.nan, 0.0, 0.0, 0.0
     for k in range(K):
-        e1, e2, decay = kern(F[k, B], t1 - F[k, TA])
+        # Objects anchored together (a run's, after its surface changed) share b and the
+        # time since the anchor: their kernels once (the same numbers, not recomputed).
+        s = t1 - F[k, TA]
+        if F[k, B] != last_b or s != last_s:
+            last_b, last_s = F[k, B], s
+            e1, e2, decay = kern(last_b, s)
         suspect = False
         for ax in range(2):
             xa, va, aa = F[k, XA + ax], F[k, VA + ax], F[k, AA + ax]

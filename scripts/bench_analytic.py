@@ -147,8 +147,8 @@ def _figures(m: dict) -> list[benchlib.Figure]:
           how.format(sh["repeat"], sh["numpy"], sh["numba"] / sh["numpy"])),
         F(f"{head}, batch of {m['batch_size']}, {bt['duration']:.0f} s", bt["numba"] / 1e6,
           "M object-steps/s", 20, True,
-          how.format(bt["repeat"], bt["numpy"] / 1e6, bt["numba"] / bt["numpy"])
-          .replace("/s there", " M/s there")),
+          f"best of {bt['repeat']} interleaved with the numpy path ({bt['numpy'] / 1e6:.2f} "
+          f"M/s there: {bt['numba'] / bt['numpy']:.1f}x)"),
         F(f"{head}, one integration piece (max_step 1e-6 s)", pc["numba"] * 1e6, "us", 5,
           False, f"numpy path {pc['numpy'] * 1e6:.1f} us: {pc['numpy'] / pc['numba']:.1f}x"),
         F("analytic kernel, first-call compile (fresh process, empty numba cache)",
