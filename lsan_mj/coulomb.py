@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lsan_mj import kernel as _kernel
+from lsan_mj import packed
 from lsan_mj.closed_form import BT_SERIES
 from lsan_mj.stepper import Stepper
 
@@ -53,8 +53,8 @@ class CoulombStepper(Stepper):
         super().__init__(layout, gravity, b, x, reference, period, kernel=kernel)
         self._coulomb = True
         nobj = self.nobj
-        self.mu = self._f[:, _kernel.MU]  # (K,), views into the packed state
-        self.mu_s = self._f[:, _kernel.MU_S]
+        self.mu = self._f[:, packed.MU]  # (K,), views into the packed state
+        self.mu_s = self._f[:, packed.MU_S]
         self.mu[:] = np.repeat(np.asarray(friction, float), nobj)
         self.mu_s[:] = np.repeat(np.asarray(static_friction, float), nobj)
         if (self.mu < 0).any() or (self.mu_s < self.mu).any():
@@ -64,7 +64,7 @@ class CoulombStepper(Stepper):
         # Half length of a flat object's face, m, at most half a cell.
         self.r = min(float(footprint), 0.5 * min(layout.cell_size))
         # per axis: -1/+1 in the low/high band, 0 (a view into the packed state)
-        self.zone = self._i[:, _kernel.ZONE:_kernel.ZONE + 2]
+        self.zone = self._i[:, packed.ZONE:packed.ZONE + 2]
         # valley[cell, axis, side]: the fold on that side of the cell is a valley (concave)
         # towards an existing neighbour.
         self.valley = np.zeros((len(self.accel), 2, 2), bool)

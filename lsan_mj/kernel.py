@@ -10,8 +10,8 @@ What the profile of ``scripts/bench_analytic.py`` showed: `Stepper._events` with
 
 The stepper's per-object state lives in a few packed arrays (one numba call per advance
 costs ~0.2 us per argument): ``F (K, NF)`` floats, ``N (K, NI)`` ints, ``C (cells, 4)``
-per cell of every run, the columns named below; `lsan_mj.stepper.Stepper` keeps its named
-views (``x``, ``v``, ...) into them, so the numpy path and this one share one state.
+per cell of every run, the columns named in `lsan_mj.packed`; `lsan_mj.stepper.Stepper`
+keeps its named views (``x``, ``v``, ...) into them, so both paths share one state.
 
 `available()` says whether numba imports; compiled code is cached on disk (``cache=True``,
 numba's ``__pycache__`` or ``NUMBA_CACHE_DIR``): `warm_up` fills the cache before a pool
@@ -27,23 +27,9 @@ import tempfile
 
 import numpy as np
 
-__all__ = ["available", "warm_up", "advance", "advance_pieces", "FORCE_NUMPY_ENV", "ENGINES"]
+from lsan_mj.packed import HI, NC, NF, NI, NP, P_M, P_MAX_EVENTS, P_PERIOD, P_SIZE0, P_SIZE1
 
-# Columns of F (K, NF): state, anchor, region (lo, hi), per-object constants.
-X, V, XA, VA, AA, LO, HI = 0, 2, 4, 6, 8, 10, 12  # each two columns (axis 0, 1)
-B, TA, T_ENTRY, EXIT_TIME, MU, MU_S = 14, 15, 16, 17, 18, 19
-NF = 20
-# Columns of N (K, NI): the cell (i, j), the Coulomb footprint zone per axis, the run's
-# first cell in the per-cell arrays, the run.
-IJ, ZONE, CELL_OFFSET, RUN = 0, 2, 4, 5
-NI = 6
-# Columns of C (cells, 4): gravity's horizontal acceleration, the slope (DZ1/W, DZ2/L).
-ACCEL, SLOPE = 0, 2
-NC = 4
-# P (NP,): constants of a stepper.
-(P_PERIOD, P_SIZE0, P_SIZE1, P_REF0, P_REF1, P_M, P_HAS_EXIT, P_EXIT_AXIS, P_EXIT_SIDE,
- P_SPAN0, P_SPAN1, P_G, P_R, P_REST, P_MAX_EVENTS) = range(15)
-NP = 15
+__all__ = ["available", "warm_up", "advance", "advance_pieces", "FORCE_NUMPY_ENV", "ENGINES"]
 
 ENGINES = ("auto", "numba", "numpy")
 """``kernel=`` of `lsan_mj.analytic.simulate`: numba when it imports (auto), or one path."""

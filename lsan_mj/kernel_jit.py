@@ -12,7 +12,7 @@ import numba
 import numpy as np
 
 from lsan_mj.closed_form import BT_SERIES, NEWTON_ITERATIONS
-from lsan_mj.kernel import (
+from lsan_mj.packed import (
     AA,
     ACCEL,
     CELL_OFFSET,

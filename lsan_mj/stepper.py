@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from lsan_mj import kernel as _kernel
-from lsan_mj import kinematics
+from lsan_mj import kinematics, packed
 from lsan_mj.closed_form import first_exit, kernels, reflect
 from lsan_mj.exits import Exit
 from lsan_mj.layout import Layout
@@ -54,17 +54,17 @@ class Stepper:
         k = bsz * nobj
         # Per-object state in packed arrays (`lsan_mj.kernel`'s columns); the names below
         # are views into them, shared by the numpy path and the compiled one.
-        self._f = np.zeros((k, _kernel.NF))
-        self._i = np.zeros((k, _kernel.NI), np.int64)
+        self._f = np.zeros((k, packed.NF))
+        self._i = np.zeros((k, packed.NI), np.int64)
         f, i = self._f, self._i
-        self.x, self.v = f[:, _kernel.X:_kernel.X + 2], f[:, _kernel.V:_kernel.V + 2]
-        self.xa, self.va = f[:, _kernel.XA:_kernel.XA + 2], f[:, _kernel.VA:_kernel.VA + 2]
-        self.aa = f[:, _kernel.AA:_kernel.AA + 2]
-        self.lo, self.hi = f[:, _kernel.LO:_kernel.LO + 2], f[:, _kernel.HI:_kernel.HI + 2]
-        self.b, self.ta = f[:, _kernel.B], f[:, _kernel.TA]  # (K,) 1/s; s
-        self.t_entry = f[:, _kernel.T_ENTRY]  # time of the last entry into the reference cell
-        self.exit_time = f[:, _kernel.EXIT_TIME]  # s, when each object left; NaN: not
-        self.ij = i[:, _kernel.IJ:_kernel.IJ + 2]
+        self.x, self.v = f[:, packed.X:packed.X + 2], f[:, packed.V:packed.V + 2]
+        self.xa, self.va = f[:, packed.XA:packed.XA + 2], f[:, packed.VA:packed.VA + 2]
+        self.aa = f[:, packed.AA:packed.AA + 2]
+        self.lo, self.hi = f[:, packed.LO:packed.LO + 2], f[:, packed.HI:packed.HI + 2]
+        self.b, self.ta = f[:, packed.B], f[:, packed.TA]  # (K,) 1/s; s
+        self.t_entry = f[:, packed.T_ENTRY]  # time of the last entry into the reference cell
+        self.exit_time = f[:, packed.EXIT_TIME]  # s, when each object left; NaN: not
+        self.ij = i[:, packed.IJ:packed.IJ + 2]
         self.b[:] = np.repeat(b, nobj)  # per object
         self.size = np.array(layout.cell_size)
         self.x[:] = x.reshape(-1, 2)  # (K, 2) state at the current time
@@ -84,13 +84,13 @@ class Stepper:
         self.open[..., 0, 1] = mask[2:, 1:-1]
         self.open[..., 1, 0] = mask[1:-1, :-2]
         self.open[..., 1, 1] = mask[1:-1, 2:]
-        self.run_of = i[:, _kernel.RUN]
+        self.run_of = i[:, packed.RUN]
         self.run_of[:] = np.arange(k) // nobj
-        self.cell_offset = i[:, _kernel.CELL_OFFSET]
+        self.cell_offset = i[:, packed.CELL_OFFSET]
         self.cell_offset[:] = self.run_of * (n * m)
-        self._c = np.zeros((bsz * n * m, _kernel.NC))  # per cell of every run
-        self.accel = self._c[:, _kernel.ACCEL:_kernel.ACCEL + 2]  # m/s^2
-        self.slope = self._c[:, _kernel.SLOPE:_kernel.SLOPE + 2]  # (DZ1/W, DZ2/L)
+        self._c = np.zeros((bsz * n * m, packed.NC))  # per cell of every run
+        self.accel = self._c[:, packed.ACCEL:packed.ACCEL + 2]  # m/s^2
+        self.slope = self._c[:, packed.SLOPE:packed.SLOPE + 2]  # (DZ1/W, DZ2/L)
         self.stale = np.zeros(k, bool)  # anchor may not match the surface
         self.period = period
         self.exit: Exit | None = None  # the reference cell's exit (`simulate` sets it)
@@ -124,10 +124,10 @@ class Stepper:
         dz1, dz2 = kinematics.drops(heights[rows])
         theta, phi = kinematics.tilt(dz1, dz2, lay.cell_size)
         cells = lay.n * lay.m
-        per_run = self._c.reshape(-1, cells, _kernel.NC)  # a view: the runs' cells
-        per_run[rows, :, _kernel.ACCEL:_kernel.ACCEL + 2] = kinematics.eom(
+        per_run = self._c.reshape(-1, cells, packed.NC)  # a view: the runs' cells
+        per_run[rows, :, packed.ACCEL:packed.ACCEL + 2] = kinematics.eom(
             theta, phi, gravity=self.g).reshape(-1, cells, 2)
-        per_run[rows, :, _kernel.SLOPE:_kernel.SLOPE + 2] = np.stack(
+        per_run[rows, :, packed.SLOPE:packed.SLOPE + 2] = np.stack(
             [dz1 / lay.width, dz2 / lay.length], -1).reshape(-1, cells, 2)
         self.stale.reshape(-1, self.nobj)[rows] = True
 
@@ -224,20 +224,20 @@ class Stepper:
 
     def _params(self) -> np.ndarray:
         """The constants `lsan_mj.kernel` reads (``P``), from this stepper's settings."""
-        p = np.zeros(_kernel.NP)
+        p = np.zeros(packed.NP)
         ex = self.exit
-        p[_kernel.P_PERIOD] = self.period
-        p[_kernel.P_SIZE0], p[_kernel.P_SIZE1] = self.size
-        p[_kernel.P_REF0], p[_kernel.P_REF1] = self.ref
-        p[_kernel.P_M] = self.layout.m
+        p[packed.P_PERIOD] = self.period
+        p[packed.P_SIZE0], p[packed.P_SIZE1] = self.size
+        p[packed.P_REF0], p[packed.P_REF1] = self.ref
+        p[packed.P_M] = self.layout.m
         if ex is not None:
-            p[_kernel.P_HAS_EXIT], p[_kernel.P_EXIT_AXIS], p[_kernel.P_EXIT_SIDE] = \
+            p[packed.P_HAS_EXIT], p[packed.P_EXIT_AXIS], p[packed.P_EXIT_SIDE] = \
                 1, ex.axis, ex.side
-            p[_kernel.P_SPAN0], p[_kernel.P_SPAN1] = ex.span
-        p[_kernel.P_G] = self.g
-        p[_kernel.P_R] = getattr(self, "r", 0.0)
-        p[_kernel.P_REST] = REST_SPEED
-        p[_kernel.P_MAX_EVENTS] = MAX_EVENTS
+            p[packed.P_SPAN0], p[packed.P_SPAN1] = ex.span
+        p[packed.P_G] = self.g
+        p[packed.P_R] = getattr(self, "r", 0.0)
+        p[packed.P_REST] = REST_SPEED
+        p[packed.P_MAX_EVENTS] = MAX_EVENTS
         return p
 
     def _advance_compiled(self, t0, t1, t_end, *, coulomb: bool):
