@@ -48,10 +48,11 @@ class CoulombStepper(Stepper):
     """`lsan_mj.stepper.Stepper` with Coulomb friction ``friction (B,)`` (sliding, mu)
     and a static threshold ``static_friction (B,)`` (mu_s >= mu); see the module doc."""
 
+    _coulomb = True
+
     def __init__(self, layout, gravity, b, x, reference, period, *, friction, static_friction,
                  footprint: float = 0.0, kernel: str = "auto"):
         super().__init__(layout, gravity, b, x, reference, period, kernel=kernel)
-        self._coulomb = True
         nobj = self.nobj
         self.mu = self._f[:, packed.MU]  # (K,), views into the packed state
         self.mu_s = self._f[:, packed.MU_S]
@@ -152,7 +153,7 @@ class CoulombStepper(Stepper):
 
     def advance(self, t0: float, t1: float, t_end: float):
         if self.compiled:
-            return self._advance_compiled(t0, t1, t_end, coulomb=True)
+            return self._advance_compiled(t0, t1, t_end)
         if self.r > 0 and self.stale.any():
             # The surface changed under these: their folds' bands moved; anchor them anew.
             st = np.flatnonzero(self.stale)

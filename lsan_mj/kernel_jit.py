@@ -49,12 +49,12 @@ from lsan_mj.packed import (
 )
 
 # error_model="numpy": a division by zero gives inf / nan, as in the numpy oracle.
-_jit = numba.njit(cache=True, nogil=True, error_model="numpy")
-_inline = numba.njit(cache=True, error_model="numpy")
+_jit = numba.njit(cache=True, nogil=True, error_model="numpy")  # the entry points
+_njit = numba.njit(cache=True, error_model="numpy")  # the steps, called from the entry points
 
 
 
-@_inline
+@_njit
 def kern(b, t):
     # closed_form.kernels, one element.
     bt = b * t
@@ -67,11 +67,13 @@ def kern(b, t):
         e2 = (t - e1) / b
     return e1, e2, decay
 
-@_inline
+
+@_njit
 def cell(N, P, k):
     return N[k, CELL_OFFSET] + N[k, IJ] * int(P[P_M]) + N[k, IJ + 1]
 
-@_inline
+
+@_njit
 def state(F, k, t, out_x, out_v):
     e1, e2, decay = kern(F[k, B], t - F[k, TA])
     for a in range(2):
@@ -79,7 +81,8 @@ def state(F, k, t, out_x, out_v):
         out_x[a] = xa + va * e1 + aa * e2
         out_v[a] = va * decay + aa * e1
 
-@_inline
+
+@_njit
 def forcing(F, N, C, P, k, coulomb, out):
     c = cell(N, P, k)
     if not coulomb:
@@ -122,7 +125,8 @@ def forcing(F, N, C, P, k, coulomb, out):
     else:
         out[0], out[1] = a0 - f * d0, a1 - f * d1
 
-@_inline
+
+@_njit
 def reanchor(F, N, C, opn, P, k, t, coulomb, a, vv):
     # Stepper._reanchor, one object: a (2,) and vv (2,) are scratch.
     forcing(F, N, C, P, k, coulomb, a)
@@ -149,7 +153,8 @@ def reanchor(F, N, C, opn, P, k, t, coulomb, a, vv):
             F[k, XA + ax], F[k, VA + ax], F[k, AA + ax] = F[k, X + ax], vv[ax], a[ax]
         F[k, TA] = t
 
-@_inline
+
+@_njit
 def set_bounds(F, N, C, valley, P, k, coulomb):
     # Stepper._set_bounds and CoulombStepper's, one object.
     r = P[P_R]
@@ -173,7 +178,8 @@ def set_bounds(F, N, C, valley, P, k, coulomb):
         else:
             F[k, LO + ax], F[k, HI + ax], N[k, ZONE + ax] = b1, b2, 0
 
-@_inline
+
+@_njit
 def stop_time(F, k):
     # CoulombStepper._stop_time, one object: absolute time, inf if it does not stop.
     va0, va1, aa0, aa1, b = F[k, VA], F[k, VA + 1], F[k, AA], F[k, AA + 1], F[k, B]
@@ -191,12 +197,14 @@ def stop_time(F, k):
         s = math.log1p(bt) / (b if b > 0 else 1.0)
     return F[k, TA] + s if math.isfinite(s) else np.inf
 
-@_inline
+
+@_njit
 def position(xa, va, aa, b, s):
     e1, e2, _ = kern(b, s)
     return xa + va * e1 + aa * e2
 
-@_inline
+
+@_njit
 def root(xa, va, aa, b, bound, up, lo_s, hi_s):
     # closed_form.root, one element.
     sign = 1.0 if up else -1.0
@@ -218,7 +226,8 @@ def root(xa, va, aa, b, bound, up, lo_s, hi_s):
         s = new
     return s
 
-@_inline
+
+@_njit
 def first_exit(F, k, s0, s1, w0, w1):
     # closed_form.first_exit, one object: (s, axis, side), s inf if it stays.
     b = F[k, B]
@@ -249,7 +258,8 @@ def first_exit(F, k, s0, s1, w0, w1):
             best, best_ax, best_side = s_hit, ax, sd
     return best, best_ax, best_side
 
-@_inline
+
+@_njit
 def reflect(C, c, ax, v):
     # closed_form.reflect, one object on cell c, in place on v (2,).
     s0, s1 = C[c, SLOPE], C[c, SLOPE + 1]
@@ -266,7 +276,8 @@ def reflect(C, c, ax, v):
     v[0] = w0 - 2 * dot * u0
     v[1] = w1 - 2 * dot * u1
 
-@_inline
+
+@_njit
 def leaving(N, P, k, ax, sd, xq):
     if P[P_HAS_EXIT] == 0:
         return False
@@ -275,11 +286,13 @@ def leaving(N, P, k, ax, sd, xq):
             and ax == int(P[P_EXIT_AXIS]) and sd == int(P[P_EXIT_SIDE])
             and other >= P[P_SPAN0] and other <= P[P_SPAN1])
 
-@_inline
+
+@_njit
 def is_in(N, P, k):
     return N[k, IJ] == int(P[P_REF0]) and N[k, IJ + 1] == int(P[P_REF1])
 
-@_inline
+
+@_njit
 def events(F, N, C, crossed, opn, valley, P, counts, entered, k, t0, t1, t_end,
            coulomb, a, vv, xq, vq):
     # Stepper._events, one object. Returns whether it crossed the reference cell's edge.
@@ -349,6 +362,7 @@ def events(F, N, C, crossed, opn, valley, P, counts, entered, k, t0, t1, t_end,
         F[k, X + q] = min(max(xq[q], N[k, IJ + q] * size), (N[k, IJ + q] + 1) * size)
         F[k, V + q] = vq[q]
     return transition
+
 
 @_jit
 def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb):

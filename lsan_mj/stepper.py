@@ -37,6 +37,8 @@ class Stepper:
     object changes.
     """
 
+    _coulomb = False  # the compiled kernel's Coulomb option (`CoulombStepper`: True)
+
     def __init__(self, layout: Layout, gravity: float, b: np.ndarray, x: np.ndarray,
                  reference: tuple[int, int], period: float, *, kernel: str = "auto"):
         """``b (B,)`` viscous friction of each run, ``x (B, N, 2)`` initial positions;
@@ -97,7 +99,8 @@ class Stepper:
         # The compiled path's events, overflows, entered (K,), inside (K,).
         self._counts = np.zeros(2 + 2 * k, np.int64)
         self._p = self._p_exit = None  # its constants (`_params`), for this exit
-        self._coulomb = False  # the compiled path's Coulomb option (`CoulombStepper`)
+        self.r = 0.0  # m, the objects' footprint (`lsan_mj.coulomb`): point masses
+        self.valley = _NO_VALLEY  # the footprint's folds (`lsan_mj.coulomb`): none
 
     def hold_out(self, idx: np.ndarray) -> None:
         """Take objects ``idx`` out of play (not yet fed): NaN position, no motion, as
@@ -198,7 +201,7 @@ class Stepper:
         ``(None, None)`` when no object crossed the reference cell's edge.
         """
         if self.compiled:
-            return self._advance_compiled(t0, t1, t_end, coulomb=False)
+            return self._advance_compiled(t0, t1, t_end)
         # Fast path: re-anchor where the surface changed, jump to t1; objects whose jump
         # may leave the cell (end outside, or a turning point in between) take `_events`.
         if _any(self.stale):
@@ -235,27 +238,15 @@ class Stepper:
                 1, ex.axis, ex.side
             p[packed.P_SPAN0], p[packed.P_SPAN1] = ex.span
         p[packed.P_G] = self.g
-        p[packed.P_R] = getattr(self, "r", 0.0)
+        p[packed.P_R] = self.r
         p[packed.P_REST] = REST_SPEED
         p[packed.P_MAX_EVENTS] = MAX_EVENTS
         return p
 
-    def _advance_compiled(self, t0, t1, t_end, *, coulomb: bool):
+    def _advance_compiled(self, t0, t1, t_end):
         """`advance` by `lsan_mj.kernel` (the same arithmetic, one object at a time)."""
-        valley = getattr(self, "valley", _NO_VALLEY)
-        counts = self._counts
-        counts[:2] = 0
-        if self._p is None or self._p_exit is not self.exit:
-            self._p, self._p_exit = self._params(), self.exit
-        crossed = _kernel.advance(
-            self._f, self._i, self._c, self.stale, self.crossed, self.open, valley,
-            self._p, counts, float(t0), float(t1), float(t_end), coulomb)
-        self.events += int(counts[0])
-        self.overflows += int(counts[1])
-        if not crossed:
-            return None, None
-        k = len(self.x)
-        return counts[2:2 + k] != 0, counts[2 + k:] != 0
+        crossed = self._call(_kernel.advance, float(t0), float(t1), float(t_end))
+        return self._masks() if crossed else (None, None)
 
     def advance_pieces(self, t0: float, dt: float, p0: int, pieces: int, t_stop: float,
                        t_end: float, time_eps: float):
@@ -264,20 +255,26 @@ class Stepper:
         them (`lsan_mj.kernel.advance_pieces`), up to the first piece in which an object
         crossed the reference cell's edge. Returns ``(next piece, entered, inside)``,
         the masks as `advance`'s."""
+        p, crossed = self._call(_kernel.advance_pieces, float(t0), float(dt), p0, pieces,
+                                float(t_stop), float(t_end), time_eps)
+        return (p, *self._masks()) if crossed else (p, None, None)
+
+    def _call(self, fn, *times):
+        """``fn`` (`lsan_mj.kernel`) on the packed state; counts its events."""
         counts = self._counts
         counts[:2] = 0
         if self._p is None or self._p_exit is not self.exit:
             self._p, self._p_exit = self._params(), self.exit
-        p, crossed = _kernel.advance_pieces(
-            self._f, self._i, self._c, self.stale, self.crossed, self.open,
-            getattr(self, "valley", _NO_VALLEY), self._p, counts, float(t0), float(dt),
-            p0, pieces, float(t_stop), float(t_end), time_eps, self._coulomb)
+        out = fn(self._f, self._i, self._c, self.stale, self.crossed, self.open,
+                 self.valley, self._p, counts, *times, self._coulomb)
         self.events += int(counts[0])
         self.overflows += int(counts[1])
-        if not crossed:
-            return p, None, None
-        k = len(self.x)
-        return p, counts[2:2 + k] != 0, counts[2 + k:] != 0
+        return out
+
+    def _masks(self):
+        """The kernel's entered and inside masks ``(K,)`` of its last call."""
+        k, counts = len(self.x), self._counts
+        return counts[2:2 + k] != 0, counts[2 + k:] != 0
 
     def _events(self, idx, t0, t1, t_end):
         """Objects ``idx`` from ``t0`` to ``t1`` event by event: cross or bounce, repeat."""
