@@ -13,7 +13,7 @@ costs ~0.2 us per argument): ``F (K, NF)`` floats, ``N (K, NI)`` ints, ``C (cell
 per cell of every run, the columns named in `lsan_mj.packed`; `lsan_mj.stepper.Stepper`
 keeps its named views (``x``, ``v``, ...) into them, so both paths share one state.
 
-`available()` says whether numba imports; compiled code is cached on disk (``cache=True``,
+`compiles(kernel)` says which path a stepper takes; compiled code is cached on disk (``cache=True``,
 numba's ``__pycache__`` or ``NUMBA_CACHE_DIR``): `warm_up` fills the cache before a pool
 fans out (docs/analytic.md#the-compiled-kernel).
 """
@@ -29,25 +29,40 @@ import numpy as np
 
 from lsan_mj.packed import HI, NC, NF, NI, NP, P_M, P_MAX_EVENTS, P_PERIOD, P_SIZE0, P_SIZE1
 
-__all__ = ["available", "warm_up", "advance", "advance_pieces", "FORCE_NUMPY_ENV", "ENGINES"]
+__all__ = ["available", "compiles", "warm_up", "advance", "advance_pieces", "FORCE_NUMPY_ENV",
+           "ENGINES"]
 
 ENGINES = ("auto", "numba", "numpy")
 """``kernel=`` of `lsan_mj.analytic.simulate`: numba when it imports (auto), or one path."""
 FORCE_NUMPY_ENV = "LSAN_KERNEL"
-"""Environment variable: ``numpy`` makes ``kernel="auto"`` take the numpy path."""
+"""Environment variable: what ``kernel="auto"`` means (``numpy``: the oracle, for any
+command); unset or ``auto``: numba when it imports."""
 
 _compiled = _pieces = None  # the compiled functions, set by `_compile` on first use
 
 
 def available() -> bool:
-    """Whether numba imports here (then ``kernel="auto"`` compiles the engine)."""
-    if os.environ.get(FORCE_NUMPY_ENV, "") == "numpy":
-        return False
+    """Whether numba imports here."""
     try:
         import numba  # noqa: F401
     except ImportError:
         return False
     return True
+
+
+def compiles(kernel: str) -> bool:
+    """Whether ``kernel`` (one of `ENGINES`) runs compiled: ``"auto"`` does where numba
+    imports, unless the environment variable `FORCE_NUMPY_ENV` says ``numpy``. Raises
+    `ValueError` for another value, or for ``"numba"`` without numba."""
+    if kernel == "auto":
+        kernel = os.environ.get(FORCE_NUMPY_ENV) or "auto"
+        if kernel not in ENGINES:
+            raise ValueError(f"{FORCE_NUMPY_ENV}={kernel!r}: must be one of {ENGINES}")
+    elif kernel not in ENGINES:
+        raise ValueError(f"kernel must be one of {ENGINES}, got {kernel!r}")
+    if kernel == "numba" and not available():
+        raise ValueError("kernel='numba' needs numba (pip install 'lsan-mj[fast]')")
+    return kernel == "numba" or (kernel == "auto" and available())
 
 
 def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb):

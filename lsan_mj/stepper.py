@@ -44,11 +44,7 @@ class Stepper:
         """``b (B,)`` viscous friction of each run, ``x (B, N, 2)`` initial positions;
         ``kernel``: ``"auto"`` (numba when it imports, `lsan_mj.kernel`), ``"numba"`` or
         ``"numpy"`` (this module's code, the oracle)."""
-        if kernel not in _kernel.ENGINES:
-            raise ValueError(f"kernel must be one of {_kernel.ENGINES}, got {kernel!r}")
-        if kernel == "numba" and not _kernel.available():
-            raise ValueError("kernel='numba' needs numba (pip install 'lsan-mj[fast]')")
-        self.compiled = kernel == "numba" or (kernel == "auto" and _kernel.available())
+        self.compiled = _kernel.compiles(kernel)  # ValueError for a bad kernel
         self.layout = layout
         self.g = gravity
         bsz, nobj, _ = x.shape

@@ -116,15 +116,22 @@ def test_a_feed_agrees():
     assert fast.summary["delivered"] == slow.summary["delivered"] > 0
 
 
-def test_auto_picks_the_compiled_kernel_and_a_bad_kernel_is_refused():
+def test_auto_picks_the_compiled_kernel_and_a_bad_kernel_is_refused(monkeypatch):
     lay = Layout.grid(1, 1)
     x = np.array([[[0.5, 0.5]]])
-    assert analytic.make_stepper(lay, 9.81, np.ones(1), x, (0, 0), 0.05).compiled
-    assert not analytic.make_stepper(lay, 9.81, np.ones(1), x, (0, 0), 0.05,
-                                     kernel="numpy").compiled
+
+    def compiled(**kw):
+        return analytic.make_stepper(lay, 9.81, np.ones(1), x, (0, 0), 0.05, **kw).compiled
+
+    assert compiled() and compiled(kernel="numba") and not compiled(kernel="numpy")
     with pytest.raises(ValueError, match=r"kernel must be one of \('auto', 'numba', "
                                          r"'numpy'\), got 'cuda'"):
-        analytic.make_stepper(lay, 9.81, np.ones(1), x, (0, 0), 0.05, kernel="cuda")
+        compiled(kernel="cuda")
+    monkeypatch.setenv("LSAN_KERNEL", "numpy")  # the oracle for any command
+    assert not compiled() and compiled(kernel="numba")
+    monkeypatch.setenv("LSAN_KERNEL", "fast")
+    with pytest.raises(ValueError, match=r"LSAN_KERNEL='fast': must be one of \('auto', "):
+        compiled()
 
 
 _BLOCKED = """
