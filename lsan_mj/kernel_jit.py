@@ -232,6 +232,7 @@ def first_exit(F, k, s0, s1, w0, w1):
     # closed_form.first_exit, one object: (s, axis, side), s inf if it stays.
     b = F[k, B]
     best, best_ax, best_side = np.inf, 0, 0
+    f1, f2, _ = kern(b, s1)  # the kernels at s1, both axes' (the same numbers once)
     for ax in range(2):
         xa, va, aa = F[k, XA + ax], F[k, VA + ax], F[k, AA + ax]
         lo, hi = F[k, LO + ax], F[k, HI + ax]
@@ -241,8 +242,8 @@ def first_exit(F, k, s0, s1, w0, w1):
             s_turn = np.inf
         ahead = s_turn > s0
         sm = min(s_turn, s1) if ahead else s1
-        x1 = position(xa, va, aa, b, sm)
-        x2 = position(xa, va, aa, b, s1)
+        x2 = xa + va * f1 + aa * f2  # position(xa, va, aa, b, s1)
+        x1 = x2 if sm == s1 else position(xa, va, aa, b, sm)
         out1 = x1 > hi or x1 < lo
         out2 = x2 > hi or x2 < lo
         s_hit, sd = np.inf, 0
