@@ -4,9 +4,10 @@
 The numpy engine (`lsan_mj.stepper`, `lsan_mj.closed_form`, `lsan_mj.coulomb`) is the
 oracle: this module repeats its arithmetic per object, in the same order, so the two agree
 to rounding (tests/test_kernel.py holds every law, the Coulomb option and exits to 1e-12 m).
-What the profile of ``scripts/bench_analytic.py`` showed: `Stepper._events` with
-`closed_form.first_exit` and `closed_form.root` (numpy calls on a handful of objects,
-~90 % of a run); the laws are not compiled (``controllers/`` stays pure numpy).
+What the profile of ``scripts/bench_analytic.py``'s first 60 s showed on numpy:
+`Stepper.advance` 80 % of the run, `Stepper._events` with `closed_form.first_exit` and
+`closed_form.root` 69 % of it (numpy calls on a handful of objects), the law 14 %; the laws
+are not compiled (``controllers/`` stays pure numpy).
 
 The stepper's per-object state lives in a few packed arrays (one numba call per advance
 costs ~0.2 us per argument): ``F (K, NF)`` floats, ``N (K, NI)`` ints, ``C (cells, 4)``
