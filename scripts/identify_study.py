@@ -1,6 +1,6 @@
 """Coverage, starts and speed of `lsan identify` (docs/identify.md, "Measured").
 
-    python scripts/identify_study.py coverage [--logs 10]   # seeded twin logs, two starts each
+    python scripts/identify_study.py coverage [--logs 20]   # seeded twin logs, two starts each
     python scripts/identify_study.py folds                  # a box crossing a fold
     python scripts/identify_study.py timing                 # a 20 s log of 3 boxes
 
@@ -15,15 +15,12 @@ Prints markdown; with ``--json FILE`` writes the rows too.
 from __future__ import annotations
 
 import argparse
-import dataclasses
 import json
 import time
 
 import numpy as np
 
-from lsan_mj import runlog
 from lsan_mj import scenario as sc
-from lsan_mj.twin import run as twin_run
 from lsan_mj.validate import identify
 
 SLIDE = """
@@ -88,16 +85,12 @@ NAMES = ("friction", "viscous_friction", "time_constant")
 
 
 def _log(scenario, path):
-    result = twin_run(scenario)
-    runlog.write_trajectory(path, result.trajectory, scenario.layout)
+    identify.synthetic_log(scenario, path)
     return path
 
 
 def _fit(scenario, path, truth, factor):
-    start = scenario.with_objects(friction=truth["friction"] * factor,
-                                  viscous_friction=truth["viscous_friction"] * factor)
-    start = start.replace(actuators=dataclasses.replace(
-        start.actuators, time_constant=truth["time_constant"] * factor))
+    start = identify.with_parameters(scenario, {k: v * factor for k, v in truth.items()})
     t0, w0 = time.process_time(), time.perf_counter()
     res = identify.identify(start, identify.read_log(path, start))
     row = {"start": factor, "cpu_s": time.process_time() - t0,
@@ -119,17 +112,19 @@ def _table(rows):
         for k in NAMES:
             e = r[k]
             ci = "unidentifiable" if e["interval"] is None else f"+/- {e['interval']:.2g}"
-            mark = "" if e["covered"] else " **miss**"
+            mark = "" if e["covered"] or e["interval"] is None else " **miss**"
             cells += [f"{e['true']:.4g}", f"{e['value']:.4g} {ci}{mark}"]
         cells += [str(r["rollouts"]), f"{r['cpu_s']:.1f}"]
         lines.append("| " + " | ".join(cells) + " |")
     n = len(rows)
     cover = {k: sum(r[k]["covered"] for r in rows) for k in NAMES}
+    shown = {k: sum(r[k]["interval"] is not None for r in rows) for k in NAMES}  # reported
     within = sum(abs(r["friction"]["value"] / r["friction"]["true"] - 1) <= 0.05 for r in rows)
     lines.append("")
-    lines.append(f"coverage of the 95 % intervals over {n} fits: mu {cover['friction']}/{n}, "
-                 f"b_f {cover['viscous_friction']}/{n}, tau {cover['time_constant']}/{n}; "
-                 f"mu within 5 %: {within}/{n}")
+    lines.append(f"coverage of the reported 95 % intervals over {n} fits: mu "
+                 f"{cover['friction']}/{shown['friction']}, b_f {cover['viscous_friction']}/"
+                 f"{shown['viscous_friction']}, tau {cover['time_constant']}/"
+                 f"{shown['time_constant']}; mu within 5 %: {within}/{n}")
     return "\n".join(lines)
 
 
@@ -171,7 +166,7 @@ def main() -> None:
 
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("what", choices=["coverage", "folds", "timing"])
-    ap.add_argument("--logs", type=int, default=10)
+    ap.add_argument("--logs", type=int, default=20)
     ap.add_argument("--json", default=None)
     args = ap.parse_args()
     with tempfile.TemporaryDirectory() as tmp:

@@ -41,7 +41,7 @@ from dm_control.rl import control
 from dm_env import specs
 
 from lsan_mj.scenario import Scenario, ScenarioError
-from lsan_mj.tracker import TIME_EPS, Tracker
+from lsan_mj.tracker import Tracker
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
 
@@ -178,10 +178,13 @@ class ConveyorTask(control.Task):
             (count,), np.float64, lo.copy(), hi.copy(), name="heights")
         self.tracker = Tracker(scenario.tracker, period=scenario.controller.period)
         self._plates = adr.plate_geoms if layout.cells.size else np.zeros(0, int)
+        self._is_plate = np.zeros(m.ngeom, bool)
+        self._is_plate[self._plates] = True
         self._object_of_geom = np.full(m.ngeom, -1)
         if scenario.n_objects:
             self._object_of_geom[adr.object_geoms] = np.arange(scenario.n_objects)
         self.reference = np.array(scenario.reference)
+        self._full = layout.is_full
         # Exit (`lsan_mj.exits`): objects past the opening are delivered, then parked.
         self.exit = scenario.exit_opening()
         self._object_geoms = adr.object_geoms if scenario.n_objects else np.zeros(0, int)
@@ -262,7 +265,10 @@ class ConveyorTask(control.Task):
         lx, ly = self.layout.extent
         x, y = xyz[:, 0], xyz[:, 1]
         outside = (x < -size) | (x > lx + size) | (y < -size) | (y > ly + size)
-        outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
+        if self._full:  # every clipped point is on a cell, but for NaN (as `cell_of`)
+            outside |= ~np.isfinite(xyz[:, :2]).all(-1)
+        else:
+            outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
         return ((outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP)))
                 & ~self.delivered & self.spawned)
 
@@ -274,7 +280,7 @@ class ConveyorTask(control.Task):
         if not ncon:
             return touching
         pairs = np.asarray(d.contact.geom[:ncon])
-        plate = np.isin(pairs, self._plates)
+        plate = self._is_plate[pairs]
         for a, b in ((0, 1), (1, 0)):
             hit = plate[:, b]
             if hit.any():
@@ -353,16 +359,12 @@ class ConveyorTask(control.Task):
             qbuf[i] = qpos
             fbuf[i] = force
             ebuf[i] = d.efc_pos[:ne]
-            if warned.any():
+            if np.count_nonzero(warned):  # C-level (ndarray.any() goes through Python)
                 log.k, log.warned = i + 1, i
                 break
         else:
             log.k = nstep
-        xy = log.xy
-        tracker = self.tracker
-        for i in range(log.k):
-            if t[i] >= tracker.next_capture - TIME_EPS:
-                tracker.capture(t[i], xy[i])
+        self.tracker.capture_steps(log.time, log.xy)
         if self.on_steps is not None:
             self.on_steps(log)
 
