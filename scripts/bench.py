@@ -52,8 +52,9 @@ def main() -> int:
         figures += got
     print(benchlib.table(figures))
     print(f"end: {benchlib.load()}")
-    missed = [f.what for f in figures if f.met is False]
-    print(f"{len(figures) - len(missed)} of {sum(f.goal is not None for f in figures)} goals met"
+    goals = [f for f in figures if f.goal is not None]
+    missed = [f.what for f in goals if not f.met]
+    print(f"{len(goals) - len(missed)} of {len(goals)} goals met"
           + (f"; not met: {'; '.join(missed)}" if missed else ""))
     return 0
 
