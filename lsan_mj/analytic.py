@@ -117,6 +117,7 @@ def simulate(
     spawn_times: np.ndarray | None = None,
     record: bool = True,
     progress: Callable[[float], None] | None = None,
+    kernel: str = "auto",
 ) -> BatchRollout:
     """Simulate a batch of surfaces under one control law.
 
@@ -156,6 +157,8 @@ def simulate(
         object from t = 0.
       record: keep the sampled time series.
       progress: called with the simulated time now and then.
+      kernel: ``"auto"`` (the compiled kernel, `lsan_mj.kernel`, when numba imports, else
+        numpy), ``"numba"`` or ``"numpy"`` (the oracle); they agree to 1e-12 m.
     """
     x0 = np.array(positions, float)
     if x0.ndim != 3 or x0.shape[-1] != 2:
@@ -174,7 +177,8 @@ def simulate(
         pieces = max(pieces, math.ceil(period / min(0.005, period)))
     b = np.broadcast_to(np.asarray(viscous_friction, float), (bsz,))
     stepper = make_stepper(layout, gravity, b, x0, reference, period, friction=friction,
-                           static_friction=static_friction, footprint=footprint)
+                           static_friction=static_friction, footprint=footprint,
+                           kernel=kernel)
     stepper.exit = exit
     rollout = _Rollout(layout, law, stepper, x0, spawn_at, reference=reference,
                        duration=duration, period=period, pieces=pieces,
@@ -187,8 +191,9 @@ class _Rollout:
     """One `simulate` call in named steps: `__init__` (the feed's queue, the arrivals, the
     tracker, the records, the first heights), `spawn` and the `advance*` cuts (the feed's
     spawn instants, the tracker's sample instants), `control` (the law at one control
-    instant), `period` (the pieces of one control period), `run` (the loop) and `rollout`
-    (what was recorded up to a control instant)."""
+    instant), `period_from` (the pieces of one control period; `held_period` on the compiled
+    kernel), `arrive` (an entry into the reference cell booked), `run` (the loop) and
+    `rollout` (what was recorded up to a control instant)."""
 
     def __init__(self, layout: Layout, law: Controller, stepper: Stepper, x0: np.ndarray,
                  spawn_at: np.ndarray, *, reference, duration: float, period: float,
@@ -281,9 +286,7 @@ class _Rollout:
             return
         entered, inside = self.stepper.advance(ta, tb, t_end)
         if entered is not None:
-            bsz, nobj = self.bsz, self.nobj
-            self.arrivals.update(self.stepper.t_entry.reshape(bsz, nobj),
-                                 inside.reshape(bsz, nobj), entered=entered.reshape(bsz, nobj))
+            self.arrive(entered, inside)
 
     def control(self, k: int, t0: float) -> np.ndarray:
         """The law at control instant ``k`` (time ``t0``) and its samples: the ``(B,)`` runs
@@ -330,6 +333,8 @@ class _Rollout:
         # Control instants are k * period exactly, however the period is cut; the last
         # period ends at t_final (shorter when the duration is not whole periods).
         t_stop = (k + 1) * period if k < steps - 1 else self.t_final
+        if self.actuator is None and self.stepper.compiled and self.uncut(t_stop):
+            return self.held_period(k, t0, t_stop, changed)
         for p in range(self.pieces):
             ts = t0 + p * dt
             if ts >= t_stop - TIME_EPS:
@@ -345,6 +350,34 @@ class _Rollout:
             elif p == 0 and _any(changed):
                 self.stepper.set_surface(self.heights, np.flatnonzero(changed))
             self.advance(ts, t1, (k + 1) * period)
+
+    def uncut(self, t_stop: float) -> bool:
+        """No spawn instant and no tracker frame before ``t_stop``: `advance` cuts none of
+        the pieces that end by then."""
+        eps = t_stop - TIME_EPS
+        return self.next_spawn() >= eps and not (self.seeing
+                                                 and self.camera.next_capture < eps)
+
+    def held_period(self, k: int, t0: float, t_stop: float, changed: np.ndarray) -> None:
+        """`period_from` under a held surface with nothing to cut at, its pieces in the
+        compiled kernel (`lsan_mj.stepper.Stepper.advance_pieces`: the same pieces, each
+        the same `advance`), back here only to book an entry into the reference cell."""
+        if t0 >= t_stop - TIME_EPS:
+            return
+        if _any(changed):
+            self.stepper.set_surface(self.heights, np.flatnonzero(changed))
+        p, t_end = 0, (k + 1) * self.period
+        while p < self.pieces:
+            p, entered, inside = self.stepper.advance_pieces(
+                t0, self.dt, p, self.pieces, t_stop, t_end, TIME_EPS)
+            if entered is not None:
+                self.arrive(entered, inside)
+
+    def arrive(self, entered: np.ndarray, inside: np.ndarray) -> None:
+        """Book the entries into the reference cell of one `Stepper.advance`."""
+        bsz, nobj = self.bsz, self.nobj
+        self.arrivals.update(self.stepper.t_entry.reshape(bsz, nobj),
+                             inside.reshape(bsz, nobj), entered=entered.reshape(bsz, nobj))
 
     def run(self, progress: Callable[[float], None] | None) -> BatchRollout:
         """The control loop; Ctrl-C midway raises `Interrupted` with what was recorded."""
@@ -392,13 +425,14 @@ class _Rollout:
         )
 
 
-def run(scenario, *, controller=None, progress: Callable[[float], None] | None = None
-        ) -> RunResult:
+def run(scenario, *, controller=None, progress: Callable[[float], None] | None = None,
+        kernel: str = "auto") -> RunResult:
     """Run one scenario (`lsan_mj.scenario.Scenario`, or its `lsan_mj.plan.RunPlan`) on
     the analytic engine.
 
     ``controller``: None (the scenario's law) or any controller `lsan_mj.laws.prepare`
     takes (a spec string, a factory, a `Controller` object); with a plan, its own law.
+    ``kernel``: as `simulate`'s (``"numpy"``: the oracle).
 
     Raises `lsan_mj.limits.OutOfBounds` before any work if the run passes a size limit,
     and `lsan_mj.errors.Interrupted` (a KeyboardInterrupt) with the trajectory and summary
@@ -424,7 +458,7 @@ def run(scenario, *, controller=None, progress: Callable[[float], None] | None =
             friction=mu, static_friction=mu_s, footprint=scenario.analytic.footprint,
             exit=p.exit,
             spawn_times=spawn_times if scenario.feed is not None else None,
-            progress=progress,
+            progress=progress, kernel=kernel,
         )
     except Interrupted as e:
         if e.partial is None:
@@ -474,19 +508,20 @@ def make_stepper(layout: Layout, gravity: float, b: np.ndarray, x: np.ndarray,
                  reference: tuple[int, int], period: float, *,
                  friction: float | np.ndarray | None = None,
                  static_friction: float | np.ndarray | None = None,
-                 footprint: float = 0.0) -> Stepper:
+                 footprint: float = 0.0, kernel: str = "auto") -> Stepper:
     """The stepper of a batch: `Stepper` (the paper's viscous model) when ``friction`` is
     None, else `lsan_mj.coulomb.CoulombStepper` with mu = ``friction`` and mu_s =
     ``static_friction`` (default mu), scalars or ``(B,)``, and the objects' ``footprint``
-    (m). ``b (B,)`` viscous friction 1/s, ``x (B, N, 2)`` initial positions m."""
+    (m). ``b (B,)`` viscous friction 1/s, ``x (B, N, 2)`` initial positions m;
+    ``kernel`` as `simulate`'s."""
     if friction is None:
-        return Stepper(layout, gravity, b, x, reference, period)
+        return Stepper(layout, gravity, b, x, reference, period, kernel=kernel)
     bsz = x.shape[0]
     mu = np.broadcast_to(np.asarray(friction, float), (bsz,))
     mu_s = mu if static_friction is None else np.broadcast_to(
         np.asarray(static_friction, float), (bsz,))
     return CoulombStepper(layout, gravity, b, x, reference, period, friction=mu,
-                          static_friction=mu_s, footprint=footprint)
+                          static_friction=mu_s, footprint=footprint, kernel=kernel)
 
 
 _any = np.logical_or.reduce  # ndarray.any without its Python-level wrapper (hot loop)

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from lsan_mj import kinematics
+from lsan_mj import kernel as _kernel
+from lsan_mj import kinematics, packed
 from lsan_mj.closed_form import first_exit, kernels, reflect
 from lsan_mj.exits import Exit
 from lsan_mj.layout import Layout
@@ -36,25 +37,42 @@ class Stepper:
     object changes.
     """
 
+    _coulomb = False  # the compiled kernel's Coulomb option (`CoulombStepper`: True)
+
     def __init__(self, layout: Layout, gravity: float, b: np.ndarray, x: np.ndarray,
-                 reference: tuple[int, int], period: float):
-        """``b (B,)`` viscous friction of each run, ``x (B, N, 2)`` initial positions."""
+                 reference: tuple[int, int], period: float, *, kernel: str = "auto"):
+        """``b (B,)`` viscous friction of each run, ``x (B, N, 2)`` initial positions;
+        ``kernel``: ``"auto"`` (numba when it imports, `lsan_mj.kernel`), ``"numba"`` or
+        ``"numpy"`` (this module's code, the oracle)."""
+        self.compiled = _kernel.compiles(kernel)  # ValueError for a bad kernel
         self.layout = layout
         self.g = gravity
         bsz, nobj, _ = x.shape
         self.nobj = nobj
-        self.b = np.repeat(b, nobj)  # (K,) per object, 1/s
+        k = bsz * nobj
+        # Per-object state in packed arrays (`lsan_mj.kernel`'s columns); the names below
+        # are views into them, shared by the numpy path and the compiled one.
+        self._f = np.zeros((k, packed.NF))
+        self._i = np.zeros((k, packed.NI), np.int64)
+        f, i = self._f, self._i
+        self.x, self.v = f[:, packed.X:packed.X + 2], f[:, packed.V:packed.V + 2]
+        self.xa, self.va = f[:, packed.XA:packed.XA + 2], f[:, packed.VA:packed.VA + 2]
+        self.aa = f[:, packed.AA:packed.AA + 2]
+        self.lo, self.hi = f[:, packed.LO:packed.LO + 2], f[:, packed.HI:packed.HI + 2]
+        self.b, self.ta = f[:, packed.B], f[:, packed.TA]  # (K,) 1/s; s
+        self.t_entry = f[:, packed.T_ENTRY]  # time of the last entry into the reference cell
+        self.exit_time = f[:, packed.EXIT_TIME]  # s, when each object left; NaN: not
+        self.ij = i[:, packed.IJ:packed.IJ + 2]
+        self.b[:] = np.repeat(b, nobj)  # per object
         self.size = np.array(layout.cell_size)
-        self.x = x.reshape(-1, 2).copy()  # (K, 2) state at the current time
-        self.v = np.zeros_like(self.x)
-        self.ij = layout.cell_of(self.x)
-        self.lo, self.hi = self.ij * self.size, (self.ij + 1) * self.size  # cell bounds
+        self.x[:] = x.reshape(-1, 2)  # (K, 2) state at the current time
+        self.ij[:] = layout.cell_of(self.x)
+        self.lo[:], self.hi[:] = self.ij * self.size, (self.ij + 1) * self.size  # cell bounds
         self.crossed = np.ones(bsz, bool)  # a run's object changed cell since last cleared
-        self.xa, self.va = self.x.copy(), self.v.copy()
-        self.ta = np.zeros(len(self.b))
-        self.aa = np.full_like(self.x, np.nan)  # NaN: anchor at the first advance
+        self.xa[:] = self.x
+        self.aa[:] = np.nan  # NaN: anchor at the first advance
+        self.exit_time[:] = np.nan
         self.ref = np.array(reference)
-        self.t_entry = np.zeros(len(self.b))  # time of the last entry into the reference cell
         self.events = self.overflows = 0
         n, m = layout.n, layout.m
         mask = np.pad(layout.mask, 1)
@@ -64,14 +82,21 @@ class Stepper:
         self.open[..., 0, 1] = mask[2:, 1:-1]
         self.open[..., 1, 0] = mask[1:-1, :-2]
         self.open[..., 1, 1] = mask[1:-1, 2:]
-        self.run_of = np.arange(len(self.b)) // nobj
-        self.cell_offset = self.run_of * (n * m)
-        self.accel = np.zeros((bsz * n * m, 2))  # per cell of every run, m/s^2
-        self.slope = np.zeros((bsz * n * m, 2))  # (DZ1/W, DZ2/L) per cell of every run
-        self.stale = np.zeros(len(self.b), bool)  # anchor may not match the surface
+        self.run_of = i[:, packed.RUN]
+        self.run_of[:] = np.arange(k) // nobj
+        self.cell_offset = i[:, packed.CELL_OFFSET]
+        self.cell_offset[:] = self.run_of * (n * m)
+        self._c = np.zeros((bsz * n * m, packed.NC))  # per cell of every run
+        self.accel = self._c[:, packed.ACCEL:packed.ACCEL + 2]  # m/s^2
+        self.slope = self._c[:, packed.SLOPE:packed.SLOPE + 2]  # (DZ1/W, DZ2/L)
+        self.stale = np.zeros(k, bool)  # anchor may not match the surface
         self.period = period
         self.exit: Exit | None = None  # the reference cell's exit (`simulate` sets it)
-        self.exit_time = np.full(len(self.b), np.nan)  # s, when each object left; NaN: not
+        # The compiled path's events, overflows, entered (K,), inside (K,).
+        self._counts = np.zeros(2 + 2 * k, np.int64)
+        self._p = self._p_exit = None  # its constants (`_params`), for this exit
+        self.r = 0.0  # m, the objects' footprint (`lsan_mj.coulomb`): point masses
+        self.valley = _NO_VALLEY  # the footprint's folds (`lsan_mj.coulomb`): none
 
     def hold_out(self, idx: np.ndarray) -> None:
         """Take objects ``idx`` out of play (not yet fed): NaN position, no motion, as
@@ -98,10 +123,11 @@ class Stepper:
         dz1, dz2 = kinematics.drops(heights[rows])
         theta, phi = kinematics.tilt(dz1, dz2, lay.cell_size)
         cells = lay.n * lay.m
-        accel = self.accel.reshape(-1, cells, 2)
-        slope = self.slope.reshape(-1, cells, 2)
-        accel[rows] = kinematics.eom(theta, phi, gravity=self.g).reshape(-1, cells, 2)
-        slope[rows] = np.stack([dz1 / lay.width, dz2 / lay.length], -1).reshape(-1, cells, 2)
+        per_run = self._c.reshape(-1, cells, packed.NC)  # a view: the runs' cells
+        per_run[rows, :, packed.ACCEL:packed.ACCEL + 2] = kinematics.eom(
+            theta, phi, gravity=self.g).reshape(-1, cells, 2)
+        per_run[rows, :, packed.SLOPE:packed.SLOPE + 2] = np.stack(
+            [dz1 / lay.width, dz2 / lay.length], -1).reshape(-1, cells, 2)
         self.stale.reshape(-1, self.nobj)[rows] = True
 
     def _cell(self, idx):
@@ -170,6 +196,8 @@ class Stepper:
         cell happened in this interval (time in ``t_entry``) and of objects inside it now;
         ``(None, None)`` when no object crossed the reference cell's edge.
         """
+        if self.compiled:
+            return self._advance_compiled(t0, t1, t_end)
         # Fast path: re-anchor where the surface changed, jump to t1; objects whose jump
         # may leave the cell (end outside, or a turning point in between) take `_events`.
         if _any(self.stale):
@@ -192,6 +220,57 @@ class Stepper:
         calm = ~suspect
         self.x[calm], self.v[calm] = xn[calm], vn[calm]
         return self._events(np.flatnonzero(suspect), t0, t1, t_end)
+
+    def _params(self) -> np.ndarray:
+        """The constants `lsan_mj.kernel` reads (``P``), from this stepper's settings."""
+        p = np.zeros(packed.NP)
+        ex = self.exit
+        p[packed.P_PERIOD] = self.period
+        p[packed.P_SIZE0], p[packed.P_SIZE1] = self.size
+        p[packed.P_REF0], p[packed.P_REF1] = self.ref
+        p[packed.P_M] = self.layout.m
+        if ex is not None:
+            p[packed.P_HAS_EXIT], p[packed.P_EXIT_AXIS], p[packed.P_EXIT_SIDE] = \
+                1, ex.axis, ex.side
+            p[packed.P_SPAN0], p[packed.P_SPAN1] = ex.span
+        p[packed.P_G] = self.g
+        p[packed.P_R] = self.r
+        p[packed.P_REST] = REST_SPEED
+        p[packed.P_MAX_EVENTS] = MAX_EVENTS
+        return p
+
+    def _advance_compiled(self, t0, t1, t_end):
+        """`advance` by `lsan_mj.kernel` (the same arithmetic, one object at a time)."""
+        crossed = self._call(_kernel.advance, float(t0), float(t1), float(t_end))
+        return self._masks() if crossed else (None, None)
+
+    def advance_pieces(self, t0: float, dt: float, p0: int, pieces: int, t_stop: float,
+                       t_end: float, time_eps: float):
+        """The compiled path only (``compiled``): `advance` over pieces ``p0..`` of the
+        period ending at ``t_end`` under a held surface, cut as `lsan_mj.analytic` cuts
+        them (`lsan_mj.kernel.advance_pieces`), up to the first piece in which an object
+        crossed the reference cell's edge. Returns ``(next piece, entered, inside)``,
+        the masks as `advance`'s."""
+        p, crossed = self._call(_kernel.advance_pieces, float(t0), float(dt), p0, pieces,
+                                float(t_stop), float(t_end), time_eps)
+        return (p, *self._masks()) if crossed else (p, None, None)
+
+    def _call(self, fn, *times):
+        """``fn`` (`lsan_mj.kernel`) on the packed state; counts its events."""
+        counts = self._counts
+        counts[:2] = 0
+        if self._p is None or self._p_exit is not self.exit:
+            self._p, self._p_exit = self._params(), self.exit
+        out = fn(self._f, self._i, self._c, self.stale, self.crossed, self.open,
+                 self.valley, self._p, counts, *times, self._coulomb)
+        self.events += int(counts[0])
+        self.overflows += int(counts[1])
+        return out
+
+    def _masks(self):
+        """The kernel's entered and inside masks ``(K,)`` of its last call."""
+        k, counts = len(self.x), self._counts
+        return counts[2:2 + k] != 0, counts[2 + k:] != 0
 
     def _events(self, idx, t0, t1, t_end):
         """Objects ``idx`` from ``t0`` to ``t1`` event by event: cross or bounce, repeat."""
@@ -279,4 +358,5 @@ class Stepper:
         return entered, inside
 
 
+_NO_VALLEY = np.zeros((1, 2, 2), bool)  # the viscous model has no footprint bands
 _any = np.logical_or.reduce  # ndarray.any without its Python-level wrapper (hot loop)
