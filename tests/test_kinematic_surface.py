@@ -22,6 +22,7 @@ from lsan_mj import kinematics, twin
 from lsan_mj import scenario as sc
 from lsan_mj.twin import model as mdl
 from lsan_mj.twin.environment import make_physics
+from lsan_mj.twin.names import Addresses
 
 G = 9.81
 
@@ -109,7 +110,7 @@ surface = "kinematic"
     d = mujoco.MjData(m)
     surf = mdl.KinematicSurface(m, s.layout)
     h = kinematics.length_update([0.2, -0.15], [0.1, -0.25], (0, 0)) + 0.25
-    adr = mdl.kinematic.Addresses(m, s.layout)
+    adr = Addresses(m, s.layout)
     d.qpos[adr.slide_qpos] = h[s.layout.actuator_mask]
     surf.pose(d)
     mujoco.mj_kinematics(m, d)

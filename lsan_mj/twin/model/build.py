@@ -20,9 +20,9 @@ indices as in `lsan_mj.layout`):
   at the centre of mass, geom ``obj_{k}``;
 * ``wall_{w}`` walls along every boundary edge of the mask (outer margins and holes).
 
-With ``[twin] surface = "kinematic"`` the actuators stay and every plate body (``cell_*``,
-``shoe_*``) is a mocap body posed from the tips each step (`lsan_mj.twin.model.kinematic`):
-no hinges, shoe slides or equalities.
+With ``[twin] surface = "kinematic"`` the actuators stay and every cell is one mocap body
+``cell_{i}_{j}`` holding its plates (geoms ``cell_*``, ``shoe_*``), posed from the tips each
+step (`lsan_mj.twin.model.kinematic`): no hinges, shoe bodies, slides or equalities.
 
 With ``open_chain=True`` each panel instead rides on its own vertical slide
 ``oc_z_{i}_{j}`` and hinges ``pitch_{i}_{j}``/``roll_{i}_{j}``, driven directly by

@@ -2,24 +2,26 @@
 tips every physics step, only the objects (and the tips' servos) solved.
 
 The model keeps every actuator of the mechanism (``tip_*``, ``slide_*``, ``act_*``: the
-same position servos, first-order lag, speed and force limits, `actuator_params`), but
-each panel plate rides on its own mocap body instead of hinges, shoes and corner
-equalities: ``cell_{i}_{j}`` at the cell's SW tip and, for the corner seam designs,
-``shoe_{i}_{j}_{c}`` at its other three corners, all with the names (and plates) of the
-full model. `KinematicSurface` poses them before every step from the tips' heights with
-the paper's kinematics (a cell is the plane through P1, P2, P4, rotated by
-``R = Ry(theta) Rx(phi)``, eqs. ``kinematic_1``, ``kinematic_2``, ``rotation_matrix_euler``:
-`lsan_mj.kinematics.cell_angles`).
+same position servos, first-order lag, speed and force limits, `actuator_params`; each tip
+moves its share of the panels' and shoes' inertia, weight compensated), but each cell is
+one mocap body ``cell_{i}_{j}`` at its SW tip instead of hinges, shoes and corner
+equalities, holding the full model's plates (geoms ``cell_{i}_{j}`` and, for the corner
+seam designs, ``shoe_{i}_{j}_{c}`` at its other three corners). `KinematicSurface` poses
+them before every step from the tips' heights with the paper's kinematics (a cell is the
+plane through P1, P2, P4, rotated by ``R = Ry(theta) Rx(phi)``, eqs. ``kinematic_1``,
+``kinematic_2``, ``rotation_matrix_euler``: `lsan_mj.kinematics.drops`, ``tilt``,
+``rotation``), the corner plates moved to the tilted cell's corners.
 
 A mocap body moves by teleport: MuJoCo's contact sees it at rest. `KinematicSurface.step`
-therefore gives the contact solver the plates' velocity too: between ``mj_step1`` and
+therefore gives the contact solver the plates' motion too: between ``mj_step1`` and
 ``mj_step2`` it shifts the reference acceleration of every plate contact row by
-``B (J_plate v_plate)`` (MuJoCo's ``aref = -B v - K I (r - margin)``, MuJoCo docs,
-"Constraint model"; ``B`` is ``efc_KBIP[:, 1]``), so the constraint sees the object's
-velocity relative to the moving plate: a rising panel lifts its objects, a moving tilted
-one carries them as the mechanism does.
+``-(B dv + da)``, the plate's velocity and acceleration along the row (MuJoCo's
+``aref = -B v - K I (r - margin)``, MuJoCo docs, "Constraint model"; ``B`` is
+``efc_KBIP[:, 1]``), so the constraint sees the object's motion relative to the moving
+plate: a rising panel lifts its objects, a moving tilted one carries them as the
+mechanism does.
 
-Nothing pushes back on the tips: the load of the objects and panels never reaches the
+Nothing pushes back on the tips: the load of the objects never reaches the
 servos (the force limits act on the tips alone), and the plates have infinite inertia
 (objects sink the same depth into every plate). Deviation from the full mechanism:
 docs/twin.md "Kinematic surface".
