@@ -119,16 +119,28 @@ def run_batch(runs: Sequence, *, controllers: Sequence | None = None, nthread: i
     controllers = [None] * len(runs) if controllers is None else list(controllers)
     if len(controllers) != len(runs):
         raise ValueError(f"{len(controllers)} controllers for {len(runs)} runs")
+    from lsan_mj.errors import TwinDivergence
+    from lsan_mj.twin.model import is_kinematic
+
     wall0 = _time.perf_counter()
     models = _Models()
-    loops = [_ClosedLoop(planned(s, "mujoco", c), wall0, physics=models.physics)
-             for s, c in zip(runs, controllers, strict=True)]
+    plans = [planned(s, "mujoco", c) for s, c in zip(runs, controllers, strict=True)]
+    out: list = [None] * len(plans)
+    # The kinematic surface poses its panels between mj_step1 and mj_step2 in Python
+    # (`lsan_mj.twin.model.KinematicSurface`), which a `Batch.step` cannot: one by one.
+    for k, p in enumerate(plans):
+        if is_kinematic(p.scenario):
+            try:
+                out[k] = _ClosedLoop(p, wall0).run(None, None)
+            except TwinDivergence as e:
+                out[k] = e
+    loops = {k: _ClosedLoop(p, wall0, physics=models.physics)
+             for k, p in enumerate(plans) if not is_kinematic(p.scenario)}
     groups: dict[tuple, list[int]] = {}
-    for k, cl in enumerate(loops):  # in lockstep: one timestep, control step and end
+    for k, cl in loops.items():  # in lockstep: one timestep, control step and end
         key = (_sizes(cl.physics.model.ptr), cl.scenario.twin.timestep,
                cl.env.control_timestep(), cl.physics.end_time)
         groups.setdefault(key, []).append(k)
-    out: list = [None] * len(loops)
     for ks in groups.values():
         for k, r in zip(ks, _BatchLoop([loops[k] for k in ks], nthread).run(), strict=True):
             out[k] = r

@@ -96,6 +96,9 @@ class TwinPhysics(dm_mujoco.Physics):
     """
 
     stepper: Callable[[int], None] | None = None
+    advance: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None
+    """One physics step in place of ``mj_step`` (the kinematic surface's,
+    `lsan_mj.twin.model.KinematicSurface.step`); None: ``mj_step``."""
     end_time: float = np.inf
     """No step goes past this time, s (a run's last control step may be shorter)."""
 
@@ -107,6 +110,9 @@ class TwinPhysics(dm_mujoco.Physics):
         with self.check_invalid_state():
             if self.stepper is not None:
                 self.stepper(nstep)
+            elif self.advance is not None:
+                for _ in range(nstep):
+                    self.advance(m, d)
             elif nstep:
                 mujoco.mj_step(m, d, nstep)
 
@@ -341,9 +347,10 @@ class ConveyorTask(control.Task):
         ``on_steps`` once."""
         physics = self._physics
         m, d = physics.model.ptr, physics.data.ptr
+        step = physics.advance or mujoco.mj_step
         if self.exit is not None or self._feeding or self.on_steps is None:
             for _ in range(nstep):
-                mujoco.mj_step(m, d)
+                step(m, d)
                 self._substep()
             return
         # Per step only copies (positions, forces, the equality rows); the indexing and
@@ -354,7 +361,7 @@ class ConveyorTask(control.Task):
         t, qbuf, fbuf, ebuf = log._time, log._qpos, log._force, log._efc
         qpos, force, warned = d.qpos, d.actuator_force, physics.data.warning.number
         for i in range(nstep):
-            mujoco.mj_step(m, d)
+            step(m, d)
             t[i] = d.time
             qbuf[i] = qpos
             fbuf[i] = force
@@ -480,10 +487,15 @@ def make_physics(scenario: Scenario) -> TwinPhysics:
     """The compiled model of `lsan_mj.twin.model.build_model` with the scenario's timestep."""
     from lsan_mj.twin import model as model_builder
 
-    m = model_builder.build_model(scenario)
+    # The kinematic surface's own model needs no visual plates (videos pose a copy).
+    m = model_builder.build_model(scenario, visual=not model_builder.is_kinematic(scenario))
     # The twin owns the timestep (scenario [twin] timestep, seconds).
     m.opt.timestep = scenario.twin.timestep
-    return TwinPhysics.from_model(wrapper.MjModel(m))
+    physics = TwinPhysics.from_model(wrapper.MjModel(m))
+    if model_builder.is_kinematic(scenario):
+        physics.advance = model_builder.KinematicSurface(physics.model.ptr,
+                                                         scenario.layout).step
+    return physics
 
 
 def check_scenario(scenario: Scenario) -> None:

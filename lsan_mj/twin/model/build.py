@@ -20,6 +20,10 @@ indices as in `lsan_mj.layout`):
   at the centre of mass, geom ``obj_{k}``;
 * ``wall_{w}`` walls along every boundary edge of the mask (outer margins and holes).
 
+With ``[twin] surface = "kinematic"`` the actuators stay and every cell is one mocap body
+``cell_{i}_{j}`` holding its plates (geoms ``cell_*``, ``shoe_*``), posed from the tips each
+step (`lsan_mj.twin.model.kinematic`): no hinges, shoe bodies, slides or equalities.
+
 With ``open_chain=True`` each panel instead rides on its own vertical slide
 ``oc_z_{i}_{j}`` and hinges ``pitch_{i}_{j}``/``roll_{i}_{j}``, driven directly by
 actuators ``oc_z_{i}_{j}``, ``oc_pitch_{i}_{j}``, ``oc_roll_{i}_{j}`` (no shared tips, no
@@ -34,6 +38,7 @@ import mujoco
 import numpy as np
 
 from lsan_mj.scenario import Scenario
+from lsan_mj.twin.model.kinematic import _kinematic_panels, is_kinematic
 from lsan_mj.twin.model.objects import _objects
 from lsan_mj.twin.model.params import (
     DEFAULT_SEAM,
@@ -81,7 +86,7 @@ def _defaults(spec: mujoco.MjSpec) -> None:
 
 
 def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFAULT_SEAM,
-               with_objects: bool = True) -> mujoco.MjSpec:
+               with_objects: bool = True, visual: bool = True) -> mujoco.MjSpec:
     """The model of a scenario as an `mujoco.MjSpec` (see the module docstring for names).
 
     Args:
@@ -91,6 +96,8 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
       seam: panel plate design, ``"corner"`` (the default, `DEFAULT_SEAM`), ``"overlap"``,
         ``"bevel"`` or ``"exact"`` (`panel_params`, docs/seams.md).
       with_objects: add the scenario's objects (False: the bare surface, for checks).
+      visual: False leaves out the kinematic surface's visual plates and rods (the twin's
+        own model, which nothing renders; the mechanism keeps them).
     """
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
     w, l_ = layout.cell_size
@@ -135,6 +142,8 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
                       uservert=_bevel_plate_vertices(pp, *bevel_chamfer(layout)))
     if open_chain:
         _open_chain_panels(spec, scenario, pp)
+    elif is_kinematic(scenario):
+        _kinematic_panels(spec, scenario, pp, visual=visual)
     else:
         _actuated_panels(spec, scenario, pp)
     _walls(spec, scenario)

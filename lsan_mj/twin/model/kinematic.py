@@ -1,0 +1,292 @@
+"""The kinematic surface (``[twin] surface = "kinematic"``): panels posed from the actuator
+tips every physics step, only the objects (and the tips' servos) solved.
+
+The model keeps every actuator of the mechanism (``tip_*``, ``slide_*``, ``act_*``: the
+same position servos, first-order lag, speed and force limits, `actuator_params`; each tip
+moves its share of the panels' and shoes' inertia, weight compensated), but each cell is
+one mocap body ``cell_{i}_{j}`` at its SW tip instead of hinges, shoes and corner
+equalities, holding the full model's plates (geoms ``cell_{i}_{j}`` and, for the corner
+seam designs, ``shoe_{i}_{j}_{c}`` at its other three corners). `KinematicSurface` poses
+them before every step from the tips' heights with the paper's kinematics (a cell is the
+plane through P1, P2, P4, rotated by ``R = Ry(theta) Rx(phi)``, eqs. ``kinematic_1``,
+``kinematic_2``, ``rotation_matrix_euler``: `lsan_mj.kinematics.drops`, ``tilt``,
+``rotation``), the corner plates moved to the tilted cell's corners.
+
+A mocap body moves by teleport: MuJoCo's contact sees it at rest. `KinematicSurface.step`
+therefore gives the contact solver the plates' motion too: between ``mj_step1`` and
+``mj_step2`` it shifts the reference acceleration of every plate contact row by
+``-(B dv + da)``, the plate's velocity and acceleration along the row (MuJoCo's
+``aref = -B v - K I (r - margin)``, MuJoCo docs, "Constraint model"; ``B`` is
+``efc_KBIP[:, 1]``), so the constraint sees the object's motion relative to the moving
+plate: a rising panel lifts its objects, a moving tilted one carries them as the
+mechanism does.
+
+Nothing pushes back on the tips: the load of the objects never reaches the
+servos (the force limits act on the tips alone), and the plates have infinite inertia
+(objects sink the same depth into every plate). Deviation from the full mechanism:
+docs/twin.md "Kinematic surface".
+"""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+
+from lsan_mj import kinematics
+from lsan_mj.layout import CORNERS, Layout
+from lsan_mj.scenario import Scenario
+from lsan_mj.twin.model.params import SHOE_MASS, TIP_MASS, PanelParams
+from lsan_mj.twin.model.surface import _corner_plate, _plates, _tips
+from lsan_mj.twin.names import Addresses
+from lsan_mj.twin.names import name as _name
+
+__all__ = ["KinematicSurface", "is_kinematic"]
+
+
+def is_kinematic(scenario: Scenario) -> bool:
+    """Whether the scenario's twin runs the kinematic surface (``[twin] surface``)."""
+    return scenario.twin.surface == "kinematic"
+
+
+def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
+                      visual: bool = True) -> None:
+    """The actuators (`_tips`, weightless: no panel hangs on them) and one mocap body per
+    cell holding its plates, at the level pose; ``visual``: with the plates' visual copies
+    and the rods (the twin's own model leaves them out: nothing renders it, and their
+    kinematics cost a quarter of a step on S(32,32))."""
+    layout = scenario.layout
+    w, l_ = layout.cell_size
+    # Each tip moves a quarter of every adjacent cell's panel and shoes, as the
+    # mechanism's servos do (their inertia is comparable to the servo's armature: 2.8 kg
+    # of panel and 0.9 kg of shoes against 2.7 kg on the paper's 2 m cells), but their
+    # weight is compensated: nothing sags onto the stroke's end (a limit row per tip).
+    share = (pp.mass + 3 * SHOE_MASS) / 4
+    carried = np.zeros(layout.actuator_mask.shape)
+    for di, dj in CORNERS:
+        carried[layout.cells[:, 0] + di, layout.cells[:, 1] + dj] += share
+    for (ia, ja), tip in _tips(spec, scenario, pp, rods=visual).items():
+        tip.mass = TIP_MASS + carried[ia, ja]
+        tip.gravcomp = 1.0
+    vis = spec.find_default("visual") if visual else None
+    col = spec.find_default("panel")
+    world = spec.worldbody
+    for i, j in layout.cells:
+        panel = world.add_body(name=_name("cell", i, j), pos=[i * w, j * l_, 0.0], mocap=True)
+        _plates(panel, pp, w, l_, i, j, vis, col)
+        if pp.seam in ("corner", "bevel"):
+            # The other three corners' plates, named as the mechanism's shoe plates, at
+            # the level cell's corners; `KinematicSurface.pose` moves them to the tilted
+            # cell's corners every step.
+            for c in (1, 2, 3):
+                di, dj = CORNERS[c]
+                _corner_plate(panel, pp, c, _name("shoe", i, j, c), vis, col,
+                              origin=(di * w, dj * l_))
+
+
+def tilt_quaternion(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """``(..., 4)`` unit quaternion (w, x, y, z) of ``R = Ry(theta) Rx(phi)``
+    (`kinematics.rotation`): the product of the half-angle quaternions about y and x."""
+    ct, st = np.cos(0.5 * theta), np.sin(0.5 * theta)
+    cp, sp = np.cos(0.5 * phi), np.sin(0.5 * phi)
+    return np.stack([ct * cp, ct * sp, st * cp, -st * sp], -1)
+
+
+_ELLIPTIC = np.arange(3)  # an elliptic contact's rows: normal, tangent 1, tangent 2
+_PYRAMID_T = np.array([0, 0, 1, 1])  # a pyramidal contact's rows: tangent of each edge
+_PYRAMID_SIGN = np.array([1.0, -1.0, 1.0, -1.0])  # and its sign
+NEAR_REACH = 2.0
+"""Object sizes (bounding radii) around an object's centre within which `KinematicSurface`
+poses the plates every step (ours: twice what the object can touch)."""
+
+
+class KinematicSurface:
+    """Poses a kinematic-surface model's plates from its tips and steps it.
+
+    Every cell's mocap body sits at its SW tip (P1) with the cell's rotation; for the
+    corner seam designs its plates at P2, P3, P4 move (``model.geom_pos``, in the body
+    frame) to those corners of the tilted cell, as the mechanism's shoes do.
+
+    Args:
+      model: a compiled model of `lsan_mj.twin.model.build_spec` for a scenario with
+        ``[twin] surface = "kinematic"`` (or dm_control's wrapper around one); its
+        ``geom_pos`` is changed by `pose`.
+      layout: the surface it was built for.
+    """
+
+    def __init__(self, model: mujoco.MjModel, layout: Layout):
+        m = self.model = getattr(model, "ptr", model)
+        self.layout = layout
+        adr = Addresses(m, layout)
+        self._grid = np.zeros(layout.actuator_mask.shape)
+        self._ia, self._ja = layout.actuators[:, 0], layout.actuators[:, 1]
+        self._ci, self._cj = layout.cells[:, 0], layout.cells[:, 1]
+        self._slide_q = adr.slide_qpos
+        self._slide_v = m.jnt_dofadr[[m.joint(_name("slide", ia, ja)).id
+                                      for ia, ja in layout.actuators]]
+        body = adr.panel_bodies
+        self._mocap = m.body_mocapid[body]
+        if (self._mocap < 0).any():
+            raise ValueError("the model's panels are not mocap bodies: it was not built "
+                             "with [twin] surface = \"kinematic\"")
+        # Each cell's geoms: a collision plate per corner for the corner designs (in
+        # corner order SW, SE, NE, NW), one otherwise, each followed by its visual copy
+        # when the model has them.
+        first = _name("shoe", *layout.cells[0], 1)
+        k = self._k = 4 if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, first) >= 0 else 1
+        n_geom = m.body_geomnum[body]
+        if not (n_geom == n_geom[0]).all() or n_geom[0] not in (k, 2 * k):
+            raise ValueError(f"the kinematic surface's cells must hold {k} plates (and "
+                             f"their visual copies), got {n_geom[0]} geoms")
+        per = n_geom[0] // k
+        geoms = m.body_geomadr[body][:, None] + np.arange(per * k)  # (C, per K)
+        self._corner_of = np.arange(per * k) // per  # corner of each of a cell's geoms
+        w, l_ = layout.cell_size
+        di = np.array([CORNERS[c][0] for c in range(k)])
+        dj = np.array([CORNERS[c][1] for c in range(k)])
+        self._level = np.stack([di * w, dj * l_, np.zeros(k)], -1)  # (K, 3) in the cell
+        self._geoms = geoms
+        # Body-frame offset of each geom from its corner (the plate's shape, fixed).
+        self._offset = m.geom_pos[geoms] - self._level[self._corner_of]
+        self._xy = np.stack([(self._ci[:, None] + di) * w,
+                             (self._cj[:, None] + dj) * l_], -1)  # (C, K, 2) corners, m
+        # Geom -> plate slot (cell * K + corner) for the contact velocities; -1 elsewhere.
+        self._slot_of_geom = np.full(m.ngeom, -1)
+        self._slot_of_geom[geoms] = (np.arange(len(body))[:, None] * k + self._corner_of)
+        # Per step (`pose`), per plate (C, K): its corner (m, world), vertical velocity
+        # (m/s) and acceleration (m/s^2); the cell's angular velocity (rad/s) and
+        # acceleration (rad/s^2), world frame.
+        c = len(body)
+        self._origin = np.zeros((c, k, 3))
+        self._vz = np.zeros((c, k))
+        self._az = np.zeros((c, k))
+        self._w = np.zeros((c, 3))
+        self._alpha = np.zeros((c, 3))
+        # Which cells to pose (`near`): the cell index of every (i, j), -1 off the mask;
+        # the objects' free joints (their x, y).
+        self._shape = (layout.n, layout.m)
+        self._cell_index = np.full((layout.n + 2, layout.m + 2), -1)
+        self._cell_index[self._ci + 1, self._cj + 1] = np.arange(c)
+        free = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE)
+        self._obj_xy = m.jnt_qposadr[free][:, None] + np.arange(2)
+        # The objects' size: the largest bounding radius of their geoms, m.
+        obj_geoms = np.isin(m.geom_bodyid, m.jnt_bodyid[free]) | np.isin(
+            m.body_parentid[m.geom_bodyid], m.jnt_bodyid[free])
+        self._size = float(m.geom_rbound[obj_geoms].max(initial=0.0))
+        self._posed = False
+
+    def _heights(self, h: np.ndarray, a: np.ndarray) -> np.ndarray:
+        """``(..., len(a), K)`` heights of cells ``a``'s plate corners on their cell's
+        plane (P1, P2, P4 and P3 = P2 + P4 - P1, eq. ``four-actuators``) for heights ``h``
+        ``(..., n+1, m+1)``, metres."""
+        i, j = self._ci[a], self._cj[a]
+        z1, z2, z4 = h[..., i, j], h[..., i + 1, j], h[..., i, j + 1]
+        return np.stack([z1, z2, z2 + z4 - z1, z4], -1)[..., : self._k]
+
+    def near(self, data: mujoco.MjData) -> np.ndarray:
+        """Indices (into ``layout.cells``) of the cells an object can touch this step:
+        those under its bounding square, `NEAR_REACH` object sizes around its centre
+        (plates do not reach past their cell's edges, docs/seams.md, and an object moves
+        far less than its size in a step)."""
+        w, l_ = self.layout.cell_size
+        xy = data.qpos[self._obj_xy]
+        reach = NEAR_REACH * self._size
+        n, m = self._shape
+        i = np.clip(np.floor((xy[:, :1] + [-reach, reach]) / w).astype(int) + 1, 0, n + 1)
+        j = np.clip(np.floor((xy[:, 1:] + [-reach, reach]) / l_).astype(int) + 1, 0, m + 1)
+        cells = np.unique(self._cell_index[i[:, [0, 0, 1, 1]], j[:, [0, 1, 0, 1]]])
+        return cells[cells >= 0]
+
+    def pose(self, data: mujoco.MjData, cells: np.ndarray | None = None) -> None:
+        """Set the mocap poses and plates of ``cells`` (indices into ``layout.cells``;
+        None: every cell) from the tips' heights (``data.qpos``), and the plates' motion
+        over the coming step for `carry`.
+
+        The plates move with the tips: at their velocity ``qvel`` at the step's start,
+        with the acceleration ``qacc`` of the last step (no contact acts on the tips, so
+        it changes only with the commands and the servo; MuJoCo's semi-implicit Euler
+        then moves positions by ``dt (qvel + dt qacc)``).
+        """
+        a = np.arange(len(self._ci)) if cells is None else np.asarray(cells, int)
+        dt, k = self.model.opt.timestep, self._k
+        # Tip heights, velocities and accelerations on the actuator grid.
+        g = np.zeros((3,) + self._grid.shape)
+        g[0, self._ia, self._ja] = data.qpos[self._slide_q]
+        g[1, self._ia, self._ja] = data.qvel[self._slide_v]
+        g[2, self._ia, self._ja] = data.qacc[self._slide_v]
+        # The cells' tilt now, after dt at qvel, and after a further dt at qvel + dt qacc
+        # (`kinematics.tilt`): their angular velocity and its change.
+        h1 = g[0] + dt * g[1]
+        dz1, dz2 = kinematics.drops(np.stack([g[0], h1, h1 + dt * (g[1] + dt * g[2])]))
+        i, j = self._ci[a], self._cj[a]
+        theta, phi = kinematics.tilt(dz1[:, i, j], dz2[:, i, j], self.layout.cell_size)
+        z = self._heights(g, a)  # (3, a, K): heights, velocities, accelerations
+        corners = np.concatenate([self._xy[a], z[0, ..., None]], -1)
+        mocap = self._mocap[a]
+        data.mocap_pos[mocap] = corners[:, 0]
+        data.mocap_quat[mocap] = tilt_quaternion(theta[0], phi[0])
+        if k > 1:
+            rot = kinematics.rotation(theta[0], phi[0])  # (a, 3, 3) cell -> world
+            local = np.matmul(corners - corners[:, :1], rot)  # R^T d, as rows
+            self.model.geom_pos[self._geoms[a]] = self._offset[a] + local[:, self._corner_of]
+        # Angular velocity over this step and the next, theta' y + phi' x' (x' = Ry(theta)
+        # x, the roll axis of R = Ry(theta) Rx(phi)); its change, the acceleration.
+        td, pd = np.diff(theta, axis=0) / dt, np.diff(phi, axis=0) / dt
+        omega = np.stack([pd * np.cos(theta[:2]), td, -pd * np.sin(theta[:2])], -1)
+        self._w[a] = omega[0]
+        self._alpha[a] = (omega[1] - omega[0]) / dt
+        self._origin[a] = corners
+        self._vz[a] = z[1]
+        self._az[a] = z[2]
+
+    def carry(self, data: mujoco.MjData) -> None:
+        """Give every plate contact's rows the plate's motion (after ``mj_step1``: this
+        step's contacts, ``efc_vel`` and ``efc_aref``): the row then targets the object's
+        velocity and acceleration relative to the plate, ``J qacc = aref - B dv - da``
+        with ``dv``, ``da`` the plate's velocity and acceleration along the row as the
+        row measures them (geom2's relative to geom1's)."""
+        ncon = data.ncon
+        if not ncon:
+            return
+        con = data.contact
+        slot = self._slot_of_geom[con.geom[:ncon]]  # (ncon, 2)
+        plate_first = slot[:, 0] >= 0
+        # Contacts in the solver only (efc_address -1: no rows).
+        idx = np.flatnonzero((plate_first | (slot[:, 1] >= 0)) & (con.efc_address[:ncon] >= 0))
+        if not idx.size:
+            return
+        s = np.where(plate_first[idx], slot[idx, 0], slot[idx, 1])
+        cell, corner = np.divmod(s, self._k)
+        # The plate's own motion enters a row with -1 as geom1, +1 as geom2.
+        sign = np.where(plate_first[idx], -1.0, 1.0)[:, None]
+        r = con.pos[idx] - self._origin[cell, corner]
+        w = self._w[cell]
+        wr, ar = np.cross(np.stack([w, self._alpha[cell]]), r)
+        motion = np.stack([wr, ar + np.cross(w, wr)])  # (2, n, 3): velocity, acceleration
+        motion[0, :, 2] += self._vz[cell, corner]
+        motion[1, :, 2] += self._az[cell, corner]
+        frame = con.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent 1, tangent 2
+        dv, da = np.matmul(frame, motion[..., None])[..., 0] * sign  # (n, 3) each
+        dim, first = con.dim[idx][:, None], con.efc_address[idx][:, None]
+        if self.model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC:
+            # Rows: normal, tangent 1, tangent 2 (condim 1: the normal only).
+            use = dim > _ELLIPTIC
+            rows = (first + _ELLIPTIC)[use]
+            data.efc_aref[rows] -= data.efc_KBIP[rows, 1] * dv[use] + da[use]
+            return
+        # Pyramidal: rows n + mu_t t_t, n - mu_t t_t (t = 1, 2; MuJoCo docs, "Contact");
+        # condim 1: the normal only.
+        mu = np.where(dim > 1, con.friction[idx][:, _PYRAMID_T], 0.0)  # (n, 4)
+        dv_edge = dv[:, :1] + _PYRAMID_SIGN * mu * dv[:, 1 + _PYRAMID_T]
+        da_edge = da[:, :1] + _PYRAMID_SIGN * mu * da[:, 1 + _PYRAMID_T]
+        use = (dim > 1 + _PYRAMID_T) | ((dim == 1) & (np.arange(4) == 0))
+        rows = (first + np.arange(4))[use]
+        data.efc_aref[rows] -= data.efc_KBIP[rows, 1] * dv_edge[use] + da_edge[use]
+
+    def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """One physics step: `pose` (every cell on the first step, then the cells `near`
+        the objects: the others touch nothing), ``mj_step1``, `carry`, ``mj_step2``."""
+        self.pose(data, self.near(data) if self._posed else None)
+        self._posed = True
+        mujoco.mj_step1(model, data)
+        self.carry(data)
+        mujoco.mj_step2(model, data)
