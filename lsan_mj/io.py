@@ -19,7 +19,7 @@ from typing import IO, Any
 
 from lsan_mj.errors import UserError
 
-__all__ = ["atomic_open", "write_json", "write_text", "check_outputs", "check_output_dir",
+__all__ = ["AtomicPath", "atomic_open", "write_json", "write_text", "check_outputs", "check_output_dir",
            "exists"]
 
 
@@ -38,30 +38,51 @@ def _target(path: str | Path) -> Path:
     return Path(os.path.realpath(path))
 
 
-@contextlib.contextmanager
-def atomic_open(path: str | Path, mode: str = "w") -> Iterator[IO]:
-    """Open a temporary file beside ``path``; rename it over ``path`` on success only.
+class AtomicPath:
+    """A temporary file beside ``path`` for a writer that needs a file name (ffmpeg):
+    `commit` renames it over ``path``, `discard` removes it; until then ``path`` is as it
+    was (a result is either complete on disk or not there at all).
 
     Missing folders are created. A symbolic link is written through (its target is
     replaced). `FileExistsError` if ``path`` exists and is not a regular file.
+    ``suffix``: the temporary file's ending (a writer that picks its format by the name).
     """
-    path = _target(path)
-    if path.exists() and not path.is_file():
-        raise FileExistsError(f"{path} exists and is not a regular file; not replacing it")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the usual permissions
-    try:
-        with os.fdopen(fd, mode) as f:
-            yield f
-            f.flush()
+
+    def __init__(self, path: str | Path, *, suffix: str = ".tmp"):
+        self.path = path = _target(path)
+        if path.exists() and not path.is_file():
+            raise FileExistsError(f"{path} exists and is not a regular file; not replacing it")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=path.parent)
+        os.close(fd)
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; give the usual permissions
+        self.tmp = Path(tmp)
+
+    def commit(self) -> None:
+        """The temporary file, synced, becomes ``path``."""
+        with open(self.tmp, "rb+") as f:
             os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
+        os.replace(self.tmp, self.path)
+
+    def discard(self) -> None:
+        """The temporary file removed; ``path`` untouched."""
         with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
+            os.unlink(self.tmp)
+
+
+@contextlib.contextmanager
+def atomic_open(path: str | Path, mode: str = "w") -> Iterator[IO]:
+    """Open a temporary file beside ``path`` (`AtomicPath`); rename it over ``path`` on
+    success only."""
+    target = AtomicPath(path)
+    try:
+        with open(target.tmp, mode) as f:
+            yield f
+        target.commit()
+    except BaseException:
+        target.discard()
         raise
 
 

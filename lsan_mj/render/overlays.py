@@ -75,13 +75,21 @@ class Renderer:
         return self._r.scene
 
     def render(self, t: float, *, ghosts: np.ndarray | None = None) -> np.ndarray:
-        """The frame of the scene's current pose at sim time ``t`` (seconds).
+        """The frame of the scene's current pose at sim time ``t`` (seconds): `draw`,
+        then `caption`.
 
         Args:
           ghosts: ``(N, 2)`` analytic positions at ``t``, metres (None: none drawn).
         Returns:
           ``(height, width, 3)`` uint8 RGB.
         """
+        frame = self.draw(t, ghosts=ghosts)
+        return self.caption(frame, t, ghosts_shown=self.has_ghosts)
+
+    def draw(self, t: float, *, ghosts: np.ndarray | None = None) -> np.ndarray:
+        """The scene and its overlays drawn by OpenGL, without the text: a new
+        ``(height, width, 3)`` uint8 array. On the thread that built this renderer (its
+        GL context is current there)."""
         sc = self.scene
         r = self._r
         r.update_scene(sc.data, camera=self.camera, scene_option=self._option)
@@ -93,8 +101,14 @@ class Renderer:
         if ghosts is not None and self.config.ghosts:
             self.has_ghosts = True
             self._ghosts(mscene, np.asarray(ghosts, float))
-        frame = r.render()
-        return self._text.burn(frame, t, self)
+        return r.render()
+
+    def caption(self, frame: np.ndarray, t: float, *, ghosts_shown: bool) -> np.ndarray:
+        """``frame`` with the sim time, the label and the legend burnt in (the ghosts'
+        entry when ``ghosts_shown``: `has_ghosts` after the frame's `draw`). Reads only
+        what is fixed at construction, so it may run on another thread than `draw`, one
+        thread at a time."""
+        return self._text.burn(frame, t, self, ghosts_shown)
 
     # -- overlays ------------------------------------------------------------------------
 
@@ -208,11 +222,12 @@ class _TextLayer:
         self.small = ImageFont.truetype(str(font_dir / _FONT), max(8, round(13 * s)))
         self.width, self.height = width, height
 
-    def burn(self, frame: np.ndarray, t: float, renderer: Renderer) -> np.ndarray:
+    def burn(self, frame: np.ndarray, t: float, renderer: Renderer, ghosts_shown: bool
+             ) -> np.ndarray:
         from PIL import Image, ImageDraw
 
         img = Image.fromarray(frame)
-        layer = self._static(renderer)
+        layer = self._static(renderer, ghosts_shown)
         img.paste(layer, (0, 0), layer)  # the label and legend, drawn once
         draw = ImageDraw.Draw(img, "RGBA")
         pad = round(8 * self.scale)
@@ -225,7 +240,7 @@ class _TextLayer:
         draw.text((pad, pad), text, font=self.big, fill=(20, 20, 30, 255))
         return np.asarray(img)
 
-    def _static(self, renderer: Renderer):
+    def _static(self, renderer: Renderer, ghosts_shown: bool):
         """The engine label (top right) and the legend (bottom left), an RGBA image."""
         from PIL import Image, ImageDraw
 
@@ -234,7 +249,7 @@ class _TextLayer:
                  (REFERENCE_RGBA, "reference cell")]
         if renderer.config.trail > 0:
             items.append((TRAIL_RGBA, "trails"))
-        if renderer.has_ghosts:
+        if ghosts_shown:
             items.append((GHOST_RGBA, renderer.ghost_label))
         if renderer.scene.scenario.exit is not None:
             items += [(EXIT_RGBA, "exit chute"), (PARKED_RGBA, "delivered")]

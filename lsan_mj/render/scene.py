@@ -4,6 +4,8 @@ paper's kinematics; the colours of everything drawn.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import mujoco
 import numpy as np
 
@@ -23,6 +25,15 @@ PARKED_RGBA = (0.45, 0.35, 0.65, 1.0)  # delivered objects, parked beyond the ch
 PANEL_SHADES = ((0.86, 0.86, 0.82), (0.76, 0.78, 0.80))  # checkerboard of the cells
 GHOST_SCALE = 1.6  # ghost disc radius / object radius: a blue ring where both coincide
 PARK_SPACING = 2.5  # parked objects' spacing, object sizes
+
+
+class Pose(NamedTuple):
+    """What a frame shows, computed apart from the scene it is shown in (`Scene.show`)."""
+
+    qpos: np.ndarray
+    """The visual copy's ``(nq,)`` joint positions (objects lifted and parked)."""
+    parked: np.ndarray
+    """``(N,)`` bool: object delivered, shown parked beyond the exit chute."""
 
 
 class Scene:
@@ -57,6 +68,7 @@ class Scene:
         self.data = mujoco.MjData(m)
         key = m.key("home").id
         mujoco.mj_resetDataKeyframe(m, self.data, key)
+        self._home = self.data.qpos.copy()
         w, l_ = lay.cell_size
         self.cell_size = (w, l_)
         # Named access, resolved once (lsan_mj.twin.names): the twin's map of this model.
@@ -101,21 +113,36 @@ class Scene:
 
     def set_qpos(self, qpos: np.ndarray) -> None:
         """Pose the scene from the twin's ``qpos`` (same model joints; `check_compatible`)."""
-        self.data.qpos[:] = qpos
-        if self._lift:
-            self.data.qpos[self._obj_q + 2] += self._lift
-        self._show_parked(self.data.qpos[self._obj_q + 2] < -1.5 * self.layout.stroke)
-        self._update()
+        self.show(self.pose_from_qpos(qpos))
 
     def set_state(self, heights: np.ndarray, positions: np.ndarray) -> None:
-        """Pose the scene from the paper's kinematics.
+        """Pose the scene from the paper's kinematics (`pose_from_state`)."""
+        self.show(self.pose_from_state(heights, positions))
+
+    def pose_from_qpos(self, qpos: np.ndarray) -> Pose:
+        """The pose of the twin's ``qpos``: objects lifted by the display scale, the parked
+        ones (the twin parks them under the surface) in their places beyond the chute.
+
+        Reads nothing the scene shows (only what is fixed at construction), so another
+        thread may compute poses while frames are drawn (`lsan_mj.render.pipeline`).
+        """
+        q = np.array(qpos, float)
+        if self._lift:
+            q[self._obj_q + 2] += self._lift
+        parked = q[self._obj_q + 2] < -1.5 * self.layout.stroke
+        self._park(q, parked)
+        return Pose(q, parked)
+
+    def pose_from_state(self, heights: np.ndarray, positions: np.ndarray) -> Pose:
+        """The pose of the paper's kinematics (thread-safe as `pose_from_qpos`).
 
         Args:
           heights: ``(n+1, m+1)`` actuator heights, metres.
           positions: ``(N, 2)`` object positions, metres; placed on the surface
-            (`kinematics.height_at`) at their rest height, tilted with their cell.
+            (`kinematics.height_at`) at their rest height, tilted with their cell; not
+            finite: delivered through an exit, parked.
         """
-        q = self.data.qpos
+        q = self._home.copy()
         w, l_ = self.cell_size
         h = np.asarray(heights, float)
         q[self._tip_q] = h[self._acts[:, 0], self._acts[:, 1]]
@@ -133,6 +160,7 @@ class Scene:
             q[self._shoe_q[:, c - 1]] = local[:, 0] - di * w
             q[self._shoe_q[:, c - 1] + 1] = local[:, 1] - dj * l_
         xy = np.asarray(positions, float)
+        gone = np.zeros(len(xy), bool)
         if len(xy):
             gone = ~np.isfinite(xy).all(-1)  # delivered through an exit: parked as the twin
             from lsan_mj.twin.environment import park_spot
@@ -150,17 +178,23 @@ class Scene:
                 mujoco.mju_mat2Quat(quat[k], rot[cell_index[tuple(ij[k])]].ravel())
             q[adr[:, None] + np.arange(3, 7)] = quat
             q[self._spin_q[:, None] + np.arange(4)] = [1.0, 0.0, 0.0, 0.0]
-            self._show_parked(gone)
+            self._park(q, gone)
+        return Pose(q, gone)
+
+    def show(self, pose: Pose) -> None:
+        """Pose the scene: its ``qpos``, the parked objects coloured `PARKED_RGBA`, the
+        others `OBJECT_RGBA`."""
+        m = self.model
+        self.data.qpos[:] = pose.qpos
+        m.geom_rgba[self._obj_geoms] = OBJECT_RGBA
+        if self._tray is not None and pose.parked.any():
+            m.geom_rgba[self._obj_geoms[pose.parked]] = PARKED_RGBA
         self._update()
 
-    def _show_parked(self, parked: np.ndarray) -> None:
-        """Delivered objects (the twin parks them under the surface) moved to their place
-        beyond the exit chute and coloured `PARKED_RGBA`; the others `OBJECT_RGBA`."""
-        m, q = self.model, self.data.qpos
-        m.geom_rgba[self._obj_geoms] = OBJECT_RGBA
+    def _park(self, q: np.ndarray, parked: np.ndarray) -> None:
+        """Delivered objects moved, in ``q``, to their places beyond the exit chute."""
         if self._tray is None or not parked.any():
             return
-        m.geom_rgba[self._obj_geoms[parked]] = PARKED_RGBA
         adr = self._obj_q[parked]
         spot = self._tray[: parked.sum()]
         q[adr], q[adr + 1], q[adr + 2] = spot[:, 0], spot[:, 1], spot[:, 2]

@@ -1,5 +1,5 @@
-"""Videos: how a run is filmed, frame times, the MP4 sink (mediapy + imageio-ffmpeg),
-filming a saved trajectory or a live twin run.
+"""Videos: frame times, the MP4 sink (mediapy + imageio-ffmpeg), filming a saved
+trajectory or a live twin run through the staged pipeline (`lsan_mj.render.pipeline`).
 """
 
 from __future__ import annotations
@@ -12,8 +12,9 @@ from pathlib import Path
 import numpy as np
 
 from lsan_mj.render.config import VideoConfig
-from lsan_mj.render.gl import GLInfo
+from lsan_mj.render.gl import GLInfo, gl_info
 from lsan_mj.render.overlays import Renderer
+from lsan_mj.render.pipeline import FramePipeline
 from lsan_mj.render.scene import Scene
 from lsan_mj.scenario import Scenario
 
@@ -52,32 +53,44 @@ def interpolate_heights(traj, t: float) -> np.ndarray:
 class VideoSink:
     """An MP4 written frame by frame with mediapy and imageio-ffmpeg's ffmpeg binary.
 
-    Use as a context manager: the encoder is closed on every exit (an error, Ctrl-C), so
-    the file holds a playable video of the frames written. The encoder is started with
-    SIGINT and SIGTERM blocked, so a terminal's Ctrl-C (or a SIGTERM to the process group)
-    reaches only this process, which then closes the encoder itself instead of racing it.
+    Use as a context manager. ffmpeg writes a temporary file beside ``path``
+    (`lsan_mj.io.AtomicPath`), renamed over ``path`` when the sink closes on success or
+    on an interruption (`KeyboardInterrupt`: Ctrl-C, or SIGTERM as the CLI raises it;
+    then ``path`` holds a playable video of the frames written) and removed on an error
+    or when no frame was written: ``path`` never holds a half-written video. The encoder
+    is started with SIGINT and SIGTERM blocked, so a terminal's Ctrl-C (or a SIGTERM to
+    the process group) reaches only this process, which then closes the encoder itself
+    instead of racing it.
     """
 
     def __init__(self, path: str | Path, *, width: int, height: int, fps: float,
                  crf: float = 23.0):
+        self.path = Path(path)
+        self.frames = 0
+        self._shape, self._fps, self._crf = (height, width), fps, crf
+        self._writer = None
+        self._file = None
+
+    def __enter__(self) -> VideoSink:
         import imageio_ffmpeg
         import mediapy
 
+        from lsan_mj.io import AtomicPath
+
         mediapy.set_ffmpeg(imageio_ffmpeg.get_ffmpeg_exe())
-        self.path = Path(path)
-        self.frames = 0
+        self._file = AtomicPath(self.path, suffix=self.path.suffix or ".mp4")
         # x264 "superfast": a fraction of the CPU of its default ("medium") at the same
         # crf, for larger files; the encoder shares the CPU with the renderer.
-        self._writer = mediapy.VideoWriter(self.path, shape=(height, width), fps=fps,
-                                           crf=crf, codec="h264",
+        self._writer = mediapy.VideoWriter(self._file.tmp, shape=self._shape, fps=self._fps,
+                                           crf=self._crf, codec="h264",
                                            ffmpeg_args=["-preset", "superfast"])
-        self._open = False
-
-    def __enter__(self) -> VideoSink:
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        with _signals_blocked():
-            self._writer.__enter__()
-        self._open = True
+        try:
+            with _signals_blocked():
+                self._writer.__enter__()
+        except BaseException:
+            self._writer = None
+            self._file.discard()
+            raise
         return self
 
     def add(self, frame: np.ndarray) -> None:
@@ -85,13 +98,24 @@ class VideoSink:
         self._writer.add_image(frame)
         self.frames += 1
 
-    def close(self) -> None:
-        if self._open:
-            self._open = False
-            self._writer.close()
+    def close(self, *, keep: bool = True) -> None:
+        """Close the encoder; ``keep`` (and a frame written): the video becomes ``path``,
+        else it is removed."""
+        writer, self._writer = self._writer, None
+        if writer is None:
+            return
+        try:
+            writer.close()
+        except BaseException:
+            self._file.discard()
+            raise
+        if keep and self.frames:
+            self._file.commit()
+        else:
+            self._file.discard()
 
-    def __exit__(self, *exc) -> None:
-        self.close()
+    def __exit__(self, exc_type, *exc) -> None:
+        self.close(keep=exc_type is None or issubclass(exc_type, KeyboardInterrupt))
 
 
 @contextlib.contextmanager
@@ -144,44 +168,61 @@ def _ghost_source(ghosts):
 def render_trajectory(scenario: Scenario, traj, path: str | Path, *,
                       config: VideoConfig = VideoConfig(), ghosts=None,
                       label: str = "analytic model (paper's kinematics)",
-                      on_frame: Callable[[int, int, float], None] | None = None) -> dict:
+                      on_frame: Callable[[int, int, float], None] | None = None,
+                      threads: bool = True) -> dict:
     """Film a recorded `Trajectory` through the visual-only scene (no physics).
 
     Panels are posed from the trajectory's ``heights`` and objects placed at its
-    ``positions`` (both interpolated to the frame times).
+    ``positions`` (both interpolated to the frame times) on this thread while the frames
+    are drawn and encoded on others (`lsan_mj.render.pipeline`).
 
     Args:
       ghosts: another `Trajectory` drawn as ghost markers (e.g. the analytic one under a
         hardware log); None: none.
       on_frame: called ``(frames done, frames in all, sim time)`` after every frame.
+      threads: False: pose, draw and encode one after another on this thread (the same
+        frames, bit for bit).
     Returns:
       ``{"frames", "fps", "duration", "path", "gl"}`` (video seconds in ``duration``).
     """
     times = frame_times(float(traj.time[-1]) if len(traj.time) else 0.0, config)
     scene = Scene(scenario, width=config.width, height=config.height,
                   object_scale=config.object_scale)
-    rend = Renderer(scene, config, label=label)
     ghost = _ghost_source(ghosts)
-    try:
-        with VideoSink(path, width=config.width, height=config.height, fps=config.fps,
-                       crf=config.crf) as sink:
-            for k, t in enumerate(times):
-                scene.set_state(interpolate_heights(traj, t), interpolate_positions(traj, t))
-                sink.add(rend.render(float(t), ghosts=None if ghost is None else ghost(t)))
-                if on_frame is not None:
-                    on_frame(k + 1, len(times), float(t))
-    finally:
-        rend.close()
+    with VideoSink(path, width=config.width, height=config.height, fps=config.fps,
+                   crf=config.crf) as sink:
+        stages = FramePipeline(lambda: Renderer(scene, config, label=label), sink,
+                               threads=threads, on_frame=on_frame, total=len(times))
+        with _filming(stages):
+            for t in times:
+                pose = scene.pose_from_state(interpolate_heights(traj, t),
+                                             interpolate_positions(traj, t))
+                stages.put(float(t), pose, None if ghost is None else ghost(t))
     return {"frames": sink.frames, "fps": config.fps, "duration": sink.frames / config.fps,
-            "path": str(path), "gl": rend.gl.describe()}
+            "path": str(path), "gl": gl_info().describe()}
+
+
+@contextlib.contextmanager
+def _filming(stages: FramePipeline) -> Iterator[FramePipeline]:
+    """The stages started, then finished (every frame written) on success, stopped on
+    an error (the video to be discarded) or an interruption (the frames drawn kept)."""
+    stages.start()
+    try:
+        yield stages
+    except BaseException as e:
+        stages.abort(keep=isinstance(e, KeyboardInterrupt))
+        raise
+    stages.finish()
 
 
 class TwinVideo:
     """Films the MuJoCo twin while it runs: pass `observe` as ``twin.run``'s observer.
 
     ``observe(physics, t)`` is called after physics steps; at the first step at or past
-    each frame time it copies the twin's ``qpos`` into the visual scene and writes a
-    frame. Use as a context manager around the run (the video is closed on any exit)::
+    each frame time it copies the twin's ``qpos`` into a pose of the visual scene, which
+    the render and encode threads film while the twin goes on
+    (`lsan_mj.render.pipeline`). Use as a context manager around the run (the video is
+    closed on any exit: kept on success or an interruption, removed on an error)::
 
         with TwinVideo(scenario, "out.mp4", ghosts=analytic_traj) as video:
             twin.run(scenario, observer=video.observe)
@@ -191,24 +232,28 @@ class TwinVideo:
                  config: VideoConfig = VideoConfig(), ghosts=None,
                  label: str = "MuJoCo twin (contact physics)",
                  on_frame: Callable[[int, int, float], None] | None = None,
-                 seconds: float | None = None):
-        """``seconds``: film the first seconds of the run only (None: the whole run)."""
+                 seconds: float | None = None, threads: bool = True):
+        """``seconds``: film the first seconds of the run only (None: the whole run).
+        ``threads``: False: draw and encode each frame in `observe` (the same frames,
+        bit for bit)."""
         self.config = config
         self.times = frame_times(scenario.duration if seconds is None else seconds, config)
-        self.scene = Scene(scenario, width=config.width, height=config.height,
-                  object_scale=config.object_scale)
-        self.renderer = Renderer(self.scene, config, label=label)
+        self.scene = scene = Scene(scenario, width=config.width, height=config.height,
+                                   object_scale=config.object_scale)
         self._ghost = _ghost_source(ghosts)
         self._sink = VideoSink(path, width=config.width, height=config.height,
                                fps=config.fps, crf=config.crf)
+        self._stages = FramePipeline(lambda: Renderer(scene, config, label=label),
+                                     self._sink, threads=threads, on_frame=on_frame,
+                                     total=len(self.times))
+        self._filming = _filming(self._stages)
         self._next = 0
         self._checked = False
-        self.on_frame = on_frame
         self.path = Path(path)
 
     @property
     def gl(self) -> GLInfo:
-        return self.renderer.gl
+        return gl_info()
 
     @property
     def frames(self) -> int:
@@ -216,16 +261,23 @@ class TwinVideo:
 
     def __enter__(self) -> TwinVideo:
         self._sink.__enter__()
+        try:
+            self._filming.__enter__()
+        except BaseException:
+            self._sink.close(keep=False)
+            raise
         return self
 
     def __exit__(self, *exc) -> None:
         try:
-            self._sink.close()
-        finally:
-            self.renderer.close()
+            self._filming.__exit__(*exc)
+        except BaseException as e:
+            self._sink.__exit__(type(e), e, e.__traceback__)
+            raise
+        self._sink.__exit__(*exc)
 
     def observe(self, physics, t: float) -> None:
-        """Write every frame whose time has come (``t`` the sim time now, seconds)."""
+        """Hand over every frame whose time has come (``t`` the sim time now, seconds)."""
         times = self.times
         # Half a physics step of slack: a step that lands on a frame time films it.
         eps = 0.5 * float(physics.model.opt.timestep)
@@ -235,14 +287,11 @@ class TwinVideo:
             self.scene.check_compatible(physics.model.ptr if hasattr(physics.model, "ptr")
                                         else physics.model)
             self._checked = True
-        self.scene.set_qpos(np.asarray(physics.data.qpos))
+        pose = self.scene.pose_from_qpos(np.asarray(physics.data.qpos))
         while self._next < len(times) and t + eps >= times[self._next]:
             tf = float(times[self._next])
-            ghosts = None if self._ghost is None else self._ghost(tf)
-            self._sink.add(self.renderer.render(tf, ghosts=ghosts))
+            self._stages.put(tf, pose, None if self._ghost is None else self._ghost(tf))
             self._next += 1
-            if self.on_frame is not None:
-                self.on_frame(self._next, len(times), tf)
 
     def summary(self) -> dict:
         return {"frames": self.frames, "fps": self.config.fps,

@@ -1,0 +1,216 @@
+"""Filming in stages: what each frame shows in, video frames out, the stages overlapped.
+
+The caller's thread computes each frame's pose (the simulation and the ghosts:
+`Scene.pose_from_qpos`, `Scene.pose_from_state`) and hands it to `FramePipeline.put`.
+A render thread, which builds the `Renderer` and so owns its GL context (a context is
+current on one thread), poses the scene and draws the frame; an encoder thread burns the
+text in and writes the frame to ffmpeg's pipe. MuJoCo's ``mj_step``, Mesa's rasterizer and
+the pipe's write release the GIL, so on a multi-core CPU the stages run at once. Each
+stage takes the frames in order, so the frames are the ones the stages would make one
+after another (``threads=False``, the same code on the caller's thread).
+
+Bounded queues between the stages keep a fast producer at most `QUEUE_FRAMES` frames
+ahead. A stage's error stops the others and is raised, the same exception, in the
+caller's thread at its next `put` or at `finish`; `abort` stops every stage. Either way
+every thread has ended when the call returns.
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+from collections.abc import Callable
+
+import numpy as np
+
+from lsan_mj.render.overlays import Renderer
+from lsan_mj.render.scene import Pose
+
+QUEUE_FRAMES = 4
+"""Frames a stage may run ahead of the next (each queue; 0.9 MB a 640x480 frame)."""
+
+_POLL_S = 0.05  # a blocked hand-over looks this often whether the other side has stopped
+_END = object()  # no more items
+
+
+class FramePipeline:
+    """Poses to a video sink through the render and encode stages (module docstring).
+
+    Args:
+      make_renderer: builds the `Renderer` (on the render thread, which then owns its GL
+        context; called once, at `start`).
+      sink: takes the finished frames in order (``sink.add(frame)``, `VideoSink`).
+      threads: False: every stage on the caller's thread, one frame after another (the
+        oracle of the staged frames).
+      on_frame: called ``(frames written, frames in all, sim time)`` on the caller's
+        thread, in `put` and `finish`, for every frame the sink has taken since.
+      total: frames in all (for ``on_frame``).
+    """
+
+    def __init__(self, make_renderer: Callable[[], Renderer], sink, *, threads: bool = True,
+                 on_frame: Callable[[int, int, float], None] | None = None, total: int = 0):
+        self._make_renderer = make_renderer
+        self._sink = sink
+        self.threads = threads
+        self._on_frame = on_frame
+        self._total = total
+        self._times: list[float] = []  # sim time of each frame put, in order
+        self._written = 0  # frames the sink has taken (the encoder's count)
+        self._reported = 0  # of which on_frame has been told
+        self._failure: BaseException | None = None
+        self._cancel = threading.Event()
+        self._poses: queue.Queue = queue.Queue(QUEUE_FRAMES)
+        self._frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
+        self._renderer: Renderer | None = None
+        self._workers: list[threading.Thread] = []
+
+    # -- the caller's side ---------------------------------------------------------------
+
+    def start(self) -> FramePipeline:
+        """Start the stages (threads: the render and encode threads)."""
+        if not self.threads:
+            self._renderer = self._make_renderer()
+            return self
+        self._workers = [threading.Thread(target=self._render_stage, name="lsan-render",
+                                          daemon=True),
+                         threading.Thread(target=self._encode_stage, name="lsan-encode",
+                                          daemon=True)]
+        for w in self._workers:
+            w.start()
+        return self
+
+    def put(self, t: float, pose: Pose, ghosts: np.ndarray | None = None) -> None:
+        """Film ``pose`` as the frame of sim time ``t`` (seconds); ``ghosts`` ``(N, 2)``
+        analytic positions, metres, or None. Raises a stage's error, if one has failed."""
+        self._times.append(t)
+        if self.threads:
+            self._raise_failure()
+            if not self._hand(self._poses, (t, pose, ghosts)):
+                self._raise_failure()
+        else:
+            r = self._renderer
+            r.scene.show(pose)
+            frame = r.draw(t, ghosts=ghosts)
+            self._sink.add(r.caption(frame, t, ghosts_shown=r.has_ghosts))
+            self._written += 1
+        self._report()
+
+    def finish(self) -> None:
+        """Film every frame put, stop the stages; raise a stage's error, if any."""
+        try:
+            self._stop()
+            self._raise_failure()
+        finally:
+            self._close_renderer()
+        self._report()
+
+    def abort(self, *, keep: bool) -> None:
+        """Stop now: frames put but not drawn are dropped. ``keep``: the frames drawn are
+        still written (an interruption: a playable video of what was filmed); else the
+        stages stop at once (an error: the video is discarded). Never raises a stage's
+        error (the caller is already raising its own)."""
+        if not keep:
+            self._cancel.set()
+        self._drain(self._poses)
+        try:
+            self._stop()
+        finally:
+            self._close_renderer()
+
+    @property
+    def frames(self) -> int:
+        """Frames the sink has taken."""
+        return self._written
+
+    # -- the stages ----------------------------------------------------------------------
+
+    def _render_stage(self) -> None:
+        try:
+            self._renderer = r = self._make_renderer()
+            try:
+                while True:
+                    item = self._poses.get()
+                    if item is _END or self._cancel.is_set():
+                        break
+                    t, pose, ghosts = item
+                    r.scene.show(pose)
+                    frame = r.draw(t, ghosts=ghosts)
+                    if not self._hand(self._frames, (t, frame, r.has_ghosts)):
+                        break
+            finally:
+                r.close()  # on this thread: its GL context is current here
+        except BaseException as e:  # noqa: BLE001 (raised in the caller's thread)
+            self._fail(e)
+        finally:
+            self._drain(self._poses)
+            self._hand(self._frames, _END, always=True)
+
+    def _encode_stage(self) -> None:
+        try:
+            while True:
+                item = self._frames.get()
+                if item is _END or self._cancel.is_set():
+                    break
+                t, frame, ghosts_shown = item
+                # The renderer was built before its first frame was handed over; its text
+                # layer is touched by this thread only (`Renderer.caption`).
+                self._sink.add(self._renderer.caption(frame, t, ghosts_shown=ghosts_shown))
+                self._written += 1
+        except BaseException as e:  # noqa: BLE001 (raised in the caller's thread)
+            self._fail(e)
+        finally:
+            self._drain(self._frames)
+
+    # -- hand-overs ----------------------------------------------------------------------
+
+    def _hand(self, q: queue.Queue, item, *, always: bool = False) -> bool:
+        """Put ``item`` on ``q``; False (not put) once a stage has failed or the film is
+        cancelled, so that no thread waits on one that has stopped. ``always``: the end
+        marker, put even then (the queue is drained by then)."""
+        while True:
+            if not always and (self._failure is not None or self._cancel.is_set()):
+                return False
+            try:
+                q.put(item, timeout=_POLL_S)
+                return True
+            except queue.Full:
+                if always:
+                    self._drain(q)
+
+    def _drain(self, q: queue.Queue) -> None:
+        while True:
+            try:
+                q.get_nowait()
+            except queue.Empty:
+                return
+
+    def _fail(self, e: BaseException) -> None:
+        if self._failure is None:
+            self._failure = e
+        self._cancel.set()
+
+    def _stop(self) -> None:
+        """End the stages and wait for them (threads: every worker joined)."""
+        if not self._workers:
+            return
+        self._hand(self._poses, _END, always=True)
+        for w in self._workers:
+            w.join()
+        self._workers = []
+
+    def _raise_failure(self) -> None:
+        if self._failure is not None:
+            e, self._failure = self._failure, None
+            self._cancel.set()
+            raise e
+
+    def _close_renderer(self) -> None:
+        if not self.threads and self._renderer is not None:
+            self._renderer.close()
+
+    def _report(self) -> None:
+        if self._on_frame is None:
+            return
+        while self._reported < self._written:
+            self._reported += 1
+            self._on_frame(self._reported, self._total, float(self._times[self._reported - 1]))
