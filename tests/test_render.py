@@ -13,6 +13,7 @@ import json  # noqa: E402
 import signal  # noqa: E402
 import subprocess  # noqa: E402
 import sys  # noqa: E402
+import threading  # noqa: E402
 
 import imageio_ffmpeg  # noqa: E402
 import numpy as np  # noqa: E402
@@ -22,6 +23,7 @@ from small_surface import THREE, small  # noqa: E402
 from lsan_mj import analytic, render, twin  # noqa: E402
 from lsan_mj import scenario as sc  # noqa: E402
 from lsan_mj.cli import main  # noqa: E402
+from lsan_mj.errors import TwinDivergence  # noqa: E402
 from lsan_mj.trajectory import Trajectory  # noqa: E402
 
 SCENARIO = small(THREE + '\nshape = "sphere"\nsize = 0.08\nfriction = 0.02', 2.0)
@@ -229,18 +231,83 @@ def test_quality_high_turns_on_shadows_and_msaa_on_any_renderer(scenario):
     fast.close()
 
 
-def test_error_midway_leaves_a_playable_video(tmp_path, scenario, config):
+def _film_threads():
+    return [t.name for t in threading.enumerate() if t.name.startswith("lsan-")]
+
+
+def test_staged_frames_equal_the_sequential_ones_bit_for_bit(twin_video, scenario, config,
+                                                             tmp_path):
+    """The pipeline's threads film the very frames of one thread doing each stage in turn
+    (the fixture's video is the staged one), twin and analytic alike."""
+    path, ghosts, _, _ = twin_video
+    one = tmp_path / "sequential.mp4"
+    with render.TwinVideo(scenario, one, config=config, ghosts=ghosts, threads=False) as v:
+        twin.run(scenario, observer=v.observe)
+    staged, _ = read_video(path)
+    sequential, _ = read_video(one)
+    assert staged.shape == sequential.shape == (round(DURATION * FPS), H, W, 3)
+    np.testing.assert_array_equal(staged, sequential)
+    for threads in (True, False):
+        render.render_trajectory(scenario, ghosts, tmp_path / f"a{threads}.mp4",
+                                 config=config, ghosts=ghosts, threads=threads)
+    np.testing.assert_array_equal(read_video(tmp_path / "aTrue.mp4")[0],
+                                  read_video(tmp_path / "aFalse.mp4")[0])
+
+
+def test_a_simulation_error_midway_leaves_no_file_and_no_thread(tmp_path, scenario, config):
     path = tmp_path / "broken.mp4"
 
-    def boom(k, n, t):
-        if k == 7:
-            raise RuntimeError("stop here")
+    with pytest.raises(RuntimeError, match="diverged here"):
+        with render.TwinVideo(scenario, path, config=config) as video:
+            def observe(physics, t):
+                video.observe(physics, t)
+                if t >= 0.7:
+                    raise RuntimeError("diverged here")
 
-    with pytest.raises(RuntimeError, match="stop here"):
-        with render.TwinVideo(scenario, path, config=config, on_frame=boom) as video:
+            twin.run(scenario, observer=observe)
+    assert video.frames >= 1  # it failed mid-video, after frames were written
+    assert list(tmp_path.iterdir()) == []  # no video, no temporary file
+    assert _film_threads() == []
+
+
+def test_a_render_error_is_raised_in_the_caller_with_no_file_left(tmp_path, scenario, config,
+                                                                  monkeypatch):
+    path = tmp_path / "broken.mp4"
+    draw = render.Renderer.draw
+    calls = []
+
+    def failing(self, t, **kw):
+        calls.append(t)
+        if len(calls) == 4:
+            raise ValueError("no GL today")
+        return draw(self, t, **kw)
+
+    monkeypatch.setattr(render.Renderer, "draw", failing)
+    traj = analytic.run(scenario).trajectory
+    with pytest.raises(ValueError, match="no GL today"):
+        render.render_trajectory(scenario, traj, path, config=config)
+    assert list(tmp_path.iterdir()) == []
+    assert _film_threads() == []
+
+
+@pytest.mark.parametrize("stop", [KeyboardInterrupt, TwinDivergence],
+                         ids=["interrupted", "diverged"])
+def test_a_stop_midway_leaves_a_playable_video(tmp_path, scenario, config, stop):
+    """Ctrl-C (or SIGTERM as the CLI raises it) and a diverged twin keep the frames
+    written, as the CLI keeps what was computed."""
+    path = tmp_path / "cut.mp4"
+
+    def stop_at_7(k, n, t):
+        if k == 7:
+            raise stop() if stop is KeyboardInterrupt else stop("nan in qacc", time=t)
+
+    with pytest.raises(stop):
+        with render.TwinVideo(scenario, path, config=config, on_frame=stop_at_7) as video:
             twin.run(scenario, observer=video.observe)
     frames, _ = read_video(path)
-    assert len(frames) == 7
+    assert 7 <= len(frames) == video.frames < round(DURATION * FPS)
+    assert [p.name for p in tmp_path.iterdir()] == ["cut.mp4"]
+    assert _film_threads() == []
 
 
 def test_cli_analytic_video_and_size_fps_validation(tmp_path, capsys):

@@ -2,8 +2,10 @@
 
 `film` is what ``lsan run --video`` and ``lsan demo`` call: on the MuJoCo twin the state is
 filmed as it runs with the analytic model's prediction as ghost markers; on the analytic
-engine the run's trajectory is filmed through the visual-only scene afterwards. An
-interruption or an error midway leaves a playable video of the frames written.
+engine the run's trajectory is filmed through the visual-only scene afterwards. The
+simulation (or the posing from the trajectory), rendering and encoding run at once on
+their own threads (`lsan_mj.render.pipeline`). An interruption or a diverged twin midway
+leaves a playable video of the frames written; any other error leaves no file.
 """
 
 from __future__ import annotations

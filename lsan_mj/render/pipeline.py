@@ -17,6 +17,7 @@ every thread has ended when the call returns.
 
 from __future__ import annotations
 
+import contextlib
 import queue
 import threading
 from collections.abc import Callable
@@ -75,7 +76,7 @@ class FramePipeline:
                                           daemon=True),
                          threading.Thread(target=self._encode_stage, name="lsan-encode",
                                           daemon=True)]
-        for w in self._workers:
+        for w in reversed(self._workers):  # each stage's reader running before it
             w.start()
         return self
 
@@ -85,7 +86,7 @@ class FramePipeline:
         self._times.append(t)
         if self.threads:
             self._raise_failure()
-            if not self._hand(self._poses, (t, pose, ghosts)):
+            if not self._hand(self._poses, (t, pose, ghosts), self._workers[0]):
                 self._raise_failure()
         else:
             r = self._renderer
@@ -108,7 +109,8 @@ class FramePipeline:
         """Stop now: frames put but not drawn are dropped. ``keep``: the frames drawn are
         still written (an interruption: a playable video of what was filmed); else the
         stages stop at once (an error: the video is discarded). Never raises a stage's
-        error (the caller is already raising its own)."""
+        error nor ``on_frame``'s (the caller is already raising its own); ``on_frame`` is
+        told of the frames written."""
         if not keep:
             self._cancel.set()
         self._drain(self._poses)
@@ -116,6 +118,8 @@ class FramePipeline:
             self._stop()
         finally:
             self._close_renderer()
+        with contextlib.suppress(Exception):
+            self._report()
 
     @property
     def frames(self) -> int:
@@ -135,7 +139,8 @@ class FramePipeline:
                     t, pose, ghosts = item
                     r.scene.show(pose)
                     frame = r.draw(t, ghosts=ghosts)
-                    if not self._hand(self._frames, (t, frame, r.has_ghosts)):
+                    if not self._hand(self._frames, (t, frame, r.has_ghosts),
+                                      self._workers[1]):
                         break
             finally:
                 r.close()  # on this thread: its GL context is current here
@@ -143,7 +148,7 @@ class FramePipeline:
             self._fail(e)
         finally:
             self._drain(self._poses)
-            self._hand(self._frames, _END, always=True)
+            self._hand(self._frames, _END, self._workers[1])
 
     def _encode_stage(self) -> None:
         try:
@@ -163,19 +168,19 @@ class FramePipeline:
 
     # -- hand-overs ----------------------------------------------------------------------
 
-    def _hand(self, q: queue.Queue, item, *, always: bool = False) -> bool:
-        """Put ``item`` on ``q``; False (not put) once a stage has failed or the film is
-        cancelled, so that no thread waits on one that has stopped. ``always``: the end
-        marker, put even then (the queue is drained by then)."""
+    def _hand(self, q: queue.Queue, item, reader: threading.Thread) -> bool:
+        """Put ``item`` on ``q``, which ``reader`` empties; False (not put) once ``reader``
+        has ended, or, but for the end marker, once a stage has failed or the film is
+        cancelled: no thread waits on one that has stopped."""
         while True:
-            if not always and (self._failure is not None or self._cancel.is_set()):
+            if item is not _END and (self._failure is not None or self._cancel.is_set()):
                 return False
             try:
                 q.put(item, timeout=_POLL_S)
                 return True
             except queue.Full:
-                if always:
-                    self._drain(q)
+                if not reader.is_alive():
+                    return False
 
     def _drain(self, q: queue.Queue) -> None:
         while True:
@@ -193,7 +198,7 @@ class FramePipeline:
         """End the stages and wait for them (threads: every worker joined)."""
         if not self._workers:
             return
-        self._hand(self._poses, _END, always=True)
+        self._hand(self._poses, _END, self._workers[0])
         for w in self._workers:
             w.join()
         self._workers = []

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from lsan_mj.errors import TwinDivergence
 from lsan_mj.render.config import VideoConfig
 from lsan_mj.render.gl import GLInfo, gl_info
 from lsan_mj.render.overlays import Renderer
@@ -49,15 +50,20 @@ def interpolate_heights(traj, t: float) -> np.ndarray:
 
 # -- video files ------------------------------------------------------------------------------
 
+KEPT_ON = (KeyboardInterrupt, TwinDivergence)
+"""Stops after which a video keeps the frames written, a playable file (an interruption:
+Ctrl-C, SIGTERM as the CLI raises it; a diverged twin: the CLI keeps what was computed
+too). Any other error removes the video."""
+
 
 class VideoSink:
     """An MP4 written frame by frame with mediapy and imageio-ffmpeg's ffmpeg binary.
 
     Use as a context manager. ffmpeg writes a temporary file beside ``path``
     (`lsan_mj.io.AtomicPath`), renamed over ``path`` when the sink closes on success or
-    on an interruption (`KeyboardInterrupt`: Ctrl-C, or SIGTERM as the CLI raises it;
-    then ``path`` holds a playable video of the frames written) and removed on an error
-    or when no frame was written: ``path`` never holds a half-written video. The encoder
+    on one of the stops of `KEPT_ON` (then ``path`` holds a playable video of the frames
+    written) and removed on any other error or when no frame was written: ``path`` never
+    holds a half-written video. The encoder
     is started with SIGINT and SIGTERM blocked, so a terminal's Ctrl-C (or a SIGTERM to
     the process group) reaches only this process, which then closes the encoder itself
     instead of racing it.
@@ -115,7 +121,7 @@ class VideoSink:
             self._file.discard()
 
     def __exit__(self, exc_type, *exc) -> None:
-        self.close(keep=exc_type is None or issubclass(exc_type, KeyboardInterrupt))
+        self.close(keep=exc_type is None or issubclass(exc_type, KEPT_ON))
 
 
 @contextlib.contextmanager
@@ -205,12 +211,12 @@ def render_trajectory(scenario: Scenario, traj, path: str | Path, *,
 @contextlib.contextmanager
 def _filming(stages: FramePipeline) -> Iterator[FramePipeline]:
     """The stages started, then finished (every frame written) on success, stopped on
-    an error (the video to be discarded) or an interruption (the frames drawn kept)."""
+    an error: the frames drawn still written on a stop of `KEPT_ON`, else dropped."""
     stages.start()
     try:
         yield stages
     except BaseException as e:
-        stages.abort(keep=isinstance(e, KeyboardInterrupt))
+        stages.abort(keep=isinstance(e, KEPT_ON))
         raise
     stages.finish()
 
@@ -222,7 +228,7 @@ class TwinVideo:
     each frame time it copies the twin's ``qpos`` into a pose of the visual scene, which
     the render and encode threads film while the twin goes on
     (`lsan_mj.render.pipeline`). Use as a context manager around the run (the video is
-    closed on any exit: kept on success or an interruption, removed on an error)::
+    closed on any exit: kept on success or a stop of `KEPT_ON`, removed on an error)::
 
         with TwinVideo(scenario, "out.mp4", ghosts=analytic_traj) as video:
             twin.run(scenario, observer=video.observe)
