@@ -291,7 +291,8 @@ def _tray(scenario: Scenario, size: float, rest: float) -> np.ndarray | None:
 
 
 def _decorate(spec: mujoco.MjSpec, scenario: Scenario) -> None:
-    """A sky for the visual copy (a texture only: bodies, joints and qpos unchanged).
+    """A sky for the visual copy, the walls' boxes merged (textures and geoms only:
+    bodies, joints and qpos unchanged).
 
     No floor: on a software rasterizer a screen-filling plane costs about as much as the
     whole surface (measured on llvmpipe, 640x480: 14.6 ms a frame without, 22.7 with).
@@ -299,6 +300,38 @@ def _decorate(spec: mujoco.MjSpec, scenario: Scenario) -> None:
     spec.add_texture(name="lsan_sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
                      builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.98, 0.99, 1.0],
                      rgb2=[0.62, 0.70, 0.80], width=64, height=384)
+    _merge_walls(spec)
+
+
+def _merge_walls(spec: mujoco.MjSpec) -> None:
+    """The walls' visual boxes, one per boundary edge, merged into one box per straight
+    run of abutting or overlapping pieces (S(5,6): 22 boxes -> 4). The same volume, drawn
+    in fewer draw calls, each a transparent one that llvmpipe draws slowly (measured:
+    scripts/bench_render.py); without the darker seams where padded pieces overlapped.
+    """
+    runs: dict[tuple, list] = {}
+    for g in list(spec.worldbody.geoms):
+        if (g.material != "wall" or g.type != mujoco.mjtGeom.mjGEOM_BOX
+                or not np.allclose(g.quat, [1.0, 0.0, 0.0, 0.0])):
+            continue
+        pos, size = np.array(g.pos), np.array(g.size)
+        thin = int(np.argmin(size[:2]))  # the wall's thickness axis; it runs along 1 - thin
+        key = (thin, *np.round([pos[thin], pos[2], size[thin], size[2]], 9), g.group)
+        runs.setdefault(key, []).append((pos[1 - thin] - size[1 - thin],
+                                         pos[1 - thin] + size[1 - thin], g))
+    for (thin, *_), pieces in runs.items():
+        pieces.sort(key=lambda p: p[0])
+        merged = [list(pieces[0])]
+        for lo, hi, g in pieces[1:]:
+            if lo <= merged[-1][1] + 1e-9:
+                merged[-1][1] = max(merged[-1][1], hi)
+                spec.delete(g)
+            else:
+                merged.append([lo, hi, g])
+        for lo, hi, g in merged:
+            pos, size = np.array(g.pos), np.array(g.size)
+            pos[1 - thin], size[1 - thin] = (lo + hi) / 2, (hi - lo) / 2
+            g.pos, g.size = pos, size
 
 
 def _shade_panels(m: mujoco.MjModel, adr: Addresses) -> None:
