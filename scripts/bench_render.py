@@ -1,20 +1,27 @@
-"""Benchmark of off-screen rendering (issue 4, item 6). Not a test: it prints figures.
+"""Benchmark of off-screen rendering and filming (issue 15, item 4). Not a test: it prints
+figures.
 
-All figures come from one run, on one machine, so compare the ratios, not the absolute
-times across machines. Sections:
+All figures come from one run, on one machine: each is the best of ``--repeats``
+interleaved repeats (the machine is shared), and the ratios are taken within the run.
+Sections:
 
 1. ``backend``: the GL backend and renderer string (software = Mesa llvmpipe on the CPU).
-2. ``render``: frames per second of `lsan_mj.render.Renderer` alone (scene update,
-   overlays, readback, text) at ``--size``, the paper's S(5,6) mid-run, with the
-   quality the renderer picks (``auto``) and with ``high`` (shadows + 4x MSAA).
+2. ``render``: frames per second of `lsan_mj.render.Renderer.render` alone (scene update,
+   overlays, GL draw and readback, text) at ``--size``, the paper's S(5,6) mid-run, with
+   the quality the renderer picks (``auto``) and with ``high`` (shadows + 4x MSAA); where
+   a frame's time goes; what the scene holds, by geom group.
 3. ``encode``: frames per second of the H.264 encoder (imageio-ffmpeg's ffmpeg through
    mediapy) on the rendered frames.
-4. ``pipeline``: wall seconds per video second of simulate + render + encode, end to
-   end, for the MuJoCo twin (`TwinVideo`, analytic ghosts included) and the analytic
-   engine (`render_trajectory`), at ``--fps``; and the share of each part. Goal
-   (issue 4): at most 1 s of wall time per video second at 640x480, 30 fps, on the CPU.
+4. ``pipeline``: wall seconds per video second of filming ``--seconds`` of paper_s56 at
+   ``--fps``, end to end, for the MuJoCo twin (`TwinVideo`: analytic ghosts, simulation,
+   rendering, encoding) and the analytic engine (the run, then `render_trajectory`), with
+   the stages on their threads (`lsan_mj.render.pipeline`) and, once, on one thread; and
+   the same frames rendered alone (``render-only``: poses computed in advance, no
+   simulation, no encoding), the baseline of the ratios. Goals (issue 15): render >= 60
+   frames/s at 640x480, pipeline <= 1.1 x render-only, <= 0.5 s per video second.
 
-Usage: ``python scripts/bench_render.py [--size 640x480] [--fps 30] [--seconds 10]``.
+Usage: ``python scripts/bench_render.py [--size 640x480] [--fps 30] [--seconds 6]
+[--repeats 3]``. `figures` gives the goals' figures to ``scripts/bench.py``.
 """
 
 from __future__ import annotations
@@ -26,8 +33,18 @@ import time
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # scripts may set it; the library never does
 
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
 from lsan_mj import analytic, render, twin  # noqa: E402
 from lsan_mj import scenario as scenario_mod  # noqa: E402
+
+try:  # as a script (scripts/ on sys.path) or imported by scripts/bench.py
+    from benchlib import Figure, load, table
+except ImportError:  # pragma: no cover
+    from scripts.benchlib import Figure, load, table
+
+OBJECT_SCALE = 1.44  # the demo's drawn size on S(5,6) (lsan demo)
 
 
 def _timed(fn, n: int) -> float:
@@ -37,97 +54,203 @@ def _timed(fn, n: int) -> float:
     return (time.perf_counter() - t) / n
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--size", default="640x480")
-    ap.add_argument("--fps", type=float, default=30.0)
-    ap.add_argument("--seconds", type=float, default=10.0, help="simulated (= video) s")
-    ap.add_argument("--frames", type=int, default=60, help="frames for the render timing")
-    args = ap.parse_args()
-    width, height = (int(v) for v in args.size.lower().split("x"))
-    base = scenario_mod.load("paper_s56")
-    sc = base.replace(duration=args.seconds)
-    cfg = render.VideoConfig(width=width, height=height, fps=args.fps, object_scale=1.44)
-
-    info = render.gl_info()
-    print(f"backend   {info.describe()}")
-    print(f"cpu       {os.cpu_count()} cores; LP_NUM_THREADS="
-          f"{os.environ.get('LP_NUM_THREADS', '(default)')}")
-
-    # -- render alone -------------------------------------------------------------------
-    traj = analytic.run(base.replace(duration=40.0)).trajectory
+def _frame_costs(sc, traj, cfg: render.VideoConfig, frames: int, repeats: int) -> dict:
+    """Seconds per frame of `Renderer.render` and of its parts, mid-run, best of
+    ``repeats``; the scene's geoms by group."""
     h, p = render.interpolate_heights(traj, 20.0), render.interpolate_positions(traj, 20.0)
     ghosts = render.interpolate_positions(traj, 19.0)
-    per_frame = {}
-    frame = None
+    out: dict = {}
     for quality in ("auto", "high"):
-        c = render.VideoConfig(width=width, height=height, fps=args.fps, quality=quality,
-                               object_scale=1.44)
-        scene = render.Scene(sc, width=width, height=height, object_scale=1.44)
+        c = render.VideoConfig(width=cfg.width, height=cfg.height, fps=cfg.fps,
+                               quality=quality, object_scale=OBJECT_SCALE)
+        scene = render.Scene(sc, width=c.width, height=c.height, object_scale=OBJECT_SCALE)
         r = render.Renderer(scene, c, label="bench")
-        scene.set_state(h, p)
         for k in range(10):  # warm up; fill the trails along the run
             tk = 2.0 * k
             scene.set_state(render.interpolate_heights(traj, tk),
                             render.interpolate_positions(traj, tk))
             r.render(tk, ghosts=ghosts)
         scene.set_state(h, p)
-        per_frame[quality] = _timed(lambda r=r: r.render(20.0, ghosts=ghosts), args.frames)
+        n = frames if quality == "auto" else max(5, frames // 4)
+        out[quality] = min(_timed(lambda r=r: r.render(20.0, ghosts=ghosts), n)
+                           for _ in range(repeats))
         if quality == "auto":
-            frame = r.render(20.0, ghosts=ghosts)
-            setstate = _timed(lambda scene=scene: scene.set_state(h, p), 200)
-            ngeom = r.mjv_scene.ngeom
+            frame = r.draw(20.0, ghosts=ghosts)
+            out["frame"] = r.caption(frame, 20.0, ghosts_shown=True)
+            rr = r._r  # noqa: SLF001 (the mujoco.Renderer inside: its GL calls timed alone)
+            buf = np.empty((c.height, c.width, 3), np.uint8)
+
+            def gl():
+                mujoco.mjr_render(rr._rect, rr._scene, rr._mjr_context)  # noqa: SLF001
+                mujoco.mjr_readPixels(buf, None, rr._rect, rr._mjr_context)  # noqa: SLF001
+
+            best = lambda f, k=n: min(_timed(f, k) for _ in range(repeats))  # noqa: E731
+            out["gl draw"] = best(gl)
+            out["scene geoms"] = rr.scene.ngeom
+            out["draw"] = best(lambda r=r: r.draw(20.0, ghosts=ghosts))
+            out["caption"] = best(lambda: r.caption(frame, 20.0, ghosts_shown=True))
+            out["pose"] = best(lambda: scene.pose_from_state(h, p), 200)
+            m = scene.model
+            shown = np.asarray(r._option.geomgroup, bool)  # noqa: SLF001
+            out["groups"] = {int(g): (int(k), bool(shown[g]))
+                             for g, k in zip(*np.unique(m.geom_group, return_counts=True),
+                                             strict=True)}
+            # Levers measured on this frame: the GL time without each kind of draw.
+            rr.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 0
+            out["gl no sky"] = best(gl)
+            rr.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 1
+            lines = [k for k in range(rr.scene.ngeom)
+                     if rr.scene.geoms[k].type == mujoco.mjtGeom.mjGEOM_LINE]
+            alpha = [rr.scene.geoms[k].rgba[3] for k in lines]
+            for k in lines:
+                rr.scene.geoms[k].rgba[3] = 1.0
+            out["gl opaque trails"] = best(gl)
+            for k, a in zip(lines, alpha, strict=True):
+                rr.scene.geoms[k].rgba[3] = a
+            out["trail segments"] = len(lines)
         r.close()
-    print(f"render    {1 / per_frame['auto']:7.1f} frames/s ({per_frame['auto'] * 1e3:.1f} ms) "
-          f"at {width}x{height}, quality auto, {ngeom} geoms in the scene; "
-          f"high (shadows, 4x MSAA): {1 / per_frame['high']:.1f} frames/s "
-          f"({per_frame['high'] / per_frame['auto']:.2f}x the time)")
-    print(f"pose      set_state (kinematics -> qpos -> mj_kinematics) {setstate * 1e3:.2f} ms")
+    return out
 
-    # -- encode alone ---------------------------------------------------------------------
+
+def _encode(frame: np.ndarray, cfg: render.VideoConfig, n: int, tmp: str) -> float:
+    t0 = time.perf_counter()
+    with render.VideoSink(os.path.join(tmp, "enc.mp4"), width=cfg.width, height=cfg.height,
+                          fps=cfg.fps) as sink:
+        for _ in range(n):
+            sink.add(frame)
+    return (time.perf_counter() - t0) / n
+
+
+def _render_only(sc, traj, cfg: render.VideoConfig) -> float:
+    """Seconds to render the frames of the analytic film with nothing else: the poses
+    computed first, then posed and rendered one after another (no encoding)."""
+    times = render.frame_times(sc.duration, cfg)
+    scene = render.Scene(sc, width=cfg.width, height=cfg.height, object_scale=OBJECT_SCALE)
+    poses = [scene.pose_from_state(render.interpolate_heights(traj, t),
+                                   render.interpolate_positions(traj, t)) for t in times]
+    ghosts = [render.interpolate_positions(traj, t) for t in times]
+    r = render.Renderer(scene, cfg, label="bench")
+    t0 = time.perf_counter()
+    for t, pose, g in zip(times, poses, ghosts, strict=True):
+        scene.show(pose)
+        r.render(float(t), ghosts=g)
+    wall = time.perf_counter() - t0
+    r.close()
+    return wall
+
+
+def _twin_film(sc, cfg, path: str, *, threads: bool) -> float:
+    t0 = time.perf_counter()
+    ghosts = analytic.run(sc).trajectory
+    with render.TwinVideo(sc, path, config=cfg, ghosts=ghosts, threads=threads) as video:
+        twin.run(sc, observer=video.observe)
+    return time.perf_counter() - t0
+
+
+def _analytic_film(sc, cfg, path: str, *, threads: bool) -> float:
+    t0 = time.perf_counter()
+    res = analytic.run(sc)
+    render.render_trajectory(sc, res.trajectory, path, config=cfg, threads=threads)
+    return time.perf_counter() - t0
+
+
+def measure(*, width: int = 640, height: int = 480, fps: float = 30.0, seconds: float = 6.0,
+            frames: int = 60, repeats: int = 3) -> dict:
+    """Every figure of the benchmark (seconds; module docstring), from one run."""
+    base = scenario_mod.load("paper_s56")
+    sc = base.replace(duration=seconds)
+    cfg = render.VideoConfig(width=width, height=height, fps=fps, object_scale=OBJECT_SCALE)
+    out: dict = {"gl": render.gl_info().describe(), "seconds": seconds, "fps": fps,
+                 "size": f"{width}x{height}", "repeats": repeats}
+    traj40 = analytic.run(base.replace(duration=40.0)).trajectory
+    out.update(_frame_costs(sc, traj40, cfg, frames, repeats))
+    traj = analytic.run(sc).trajectory
+    runs: dict[str, list[float]] = {k: [] for k in ("render-only", "twin", "analytic",
+                                                    "twin simulation")}
     with tempfile.TemporaryDirectory(prefix="render_bench_") as tmp:
-        n = max(args.frames, 90)
-        t0 = time.perf_counter()
-        with render.VideoSink(os.path.join(tmp, "enc.mp4"), width=width, height=height,
-                              fps=args.fps) as sink:
-            for _ in range(n):
-                sink.add(frame)
-        enc = (time.perf_counter() - t0) / n
-        print(f"encode    {1 / enc:7.1f} frames/s ({enc * 1e3:.1f} ms a frame, H.264, "
-              f"crf {cfg.crf:g}; a separate process)")
+        out["encode"] = _encode(out["frame"], cfg, max(frames, 90), tmp)
+        mp4 = os.path.join(tmp, "v.mp4")
+        for rep in range(repeats):  # interleaved: each repeat measures every figure
+            runs["render-only"].append(_render_only(sc, traj, cfg))
+            runs["twin"].append(_twin_film(sc, cfg, mp4, threads=True))
+            runs["analytic"].append(_analytic_film(sc, cfg, mp4, threads=True))
+            t0 = time.perf_counter()
+            twin.run(sc)
+            runs["twin simulation"].append(time.perf_counter() - t0)
+            if rep == 0:  # the stages one after another, once (the old pipeline)
+                out["twin one thread"] = _twin_film(sc, cfg, mp4, threads=False)
+                out["analytic one thread"] = _analytic_film(sc, cfg, mp4, threads=False)
+        out["frames"] = len(render.frame_times(seconds, cfg))
+    out.update({k: min(v) for k, v in runs.items()})
+    out["load"] = load()
+    return out
 
-        # -- pipeline -----------------------------------------------------------------------
-        video_s = args.seconds / cfg.speed
-        t0 = time.perf_counter()
-        twin.run(sc)
-        sim = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        ref = analytic.run(sc).trajectory
-        ana = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        with render.TwinVideo(sc, os.path.join(tmp, "twin.mp4"), config=cfg,
-                              ghosts=ref) as video:
-            twin.run(sc, observer=video.observe)
-        total = time.perf_counter() - t0 + ana
-        frames = video.frames
-        print(f"pipeline  mujoco twin + ghosts: {total / video_s:.3f} s wall per video "
-              f"second ({frames} frames, {args.seconds:g} sim s, {args.fps:g} fps); "
-              f"of which simulate {sim / video_s:.3f}, analytic ghosts {ana / video_s:.3f}, "
-              f"render + encode + overhead {(total - sim - ana) / video_s:.3f}")
-        t0 = time.perf_counter()
-        res = analytic.run(sc)
-        render.render_trajectory(sc, res.trajectory, os.path.join(tmp, "ana.mp4"), config=cfg)
-        total_a = time.perf_counter() - t0
-        print(f"pipeline  analytic engine:      {total_a / video_s:.3f} s wall per video "
-              f"second (simulate {ana / video_s:.3f})")
-        goal = "met" if total / video_s <= 1.0 else "NOT met"
-        print(f"goal      <= 1 s wall per video second at 640x480, 30 fps: {goal} for the "
-              f"twin ({total / video_s:.2f}), "
-              f"{'met' if total_a / video_s <= 1.0 else 'NOT met'} for the analytic engine "
-              f"({total_a / video_s:.2f})")
-        print(f"ratios    render/encode per frame {per_frame['auto'] / enc:.2f}; "
-              f"render share of the twin pipeline "
-              f"{frames * per_frame['auto'] / total:.2f}")
+
+def figures(quick: bool = False) -> list[Figure]:
+    """The goals of issue 15, item 4, as figures (``quick``: a 2 s film, one repeat)."""
+    return figures_from(measure(seconds=2.0, frames=20, repeats=1) if quick else measure())
+
+
+def figures_from(m: dict) -> list[Figure]:
+    """The figures of a measurement (`measure`)."""
+    video_s = m["seconds"]
+    how = f"paper_s56, {m['size']}, {m['fps']:g} fps, {video_s:g} s, best of {m['repeats']}"
+    return [
+        Figure(f"render at {m['size']} (Renderer.render, llvmpipe)", 1 / m["auto"],
+               "frames/s", 60.0, True, f"{m['auto'] * 1e3:.1f} ms a frame"),
+        Figure("twin film / render-only", m["twin"] / m["render-only"], "x", 1.1, False,
+               how),
+        Figure("analytic film / render-only", m["analytic"] / m["render-only"], "x", 1.1,
+               False, how),
+        Figure("twin film", m["twin"] / video_s, "s per video s", 0.5, False,
+               f"twin simulation alone {m['twin simulation'] / video_s:.2f}"),
+        Figure("analytic film", m["analytic"] / video_s, "s per video s", 0.5, False,
+               f"one thread {m['analytic one thread'] / video_s:.2f}"),
+    ]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--size", default="640x480")
+    ap.add_argument("--fps", type=float, default=30.0)
+    ap.add_argument("--seconds", type=float, default=6.0, help="simulated (= video) s")
+    ap.add_argument("--frames", type=int, default=60, help="frames for the render timing")
+    ap.add_argument("--repeats", type=int, default=3, help="best of this many, interleaved")
+    args = ap.parse_args()
+    width, height = (int(v) for v in args.size.lower().split("x"))
+    print(f"cpu       {os.cpu_count()} cores; LP_NUM_THREADS="
+          f"{os.environ.get('LP_NUM_THREADS', '(default)')}; {load()} at the start")
+    m = measure(width=width, height=height, fps=args.fps, seconds=args.seconds,
+                frames=args.frames, repeats=args.repeats)
+    ms = {k: v * 1e3 for k, v in m.items() if isinstance(v, float)}
+    print(f"backend   {m['gl']}")
+    print(f"render    {1 / m['auto']:7.1f} frames/s ({ms['auto']:.1f} ms) at {m['size']}, "
+          f"quality auto, {m['scene geoms']} geoms in the scene; high (shadows, 4x MSAA): "
+          f"{1 / m['high']:.1f} frames/s ({m['high'] / m['auto']:.2f}x the time)")
+    print(f"frame     draw {ms['draw']:.1f} ms (of which GL draw + readback {ms['gl draw']:.1f}, "
+          f"scene update + overlays {ms['draw'] - ms['gl draw']:.1f}), text {ms['caption']:.1f} ms "
+          f"(on the encoder thread when filming), pose {ms['pose']:.2f} ms (on the "
+          f"simulation's thread)")
+    groups = ", ".join(f"group {g}: {n} ({'shown' if on else 'hidden'})"
+                       for g, (n, on) in m["groups"].items())
+    print(f"geoms     model {groups}")
+    print(f"levers    GL time without the sky {ms['gl no sky']:.1f} ms; with the "
+          f"{m['trail segments']} trail segments opaque {ms['gl opaque trails']:.1f} ms "
+          f"(as drawn: {ms['gl draw']:.1f})")
+    print(f"encode    {1 / m['encode']:7.1f} frames/s ({ms['encode']:.1f} ms a frame, H.264, "
+          "a separate process)")
+    v = m["seconds"]
+    print(f"pipeline  {m['frames']} frames ({v:g} s at {m['fps']:g} fps), s per video s, best "
+          f"of {m['repeats']}: render-only {m['render-only'] / v:.3f}; twin film "
+          f"{m['twin'] / v:.3f} (one thread {m['twin one thread'] / v:.3f}; the twin's "
+          f"simulation alone {m['twin simulation'] / v:.3f}); analytic film "
+          f"{m['analytic'] / v:.3f} (one thread {m['analytic one thread'] / v:.3f})")
+    print(f"ratios    film / render-only: twin {m['twin'] / m['render-only']:.2f}, analytic "
+          f"{m['analytic'] / m['render-only']:.2f} (goal <= 1.1); threads against one "
+          f"thread: twin {m['twin one thread'] / m['twin']:.2f}x, analytic "
+          f"{m['analytic one thread'] / m['analytic']:.2f}x")
+    print(f"load      {m['load']} at the end")
+    print(table(figures_from(m)))
 
 
 if __name__ == "__main__":

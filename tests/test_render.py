@@ -409,3 +409,32 @@ def test_egl_failure_falls_back_to_osmesa(tmp_path):
     else:  # no libOSMesa (the CI machine): one line, exit 2
         assert p.returncode == 2, err
         assert err.strip().splitlines()[-1].startswith("lsan: error: cannot start off-screen")
+
+
+@pytest.mark.parametrize("text", [SCENARIO, EXIT_SCENARIO], ids=["walls", "exit opening"])
+def test_merged_walls_cover_what_the_wall_pieces_cover(text):
+    """The visual copy draws each straight run of wall pieces as one box: the same
+    volume (a point is in a merged box exactly when it is in a piece), fewer boxes, and
+    the exit's opening still open."""
+    from lsan_mj.twin import model as model_builder
+
+    scenario = sc.parse(text, source="test_render walls")
+    m = model_builder.build_spec(scenario, with_objects=True, seam="exact").compile()
+    wall = m.material("wall").id
+
+    def boxes(model):
+        k = (model.geom_bodyid == 0) & (model.geom_matid == wall) & (model.geom_group == 2)
+        return model.geom_pos[k], model.geom_size[k]
+
+    pieces, merged = boxes(m), boxes(render.Scene(scenario, width=64, height=48).model)
+    assert 0 < len(merged[0]) < len(pieces[0])
+    # Points in and around every box of either set (each box grown by a fifth).
+    rng = np.random.default_rng(0)
+    pos, size = (np.concatenate(a) for a in zip(pieces, merged, strict=True))
+    pts = (pos[:, None] + 1.2 * size[:, None] * rng.uniform(-1, 1, (len(pos), 400, 3)))
+    pts = pts.reshape(-1, 3)
+
+    def inside(p, pos, size):
+        return (np.abs(p[:, None, :] - pos[None]) <= size[None] + 1e-9).all(-1).any(-1)
+
+    np.testing.assert_array_equal(inside(pts, *merged), inside(pts, *pieces))

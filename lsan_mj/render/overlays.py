@@ -227,8 +227,10 @@ class _TextLayer:
         from PIL import Image, ImageDraw
 
         img = Image.fromarray(frame)
-        layer = self._static(renderer, ghosts_shown)
-        img.paste(layer, (0, 0), layer)  # the label and legend, drawn once
+        # The label and the legend, drawn once; pasted where they are only (elsewhere the
+        # layer is clear: the frame's pixels unchanged), a tenth of the frame.
+        for piece, corner in self._static(renderer, ghosts_shown):
+            img.paste(piece, corner, piece)
         draw = ImageDraw.Draw(img, "RGBA")
         pad = round(8 * self.scale)
         text = f"t = {t:7.2f} s"
@@ -240,8 +242,9 @@ class _TextLayer:
         draw.text((pad, pad), text, font=self.big, fill=(20, 20, 30, 255))
         return np.asarray(img)
 
-    def _static(self, renderer: Renderer, ghosts_shown: bool):
-        """The engine label (top right) and the legend (bottom left), an RGBA image."""
+    def _static(self, renderer: Renderer, ghosts_shown: bool) -> list:
+        """The engine label (top right) and the legend (bottom left): ``[(RGBA image,
+        its top-left corner)]``, the parts of the frame-sized layer that are not clear."""
         from PIL import Image, ImageDraw
 
         scale = renderer.scene.object_scale
@@ -278,8 +281,15 @@ class _TextLayer:
             draw.ellipse((x, y + round(2 * s), x + sw, y + round(2 * s) + sw), fill=col)
             draw.text((x + sw + round(5 * s), y), label, font=self.small, fill=(20, 20, 30, 255))
             x += sw + round(18 * s) + tw
-        self._key, self._layer = key, img
-        return img
+        pieces = []
+        half = self.height // 2
+        for top, bottom in ((0, half), (half, self.height)):  # the label's, the legend's
+            box = img.crop((0, top, self.width, bottom)).getbbox()
+            if box is not None:
+                box = (box[0], box[1] + top, box[2], box[3] + top)
+                pieces.append((img.crop(box), box[:2]))
+        self._key, self._layer = key, pieces
+        return pieces
 
 
 # -- timing and interpolation ----------------------------------------------------------------
