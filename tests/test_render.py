@@ -231,6 +231,23 @@ def test_quality_high_turns_on_shadows_and_msaa_on_any_renderer(scenario):
     fast.close()
 
 
+def _on_a_fresh_thread(fn) -> None:
+    """Run ``fn`` on a new thread; re-raise its error here."""
+    errors = []
+
+    def run():
+        try:
+            fn()
+        except BaseException as e:  # noqa: BLE001 (re-raised below)
+            errors.append(e)
+
+    t = threading.Thread(target=run)
+    t.start()
+    t.join()
+    if errors:
+        raise errors[0]
+
+
 def _film_threads():
     return [t.name for t in threading.enumerate() if t.name.startswith("lsan-")]
 
@@ -238,18 +255,28 @@ def _film_threads():
 def test_staged_frames_equal_the_sequential_ones_bit_for_bit(twin_video, scenario, config,
                                                              tmp_path):
     """The pipeline's threads film the very frames of one thread doing each stage in turn
-    (the fixture's video is the staged one), twin and analytic alike."""
+    (the fixture's video is the staged one), twin and analytic alike.
+
+    The one thread is a fresh one, as the render stage's is: on pytest's main thread,
+    after the other tests' renderers, llvmpipe drew the ghosts over the reference patch
+    differently (the same film on a fresh thread, or in a fresh process, matches)."""
     path, ghosts, _, _ = twin_video
     one = tmp_path / "sequential.mp4"
-    with render.TwinVideo(scenario, one, config=config, ghosts=ghosts, threads=False) as v:
-        twin.run(scenario, observer=v.observe)
+
+    def film_on_one_thread():
+        with render.TwinVideo(scenario, one, config=config, ghosts=ghosts,
+                              threads=False) as v:
+            twin.run(scenario, observer=v.observe)
+
+    _on_a_fresh_thread(film_on_one_thread)
     staged, _ = read_video(path)
     sequential, _ = read_video(one)
     assert staged.shape == sequential.shape == (round(DURATION * FPS), H, W, 3)
     np.testing.assert_array_equal(staged, sequential)
     for threads in (True, False):
-        render.render_trajectory(scenario, ghosts, tmp_path / f"a{threads}.mp4",
-                                 config=config, ghosts=ghosts, threads=threads)
+        _on_a_fresh_thread(lambda threads=threads: render.render_trajectory(
+            scenario, ghosts, tmp_path / f"a{threads}.mp4", config=config, ghosts=ghosts,
+            threads=threads))
     np.testing.assert_array_equal(read_video(tmp_path / "aTrue.mp4")[0],
                                   read_video(tmp_path / "aFalse.mp4")[0])
 
