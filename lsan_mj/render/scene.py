@@ -305,9 +305,10 @@ def _decorate(spec: mujoco.MjSpec, scenario: Scenario) -> None:
 
 def _merge_walls(spec: mujoco.MjSpec) -> None:
     """The walls' visual boxes, one per boundary edge, merged into one box per straight
-    run of abutting or overlapping pieces (S(5,6): 22 boxes -> 4). The same volume, drawn
-    in fewer draw calls, each a transparent one that llvmpipe draws slowly (measured:
-    scripts/bench_render.py); without the darker seams where padded pieces overlapped.
+    run of abutting or overlapping pieces (S(5,6): 22 boxes -> 4). The same volume in
+    fewer draw calls, transparent ones, which llvmpipe draws slowly (measured at 640x480,
+    S(5,6) mid-run: without the 22 boxes the GL draw took 19.6 ms instead of 25.5); and
+    without the darker seams where the padded pieces overlapped.
     """
     runs: dict[tuple, list] = {}
     for g in list(spec.worldbody.geoms):

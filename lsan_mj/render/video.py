@@ -63,10 +63,9 @@ class VideoSink:
     (`lsan_mj.io.AtomicPath`), renamed over ``path`` when the sink closes on success or
     on one of the stops of `KEPT_ON` (then ``path`` holds a playable video of the frames
     written) and removed on any other error or when no frame was written: ``path`` never
-    holds a half-written video. The encoder
-    is started with SIGINT and SIGTERM blocked, so a terminal's Ctrl-C (or a SIGTERM to
-    the process group) reaches only this process, which then closes the encoder itself
-    instead of racing it.
+    holds a half-written video. The encoder is started with SIGINT and SIGTERM blocked,
+    so a terminal's Ctrl-C (or a SIGTERM to the process group) reaches only this process,
+    which then closes the encoder itself instead of racing it.
     """
 
     def __init__(self, path: str | Path, *, width: int, height: int, fps: float,
