@@ -20,8 +20,8 @@ Sections:
    simulation, no encoding), the baseline of the ratios. Goals (issue 15): render >= 60
    frames/s at 640x480, pipeline <= 1.1 x render-only, <= 0.5 s per video second.
 
-Usage: ``python scripts/bench_render.py [--size 640x480] [--fps 30] [--seconds 6]
-[--repeats 3]``. `figures` gives the goals' figures to ``scripts/bench.py``.
+Usage: ``python scripts/bench_render.py [--size 640x480] [--fps 30] [--seconds 3]
+[--repeats 5]``. `figures` gives the goals' figures to ``scripts/bench.py``.
 """
 
 from __future__ import annotations
@@ -54,9 +54,9 @@ def _timed(fn, n: int) -> float:
     return (time.perf_counter() - t) / n
 
 
-def _frame_costs(sc, traj, cfg: render.VideoConfig, frames: int, repeats: int) -> dict:
-    """Seconds per frame of `Renderer.render` and of its parts, mid-run, best of
-    ``repeats``; the scene's geoms by group."""
+def _frame_costs(sc, traj, cfg: render.VideoConfig, frames: int) -> dict:
+    """Seconds per frame of `Renderer.render` and of its parts, mid-run, each the best
+    of batches of 10 over about ``frames`` frames; the scene's geoms by group."""
     h, p = render.interpolate_heights(traj, 20.0), render.interpolate_positions(traj, 20.0)
     ghosts = render.interpolate_positions(traj, 19.0)
     out: dict = {}
@@ -71,9 +71,11 @@ def _frame_costs(sc, traj, cfg: render.VideoConfig, frames: int, repeats: int) -
                             render.interpolate_positions(traj, tk))
             r.render(tk, ghosts=ghosts)
         scene.set_state(h, p)
-        n = frames if quality == "auto" else max(5, frames // 4)
+        # Short batches, best of many: on a shared machine the best batch is the one the
+        # other jobs left alone.
+        n, batches = (10, 2 * frames // 10) if quality == "auto" else (3, frames // 10)
         out[quality] = min(_timed(lambda r=r: r.render(20.0, ghosts=ghosts), n)
-                           for _ in range(repeats))
+                           for _ in range(batches))
         if quality == "auto":
             frame = r.draw(20.0, ghosts=ghosts)
             out["frame"] = r.caption(frame, 20.0, ghosts_shown=True)
@@ -84,7 +86,7 @@ def _frame_costs(sc, traj, cfg: render.VideoConfig, frames: int, repeats: int) -
                 mujoco.mjr_render(rr._rect, rr._scene, rr._mjr_context)  # noqa: SLF001
                 mujoco.mjr_readPixels(buf, None, rr._rect, rr._mjr_context)  # noqa: SLF001
 
-            best = lambda f, k=n: min(_timed(f, k) for _ in range(repeats))  # noqa: E731
+            best = lambda f, k=n: min(_timed(f, k) for _ in range(batches))  # noqa: E731
             out["gl draw"] = best(gl)
             out["scene geoms"] = rr.scene.ngeom
             out["draw"] = best(lambda r=r: r.draw(20.0, ghosts=ghosts))
@@ -154,8 +156,8 @@ def _analytic_film(sc, cfg, path: str, *, threads: bool) -> float:
     return time.perf_counter() - t0
 
 
-def measure(*, width: int = 640, height: int = 480, fps: float = 30.0, seconds: float = 6.0,
-            frames: int = 60, repeats: int = 3) -> dict:
+def measure(*, width: int = 640, height: int = 480, fps: float = 30.0, seconds: float = 3.0,
+            frames: int = 60, repeats: int = 5) -> dict:
     """Every figure of the benchmark (seconds; module docstring), from one run."""
     base = scenario_mod.load("paper_s56")
     sc = base.replace(duration=seconds)
@@ -163,7 +165,7 @@ def measure(*, width: int = 640, height: int = 480, fps: float = 30.0, seconds: 
     out: dict = {"gl": render.gl_info().describe(), "seconds": seconds, "fps": fps,
                  "size": f"{width}x{height}", "repeats": repeats}
     traj40 = analytic.run(base.replace(duration=40.0)).trajectory
-    out.update(_frame_costs(sc, traj40, cfg, frames, repeats))
+    out.update(_frame_costs(sc, traj40, cfg, frames))
     traj = analytic.run(sc).trajectory
     runs: dict[str, list[float]] = {k: [] for k in ("render-only", "twin", "analytic",
                                                     "twin simulation")}
@@ -213,9 +215,11 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--size", default="640x480")
     ap.add_argument("--fps", type=float, default=30.0)
-    ap.add_argument("--seconds", type=float, default=6.0, help="simulated (= video) s")
-    ap.add_argument("--frames", type=int, default=60, help="frames for the render timing")
-    ap.add_argument("--repeats", type=int, default=3, help="best of this many, interleaved")
+    ap.add_argument("--seconds", type=float, default=3.0, help="simulated (= video) s")
+    ap.add_argument("--frames", type=int, default=60,
+                    help="frames for the render timing (best of batches of 10)")
+    ap.add_argument("--repeats", type=int, default=5, help="films: best of this many, "
+                    "interleaved")
     args = ap.parse_args()
     width, height = (int(v) for v in args.size.lower().split("x"))
     print(f"cpu       {os.cpu_count()} cores; LP_NUM_THREADS="
