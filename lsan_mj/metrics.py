@@ -69,6 +69,8 @@ class ArrivalTracker:
         if not k:
             return
         inside = self.is_inside(positions)  # (K, B, N)
+        if (inside == self.inside).all():
+            return  # no entry, no exit: nothing changes (all inside: first_all_inside set)
         before = np.concatenate([self.inside[None], inside[:-1]])
         # Index of the latest entry at or before each step (-1: none in this block).
         last = np.maximum.accumulate(
@@ -95,6 +97,14 @@ class ArrivalTracker:
             "first_all_inside": None if np.isnan(fai) else float(fai),
             "arrival_times": arrivals,
         }
+
+    def row(self, b: int) -> ArrivalTracker:
+        """Run ``b`` alone: a ``(1, N)`` copy of its state (`lsan_mj.twin.batch_loop` tracks
+        a whole batch in one tracker and hands each run its row)."""
+        out = ArrivalTracker(self._layout, self._reference, (1, self.inside.shape[1]))
+        out.inside[0], out.last_entry[0] = self.inside[b], self.last_entry[b]
+        out.first_all_inside[0] = self.first_all_inside[b]
+        return out
 
     def converged_at(self) -> np.ndarray:
         """``(B,)`` converged_at of every run; NaN where some object ends outside."""

@@ -74,6 +74,21 @@ class Tracker:
         # The next instant after t (a step longer than the interval skips instants).
         self._k = int(np.floor((t - self._t0 + TIME_EPS) / self.interval)) + 1
 
+    def capture_steps(self, times: np.ndarray, positions: np.ndarray) -> None:
+        """`capture` at each of ``times`` ``(K,)`` in turn, ``positions[i]`` at ``times[i]``
+        (the steps of a control step, sampled as a block). The instants are found by
+        bisection (``times`` increase): a frame or two per block, not a test per step."""
+        times = np.asarray(times)
+        if len(positions) != len(times):
+            raise ValueError(f"{len(times)} times but {len(positions)} positions")
+        i = 0
+        while True:
+            i += int(np.searchsorted(times[i:], self.next_capture - TIME_EPS))
+            if i >= len(times):
+                return
+            self.capture(times[i], positions[i])
+            i += 1
+
     def observe(self, t: float) -> np.ndarray:
         """The frame the controller has at time ``t``."""
         frames, delay = self._frames, self.config.delay

@@ -25,7 +25,7 @@ from lsan_mj.scenario import Scenario
 from lsan_mj.stall import DEFAULT_REST_SPEED
 from lsan_mj.twin.environment import ConveyorTask, TwinPhysics, make_environment, n_sub_steps
 
-__all__ = ["AIRBORNE_TIME", "RESIDUAL_BOUND", "TwinDivergence", "run"]
+__all__ = ["AIRBORNE_TIME", "RESIDUAL_BOUND", "TwinDivergence", "run", "step_fault"]
 
 _TIME_EPS = 1e-9  # s, time comparisons (lsan_mj.tracker.TIME_EPS)
 AIRBORNE_TIME = 0.2
@@ -69,25 +69,15 @@ class _Monitor:
                                   float(np.abs(log.force[:good]).max(initial=0.0)))
             self.peak_residual = max(self.peak_residual, float(log.residual[:good].max()))
             self.t_ok = float(t[good - 1])
-        if good < log.k:
-            if log.warned == good:
-                self._raise_warning()
-            raise _Diverged(f"non-finite object position at t = {self.t_ok + self.dt:.4f} s")
-
-    def _raise_warning(self) -> None:
-        names = [w for w, c in zip(mujoco.mjtWarning.__members__, self._warnings,
-                                   strict=False) if c]
-        raise _Diverged(f"MuJoCo warning {', '.join(names)} in the step ending at "
-                        f"t = {self.t_ok + self.dt:.4f} s")
+        if good < log.k:  # a warning at that step comes first, as in `__call__`
+            warned = self._warnings if log.warned == good else np.zeros(0)
+            raise _Diverged(step_fault(warned, log.xy[good], self.t_ok + self.dt))
 
     def __call__(self, t: float, xy: np.ndarray) -> None:
         d = self.physics.data
-        # MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so the step's
-        # time is taken from the last good step.
-        if self._warnings.any():
-            self._raise_warning()
-        if not np.isfinite(xy).all():
-            raise _Diverged(f"non-finite object position at t = {self.t_ok + self.dt:.4f} s")
+        fault = step_fault(self._warnings, xy, self.t_ok + self.dt)
+        if fault is not None:
+            raise _Diverged(fault)
         self.t_ok = float(t)
         self.arrivals.observe(t, xy[None])
         f = np.abs(d.actuator_force[self.task.addresses.actuators]).max(initial=0.0)
@@ -100,6 +90,21 @@ class _Monitor:
             r = np.abs(d.efc_pos[:ne]).max()
             if r > self.peak_residual:
                 self.peak_residual = float(r)
+
+
+def step_fault(warnings: np.ndarray, xy: np.ndarray, t_end: float) -> str | None:
+    """Why a physics step ending at ``t_end`` (s) diverged, or None: any MuJoCo warning
+    (``warnings``: the counts by `mujoco.mjtWarning`) or a non-finite object position
+    ``xy``. MuJoCo resets the state (time included) on a bad qpos/qvel/qacc, so ``t_end``
+    is the last good step's time plus a timestep. Shared by `run` and
+    `lsan_mj.twin.batch_loop`."""
+    if warnings.any():
+        names = [w for w, c in zip(mujoco.mjtWarning.__members__, warnings, strict=False)
+                 if c]
+        return f"MuJoCo warning {', '.join(names)} in the step ending at t = {t_end:.4f} s"
+    if not np.isfinite(xy).all():
+        return f"non-finite object position at t = {t_end:.4f} s"
+    return None
 
 
 class _Diverged(Exception):
@@ -224,7 +229,9 @@ class _ClosedLoop:
     (one control instant: the law and the samples), `results` (the trajectory and the
     summary), `run` (the loop)."""
 
-    def __init__(self, plan, wall0: float):
+    def __init__(self, plan, wall0: float, physics: Callable | None = None):
+        """``physics``: the scenario (feed pool placed) -> its `TwinPhysics`, instead of
+        `make_physics` (`lsan_mj.twin.batch_loop` compiles one model per batch)."""
         self.law, self.wall0 = plan.law, wall0
         scenario, self.default_actuator = plan.scenario, plan.default_applied
         self.original = scenario  # what the run saves (with its [feed])
@@ -244,7 +251,8 @@ class _ClosedLoop:
             scenario = scenario.replace(objects=dataclasses.replace(scenario.objects,
                                                                     positions=start), feed=None)
         self.scenario = scenario
-        self.env = make_environment(scenario)
+        self.env = make_environment(scenario, physics=None if physics is None
+                                    else physics(scenario))
         self.physics, self.task = self.env.physics, self.env.task
         if spawn_times is not None:
             self.task.set_feed(spawn_times, inlets)
@@ -263,10 +271,15 @@ class _ClosedLoop:
 
     def record(self, ts: dm_env.TimeStep) -> np.ndarray:
         """The law at one control instant, and the samples: the action to step with."""
+        command = self.law.controller(ts.observation["positions"][None])
+        return self.sample(ts, np.asarray(command.heights, float)[0])
+
+    def sample(self, ts: dm_env.TimeStep, cmd: np.ndarray) -> np.ndarray:
+        """The samples of one control instant whose law gave ``cmd`` (the ``(n+1, m+1)``
+        heights): the action to step with (`lsan_mj.twin.batch_loop` evaluates the law for
+        a whole batch and calls this per simulation)."""
         task, physics, rec, layout = self.task, self.physics, self.rec, self.scenario.layout
         obs = ts.observation["positions"]
-        command = self.law.controller(obs[None])
-        cmd = np.asarray(command.heights, float)[0]
         h = self.grid.copy()
         h[layout.actuator_mask] = ts.observation["heights"]
         rec["time"].append(physics.data.time)
