@@ -19,8 +19,8 @@ from typing import IO, Any
 
 from lsan_mj.errors import UserError
 
-__all__ = ["AtomicPath", "atomic_open", "write_json", "write_text", "check_outputs", "check_output_dir",
-           "exists"]
+__all__ = ["AtomicPath", "atomic_open", "write_json", "write_text", "check_outputs",
+           "check_output_dir", "exists"]
 
 
 def exists(path: str | Path) -> bool:

@@ -77,40 +77,51 @@ def _frame_costs(sc, traj, cfg: render.VideoConfig, frames: int) -> dict:
         out[quality] = min(_timed(lambda r=r: r.render(20.0, ghosts=ghosts), n)
                            for _ in range(batches))
         if quality == "auto":
-            frame = r.draw(20.0, ghosts=ghosts)
-            out["frame"] = r.caption(frame, 20.0, ghosts_shown=True)
-            rr = r._r  # noqa: SLF001 (the mujoco.Renderer inside: its GL calls timed alone)
-            buf = np.empty((c.height, c.width, 3), np.uint8)
-
-            def gl():
-                mujoco.mjr_render(rr._rect, rr._scene, rr._mjr_context)  # noqa: SLF001
-                mujoco.mjr_readPixels(buf, None, rr._rect, rr._mjr_context)  # noqa: SLF001
-
-            best = lambda f, k=n: min(_timed(f, k) for _ in range(batches))  # noqa: E731
-            out["gl draw"] = best(gl)
-            out["scene geoms"] = rr.scene.ngeom
-            out["draw"] = best(lambda r=r: r.draw(20.0, ghosts=ghosts))
-            out["caption"] = best(lambda: r.caption(frame, 20.0, ghosts_shown=True))
-            out["pose"] = best(lambda: scene.pose_from_state(h, p), 200)
-            m = scene.model
-            shown = np.asarray(r._option.geomgroup, bool)  # noqa: SLF001
-            out["groups"] = {int(g): (int(k), bool(shown[g]))
-                             for g, k in zip(*np.unique(m.geom_group, return_counts=True),
-                                             strict=True)}
-            # Levers measured on this frame: the GL time without each kind of draw.
-            rr.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 0
-            out["gl no sky"] = best(gl)
-            rr.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 1
-            lines = [k for k in range(rr.scene.ngeom)
-                     if rr.scene.geoms[k].type == mujoco.mjtGeom.mjGEOM_LINE]
-            alpha = [rr.scene.geoms[k].rgba[3] for k in lines]
-            for k in lines:
-                rr.scene.geoms[k].rgba[3] = 1.0
-            out["gl opaque trails"] = best(gl)
-            for k, a in zip(lines, alpha, strict=True):
-                rr.scene.geoms[k].rgba[3] = a
-            out["trail segments"] = len(lines)
+            out.update(_breakdown(r, h, p, ghosts, n, batches))
         r.close()
+    return out
+
+
+def _breakdown(r: render.Renderer, h, p, ghosts, n: int, batches: int) -> dict:
+    """Where a frame of ``r`` goes (seconds, the best batch of ``n``), the scene's geoms
+    by group and the GL time without each lever's draws."""
+    scene = r.scene
+    out: dict = {}
+    frame = r.draw(20.0, ghosts=ghosts)
+    out["frame"] = r.caption(frame, 20.0, ghosts_shown=True)
+    rr = r._r  # noqa: SLF001 (the mujoco.Renderer inside: its GL calls timed alone)
+    buf = np.empty((r.config.height, r.config.width, 3), np.uint8)
+
+    def gl():
+        mujoco.mjr_render(rr._rect, rr._scene, rr._mjr_context)  # noqa: SLF001
+        mujoco.mjr_readPixels(buf, None, rr._rect, rr._mjr_context)  # noqa: SLF001
+
+    def best(f, k=n):
+        return min(_timed(f, k) for _ in range(batches))
+
+    out["gl draw"] = best(gl)
+    out["scene geoms"] = rr.scene.ngeom
+    out["draw"] = best(lambda: r.draw(20.0, ghosts=ghosts))
+    out["caption"] = best(lambda: r.caption(frame, 20.0, ghosts_shown=True))
+    out["pose"] = best(lambda: scene.pose_from_state(h, p), 200)
+    m = scene.model
+    shown = np.asarray(r._option.geomgroup, bool)  # noqa: SLF001
+    out["groups"] = {int(g): (int(k), bool(shown[g]))
+                     for g, k in zip(*np.unique(m.geom_group, return_counts=True),
+                                     strict=True)}
+    # Levers measured on this frame: the GL time without each kind of draw.
+    rr.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 0
+    out["gl no sky"] = best(gl)
+    rr.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 1
+    lines = [k for k in range(rr.scene.ngeom)
+             if rr.scene.geoms[k].type == mujoco.mjtGeom.mjGEOM_LINE]
+    alpha = [rr.scene.geoms[k].rgba[3] for k in lines]
+    for k in lines:
+        rr.scene.geoms[k].rgba[3] = 1.0
+    out["gl opaque trails"] = best(gl)
+    for k, a in zip(lines, alpha, strict=True):
+        rr.scene.geoms[k].rgba[3] = a
+    out["trail segments"] = len(lines)
     return out
 
 
