@@ -75,13 +75,21 @@ class Renderer:
         return self._r.scene
 
     def render(self, t: float, *, ghosts: np.ndarray | None = None) -> np.ndarray:
-        """The frame of the scene's current pose at sim time ``t`` (seconds).
+        """The frame of the scene's current pose at sim time ``t`` (seconds): `draw`,
+        then `caption`.
 
         Args:
           ghosts: ``(N, 2)`` analytic positions at ``t``, metres (None: none drawn).
         Returns:
           ``(height, width, 3)`` uint8 RGB.
         """
+        frame = self.draw(t, ghosts=ghosts)
+        return self.caption(frame, t, ghosts_shown=self.has_ghosts)
+
+    def draw(self, t: float, *, ghosts: np.ndarray | None = None) -> np.ndarray:
+        """The scene and its overlays drawn by OpenGL, without the text: a new
+        ``(height, width, 3)`` uint8 array. On the thread that built this renderer (its
+        GL context is current there)."""
         sc = self.scene
         r = self._r
         r.update_scene(sc.data, camera=self.camera, scene_option=self._option)
@@ -93,8 +101,14 @@ class Renderer:
         if ghosts is not None and self.config.ghosts:
             self.has_ghosts = True
             self._ghosts(mscene, np.asarray(ghosts, float))
-        frame = r.render()
-        return self._text.burn(frame, t, self)
+        return r.render()
+
+    def caption(self, frame: np.ndarray, t: float, *, ghosts_shown: bool) -> np.ndarray:
+        """``frame`` with the sim time, the label and the legend burnt in (the ghosts'
+        entry when ``ghosts_shown``: `has_ghosts` after the frame's `draw`). Reads only
+        what is fixed at construction, so it may run on another thread than `draw`, one
+        thread at a time."""
+        return self._text.burn(frame, t, self, ghosts_shown)
 
     # -- overlays ------------------------------------------------------------------------
 
@@ -208,12 +222,15 @@ class _TextLayer:
         self.small = ImageFont.truetype(str(font_dir / _FONT), max(8, round(13 * s)))
         self.width, self.height = width, height
 
-    def burn(self, frame: np.ndarray, t: float, renderer: Renderer) -> np.ndarray:
+    def burn(self, frame: np.ndarray, t: float, renderer: Renderer, ghosts_shown: bool
+             ) -> np.ndarray:
         from PIL import Image, ImageDraw
 
         img = Image.fromarray(frame)
-        layer = self._static(renderer)
-        img.paste(layer, (0, 0), layer)  # the label and legend, drawn once
+        # The label and the legend, drawn once; pasted where they are only (elsewhere the
+        # layer is clear: the frame's pixels unchanged), a tenth of the frame.
+        for piece, corner in self._static(renderer, ghosts_shown):
+            img.paste(piece, corner, piece)
         draw = ImageDraw.Draw(img, "RGBA")
         pad = round(8 * self.scale)
         text = f"t = {t:7.2f} s"
@@ -225,8 +242,9 @@ class _TextLayer:
         draw.text((pad, pad), text, font=self.big, fill=(20, 20, 30, 255))
         return np.asarray(img)
 
-    def _static(self, renderer: Renderer):
-        """The engine label (top right) and the legend (bottom left), an RGBA image."""
+    def _static(self, renderer: Renderer, ghosts_shown: bool) -> list:
+        """The engine label (top right) and the legend (bottom left): ``[(RGBA image,
+        its top-left corner)]``, the parts of the frame-sized layer that are not clear."""
         from PIL import Image, ImageDraw
 
         scale = renderer.scene.object_scale
@@ -234,7 +252,7 @@ class _TextLayer:
                  (REFERENCE_RGBA, "reference cell")]
         if renderer.config.trail > 0:
             items.append((TRAIL_RGBA, "trails"))
-        if renderer.has_ghosts:
+        if ghosts_shown:
             items.append((GHOST_RGBA, renderer.ghost_label))
         if renderer.scene.scenario.exit is not None:
             items += [(EXIT_RGBA, "exit chute"), (PARKED_RGBA, "delivered")]
@@ -263,8 +281,15 @@ class _TextLayer:
             draw.ellipse((x, y + round(2 * s), x + sw, y + round(2 * s) + sw), fill=col)
             draw.text((x + sw + round(5 * s), y), label, font=self.small, fill=(20, 20, 30, 255))
             x += sw + round(18 * s) + tw
-        self._key, self._layer = key, img
-        return img
+        pieces = []
+        half = self.height // 2
+        for top, bottom in ((0, half), (half, self.height)):  # the label's, the legend's
+            box = img.crop((0, top, self.width, bottom)).getbbox()
+            if box is not None:
+                box = (box[0], box[1] + top, box[2], box[3] + top)
+                pieces.append((img.crop(box), box[:2]))
+        self._key, self._layer = key, pieces
+        return pieces
 
 
 # -- timing and interpolation ----------------------------------------------------------------

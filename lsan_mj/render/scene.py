@@ -4,6 +4,8 @@ paper's kinematics; the colours of everything drawn.
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import mujoco
 import numpy as np
 
@@ -23,6 +25,15 @@ PARKED_RGBA = (0.45, 0.35, 0.65, 1.0)  # delivered objects, parked beyond the ch
 PANEL_SHADES = ((0.86, 0.86, 0.82), (0.76, 0.78, 0.80))  # checkerboard of the cells
 GHOST_SCALE = 1.6  # ghost disc radius / object radius: a blue ring where both coincide
 PARK_SPACING = 2.5  # parked objects' spacing, object sizes
+
+
+class Pose(NamedTuple):
+    """What a frame shows, computed apart from the scene it is shown in (`Scene.show`)."""
+
+    qpos: np.ndarray
+    """The visual copy's ``(nq,)`` joint positions (objects lifted and parked)."""
+    parked: np.ndarray
+    """``(N,)`` bool: object delivered, shown parked beyond the exit chute."""
 
 
 class Scene:
@@ -57,6 +68,7 @@ class Scene:
         self.data = mujoco.MjData(m)
         key = m.key("home").id
         mujoco.mj_resetDataKeyframe(m, self.data, key)
+        self._home = self.data.qpos.copy()
         w, l_ = lay.cell_size
         self.cell_size = (w, l_)
         # Named access, resolved once (lsan_mj.twin.names): the twin's map of this model.
@@ -107,23 +119,36 @@ class Scene:
 
     def set_qpos(self, qpos: np.ndarray) -> None:
         """Pose the scene from the twin's ``qpos`` (same model joints; `check_compatible`)."""
-        self.data.qpos[:] = qpos
-        if self._surface is not None:
-            self._surface.pose(self.data)
-        if self._lift:
-            self.data.qpos[self._obj_q + 2] += self._lift
-        self._show_parked(self.data.qpos[self._obj_q + 2] < -1.5 * self.layout.stroke)
-        self._update()
+        self.show(self.pose_from_qpos(qpos))
 
     def set_state(self, heights: np.ndarray, positions: np.ndarray) -> None:
-        """Pose the scene from the paper's kinematics.
+        """Pose the scene from the paper's kinematics (`pose_from_state`)."""
+        self.show(self.pose_from_state(heights, positions))
+
+    def pose_from_qpos(self, qpos: np.ndarray) -> Pose:
+        """The pose of the twin's ``qpos``: objects lifted by the display scale, the parked
+        ones (the twin parks them under the surface) in their places beyond the chute.
+
+        Reads nothing the scene shows (only what is fixed at construction), so another
+        thread may compute poses while frames are drawn (`lsan_mj.render.pipeline`).
+        """
+        q = np.array(qpos, float)
+        if self._lift:
+            q[self._obj_q + 2] += self._lift
+        parked = q[self._obj_q + 2] < -1.5 * self.layout.stroke
+        self._park(q, parked)
+        return Pose(q, parked)
+
+    def pose_from_state(self, heights: np.ndarray, positions: np.ndarray) -> Pose:
+        """The pose of the paper's kinematics (thread-safe as `pose_from_qpos`).
 
         Args:
           heights: ``(n+1, m+1)`` actuator heights, metres.
           positions: ``(N, 2)`` object positions, metres; placed on the surface
-            (`kinematics.height_at`) at their rest height, tilted with their cell.
+            (`kinematics.height_at`) at their rest height, tilted with their cell; not
+            finite: delivered through an exit, parked.
         """
-        q = self.data.qpos
+        q = self._home.copy()
         w, l_ = self.cell_size
         h = np.asarray(heights, float)
         q[self._tip_q] = h[self._acts[:, 0], self._acts[:, 1]]
@@ -131,9 +156,7 @@ class Scene:
         theta, phi = (a[ci, cj] for a in kinematics.cell_angles(h, self.cell_size))
         rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world
         corners = kinematics.corner_heights(h)[ci, cj]  # (C, 4)
-        if self._surface is not None:
-            self._surface.pose(self.data)
-        else:
+        if self._surface is None:  # the kinematic surface's panels: posed in `show`
             q[self._pitch_q] = theta
             q[self._roll_q] = phi
         for c in (1, 2, 3) if self._surface is None else ():
@@ -144,6 +167,7 @@ class Scene:
             q[self._shoe_q[:, c - 1]] = local[:, 0] - di * w
             q[self._shoe_q[:, c - 1] + 1] = local[:, 1] - dj * l_
         xy = np.asarray(positions, float)
+        gone = np.zeros(len(xy), bool)
         if len(xy):
             gone = ~np.isfinite(xy).all(-1)  # delivered through an exit: parked as the twin
             from lsan_mj.twin.environment import park_spot
@@ -161,17 +185,25 @@ class Scene:
                 mujoco.mju_mat2Quat(quat[k], rot[cell_index[tuple(ij[k])]].ravel())
             q[adr[:, None] + np.arange(3, 7)] = quat
             q[self._spin_q[:, None] + np.arange(4)] = [1.0, 0.0, 0.0, 0.0]
-            self._show_parked(gone)
+            self._park(q, gone)
+        return Pose(q, gone)
+
+    def show(self, pose: Pose) -> None:
+        """Pose the scene: its ``qpos``, the parked objects coloured `PARKED_RGBA`, the
+        others `OBJECT_RGBA`."""
+        m = self.model
+        self.data.qpos[:] = pose.qpos
+        if self._surface is not None:  # mocap panels from the tips (kinematic surface)
+            self._surface.pose(self.data)
+        m.geom_rgba[self._obj_geoms] = OBJECT_RGBA
+        if self._tray is not None and pose.parked.any():
+            m.geom_rgba[self._obj_geoms[pose.parked]] = PARKED_RGBA
         self._update()
 
-    def _show_parked(self, parked: np.ndarray) -> None:
-        """Delivered objects (the twin parks them under the surface) moved to their place
-        beyond the exit chute and coloured `PARKED_RGBA`; the others `OBJECT_RGBA`."""
-        m, q = self.model, self.data.qpos
-        m.geom_rgba[self._obj_geoms] = OBJECT_RGBA
+    def _park(self, q: np.ndarray, parked: np.ndarray) -> None:
+        """Delivered objects moved, in ``q``, to their places beyond the exit chute."""
         if self._tray is None or not parked.any():
             return
-        m.geom_rgba[self._obj_geoms[parked]] = PARKED_RGBA
         adr = self._obj_q[parked]
         spot = self._tray[: parked.sum()]
         q[adr], q[adr + 1], q[adr + 2] = spot[:, 0], spot[:, 1], spot[:, 2]
@@ -268,7 +300,8 @@ def _tray(scenario: Scenario, size: float, rest: float) -> np.ndarray | None:
 
 
 def _decorate(spec: mujoco.MjSpec, scenario: Scenario) -> None:
-    """A sky for the visual copy (a texture only: bodies, joints and qpos unchanged).
+    """A sky for the visual copy, the walls' boxes merged (textures and geoms only:
+    bodies, joints and qpos unchanged).
 
     No floor: on a software rasterizer a screen-filling plane costs about as much as the
     whole surface (measured on llvmpipe, 640x480: 14.6 ms a frame without, 22.7 with).
@@ -276,6 +309,39 @@ def _decorate(spec: mujoco.MjSpec, scenario: Scenario) -> None:
     spec.add_texture(name="lsan_sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX,
                      builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT, rgb1=[0.98, 0.99, 1.0],
                      rgb2=[0.62, 0.70, 0.80], width=64, height=384)
+    _merge_walls(spec)
+
+
+def _merge_walls(spec: mujoco.MjSpec) -> None:
+    """The walls' visual boxes, one per boundary edge, merged into one box per straight
+    run of abutting or overlapping pieces (S(5,6): 22 boxes -> 4). The same volume in
+    fewer draw calls, transparent ones, which llvmpipe draws slowly (measured at 640x480,
+    S(5,6) mid-run: without the 22 boxes the GL draw took 19.6 ms instead of 25.5); and
+    without the darker seams where the padded pieces overlapped.
+    """
+    runs: dict[tuple, list] = {}
+    for g in list(spec.worldbody.geoms):
+        if (g.material != "wall" or g.type != mujoco.mjtGeom.mjGEOM_BOX
+                or not np.allclose(g.quat, [1.0, 0.0, 0.0, 0.0])):
+            continue
+        pos, size = np.array(g.pos), np.array(g.size)
+        thin = int(np.argmin(size[:2]))  # the wall's thickness axis; it runs along 1 - thin
+        key = (thin, *np.round([pos[thin], pos[2], size[thin], size[2]], 9), g.group)
+        runs.setdefault(key, []).append((pos[1 - thin] - size[1 - thin],
+                                         pos[1 - thin] + size[1 - thin], g))
+    for (thin, *_), pieces in runs.items():
+        pieces.sort(key=lambda p: p[0])
+        merged = [list(pieces[0])]
+        for lo, hi, g in pieces[1:]:
+            if lo <= merged[-1][1] + 1e-9:
+                merged[-1][1] = max(merged[-1][1], hi)
+                spec.delete(g)
+            else:
+                merged.append([lo, hi, g])
+        for lo, hi, g in merged:
+            pos, size = np.array(g.pos), np.array(g.size)
+            pos[1 - thin], size[1 - thin] = (lo + hi) / 2, (hi - lo) / 2
+            g.pos, g.size = pos, size
 
 
 def _shade_panels(m: mujoco.MjModel, adr: Addresses) -> None:
