@@ -123,8 +123,8 @@ def cross_engine(label: str, s: scenario_mod.Scenario) -> benchlib.Figure:
     full, kin = (_arrivals(with_surface(s, m)) for m in ("full", "kinematic"))
     d = np.abs(kin - full)
     worst = float(np.nanmax(d)) if np.isfinite(d).any() else np.inf
-    return benchlib.Figure(f"{label}: arrival times, max |kinematic - full|", worst, "s",
-                           None, False,
+    what = f"{label}: arrival times, largest kinematic - full difference"
+    return benchlib.Figure(what, worst, "s", None, False,
                            f"median {np.nanmedian(d):.3g} s; full {np.round(full, 2).tolist()}, "
                            f"kinematic {np.round(kin, 2).tolist()}")
 
@@ -165,7 +165,7 @@ def deviation(quick: bool) -> list[benchlib.Figure]:
         positions=moved)))
     d = np.abs(nudged - full)
     out.append(benchlib.Figure("paper_s56_twin, 30 s: full twin against itself, object 0 "
-                               "moved 1 um: arrival times, max |difference|",
+                               "moved 1 um: arrival times, largest difference",
                                float(np.nanmax(d)), "s", None, False,
                                f"median {np.nanmedian(d):.3g} s (context: the chaos of the pile)"))
     return out

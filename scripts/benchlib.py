@@ -47,7 +47,7 @@ class Figure:
             r = self.value / self.goal if self.higher_is_better else self.goal / self.value
             ratio = f"{r:.2f} of goal"
         cells = [self.what, f"{self.value:,.4g} {self.unit}", goal, ratio, verdict, self.note]
-        return "| " + " | ".join(cells) + " |"
+        return "| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |"
 
 
 def load() -> str:
