@@ -10,6 +10,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 import pytest
+from tilted_cell import place_on_tilt, tilt_commands
 
 from lsan_mj import scenario as sc
 from lsan_mj.twin import creep
@@ -45,24 +46,10 @@ contact = "{contact}"
     m = mdl.build_model(s)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
-    h = 4.0 * tan_theta
-    for name, z in (("act_0_0", h), ("act_0_1", h), ("act_1_0", 0.0), ("act_1_1", 0.0)):
-        d.ctrl[m.actuator(name).id] = z
+    tilt_commands(m, d, tan_theta)
     for _ in range(300):  # the object waits at the low east end while the panel tilts
         mujoco.mj_step(m, d)
-    theta = np.arctan(tan_theta)
-    rest, _ = mdl.object_geometry(shape, size)
-    normal = np.array([np.sin(theta), 0.0, np.cos(theta)])
-    downhill = np.array([np.cos(theta), 0.0, -np.sin(theta)])
-    start = np.array([0.0, y, h]) + 1.0 * downhill / 1.0 + rest * normal
-    adr = m.jnt_qposadr[m.joint("obj_0").id]
-    d.qpos[adr : adr + 3] = start
-    quat = np.zeros(4)
-    mujoco.mju_axisAngle2Quat(quat, [0.0, 1.0, 0.0], theta)
-    d.qpos[adr + 3 : adr + 7] = quat
-    sp = m.jnt_qposadr[m.joint("obj_0_spin").id]
-    d.qpos[sp : sp + 4] = [1, 0, 0, 0]
-    d.qvel[m.jnt_dofadr[m.joint("obj_0").id] :] = 0.0
+    start, downhill, theta = place_on_tilt(m, d, shape, size, tan_theta, y)
     mujoco.mj_forward(m, d)
     return m, d, downhill, start, theta
 

@@ -17,6 +17,7 @@ import dataclasses
 import mujoco
 import numpy as np
 import pytest
+from tilted_cell import place_on_tilt, tilt_commands
 
 from lsan_mj import kinematics, twin
 from lsan_mj import scenario as sc
@@ -182,23 +183,11 @@ shape = "{shape}"
 size = 0.1
 friction = {mu}
 viscous_friction = 0.0""")
-    for name, z in (("act_0_0", h), ("act_0_1", h), ("act_1_0", 0.0), ("act_1_1", 0.0)):
-        d.ctrl[m.actuator(name).id] = z
+    tilt_commands(m, d, tan_theta)
     for _ in range(300):
         step()
-    theta = np.arctan(tan_theta)
-    rest, _ = mdl.object_geometry(shape, 0.1)
-    normal = np.array([np.sin(theta), 0.0, np.cos(theta)])
-    downhill = np.array([np.cos(theta), 0.0, -np.sin(theta)])
-    start = np.array([0.0, y, h]) + downhill + rest * normal
+    start, downhill, theta = place_on_tilt(m, d, shape, 0.1, tan_theta, y)
     adr = m.jnt_qposadr[m.joint("obj_0").id]
-    d.qpos[adr : adr + 3] = start
-    quat = np.zeros(4)
-    mujoco.mju_axisAngle2Quat(quat, [0.0, 1.0, 0.0], theta)
-    d.qpos[adr + 3 : adr + 7] = quat
-    sp = m.jnt_qposadr[m.joint("obj_0_spin").id]
-    d.qpos[sp : sp + 4] = [1, 0, 0, 0]
-    d.qvel[m.jnt_dofadr[m.joint("obj_0").id]:] = 0.0
     n = round(0.8 / m.opt.timestep)
     for _ in range(n):
         step()

@@ -36,7 +36,7 @@ from lsan_mj import kinematics
 from lsan_mj.layout import CORNERS, Layout
 from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model.params import SHOE_MASS, TIP_MASS, PanelParams
-from lsan_mj.twin.model.surface import _corner_plate, _plates, _tips
+from lsan_mj.twin.model.surface import _plates, _tips
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
 
@@ -72,15 +72,9 @@ def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, 
     world = spec.worldbody
     for i, j in layout.cells:
         panel = world.add_body(name=_name("cell", i, j), pos=[i * w, j * l_, 0.0], mocap=True)
-        _plates(panel, pp, w, l_, i, j, vis, col)
-        if pp.seam in ("corner", "bevel"):
-            # The other three corners' plates, named as the mechanism's shoe plates, at
-            # the level cell's corners; `KinematicSurface.pose` moves them to the tilted
-            # cell's corners every step.
-            for c in (1, 2, 3):
-                di, dj = CORNERS[c]
-                _corner_plate(panel, pp, c, _name("shoe", i, j, c), vis, col,
-                              origin=(di * w, dj * l_))
+        # The corner plates at the level cell's corners; `KinematicSurface.pose` moves
+        # them to the tilted cell's corners every step.
+        _plates(panel, pp, w, l_, i, j, vis, col, all_corners=True)
 
 
 def tilt_quaternion(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:

@@ -100,11 +100,18 @@ def _tips(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
     return tips
 
 
-def _plates(panel, pp, w, l_, i, j, vis, col) -> None:
+def _plates(panel, pp, w, l_, i, j, vis, col, *, all_corners: bool = False) -> None:
+    """The panel's plates and inertia. With ``all_corners`` (a panel without shoes: the
+    open chain, the kinematic surface), the "corner" and "bevel" seams' other three corner
+    plates too, named as the mechanism's shoe plates, at the level cell's corners."""
     t = pp.thickness
     if pp.seam in ("corner", "bevel"):
         # The SW corner plate, from P1 (the panel origin) towards the cell's interior.
         _corner_plate(panel, pp, 0, _name("cell", i, j), vis, col)
+        for c in (1, 2, 3) if all_corners else ():
+            di, dj = CORNERS[c]
+            _corner_plate(panel, pp, c, _name("shoe", i, j, c), vis, col,
+                          origin=(di * w, dj * l_))
     else:
         cx, cy = (pp.lo[0] + pp.hi[0]) / 2, (pp.lo[1] + pp.hi[1]) / 2
         hx, hy = (pp.hi[0] - pp.lo[0]) / 2, (pp.hi[1] - pp.lo[1]) / 2
@@ -199,14 +206,9 @@ def _open_chain_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams)
             a.set_to_position(kp=jh.damping[0] / ap.servo_lag, kv=0.0)
             a.ctrlrange = [-amax, amax]
             a.ctrllimited = mujoco.mjtLimited.mjLIMITED_TRUE
-        _plates(panel, pp, w, l_, i, j, vis, col)
-        if pp.seam in ("corner", "bevel"):
-            # No shoes on an open chain: the other three plates ride on the panel at the
-            # level cell's corners (same geoms and contacts as the actuated surface).
-            for c in (1, 2, 3):
-                di, dj = CORNERS[c]
-                _corner_plate(panel, pp, c, _name("shoe", i, j, c), vis, col,
-                              origin=(di * w, dj * l_))
+        # No shoes on an open chain: the other three corner plates ride on the panel
+        # (same geoms and contacts as the actuated surface).
+        _plates(panel, pp, w, l_, i, j, vis, col, all_corners=True)
         a = spec.add_actuator(name=_name("oc_z", i, j), target=_name("oc_z", i, j),
                               trntype=mujoco.mjtTrn.mjTRN_JOINT)
         a.set_to_position(kp=ap.kp, kv=0.0)
