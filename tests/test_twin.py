@@ -89,7 +89,7 @@ def _open_loop(sc, steps):
     env = twin.make_environment(sc.replace(duration=(steps + 1) * sc.controller.period))
     ts = env.reset()
     subs = [(env.physics.data.time, env.task.object_xyz(env.physics)[:, :2].copy())]
-    env.task.on_substep = lambda t, xy: subs.append((t, xy.copy()))
+    env.task.on_steps = lambda log: subs.extend(zip(log.time, log.xy.copy()))
     times, obs = [env.physics.data.time], [ts.observation["positions"]]
     action = _tilt(sc)
     for _ in range(steps):

@@ -51,14 +51,15 @@ class TwinEngine:
     def reset(self, seed: int | None, start: np.ndarray | None = None) -> None:
         task, s = self.task, self.scenario
         task.tracker = Tracker(_seeded(s.tracker, seed), period=s.controller.period)
-        task.on_substep = None
+        task.on_steps = None
         self._ts = self._env.reset()
         if start is not None:
             self._place(start)
         self.arrivals = ArrivalTracker(s.layout, s.reference, (1, s.n_objects))
         self.arrivals.observe(self.time, task.object_xyz(self.physics)[None, :, :2])
-        # Every physics step, as `lsan_mj.twin.run` does: same arrival times.
-        task.on_substep = lambda t, xy: self.arrivals.observe(t, xy[None])
+        # Every physics step, as `lsan_mj.twin.run` does (a control step's as one block,
+        # `lsan_mj.twin.environment.StepLog`): same arrival times.
+        task.on_steps = lambda log: self.arrivals.observe_steps(log.time, log.xy[:, None])
 
     def _place(self, start: np.ndarray) -> None:
         """Move the objects to ``start`` ``(N, 2)`` m on the reset model (no rebuild).

@@ -257,15 +257,8 @@ class _BatchLoop:
             view = _SimPhysics(models[i], _SimData(self, i))
             cl.task._physics = view
             cl.physics = view
-            cl.task.on_substep = self._collector(i)
-        self._seen = np.zeros((n, xy0.shape[1], 2))
         self.step_count = np.zeros(n, int)
         self.results: list = [None] * n
-
-    def _collector(self, i: int):
-        def collect(t: float, xy: np.ndarray) -> None:
-            self._seen[i] = xy
-        return collect
 
     def contacts(self, i: int) -> mujoco.MjData:
         """A scratch `MjData` holding run ``i``'s contacts of its last step: posed at the
@@ -287,49 +280,18 @@ class _BatchLoop:
         p2 = xpos[:, b2] + _mul(xmat[:, b2], a2[:, None])
         return np.abs(p1 - p2).max(axis=(1, 2))
 
-    def substep(self, ids: np.ndarray) -> np.ndarray:
-        """One physics step of runs ``ids`` and its bookkeeping; the ids still good after
-        it (a divergence ends its run here)."""
-        self._start_qpos[ids] = self._qpos[ids]
-        try:
-            self.batch.step(ids=ids, nstep=1)
-        except mujoco.batch.SimulationError as e:  # MuJoCo raised: those runs end
-            failed = set(int(x) for x in e.ids)
-            for i in failed:
-                self._end(i, RuntimeError(f"MuJoCo error: {self.batch.error(i)}"))
-            ids = np.array([i for i in ids if i not in failed], int)
-        self._steps += 1
-        for i in ids:  # the task's bookkeeping of the step (feed, exits, tracker)
-            self.loops[i].task._substep()
-        warn = self.batch.warning[ids, :, _NUMBER]
-        suspect = warn.any(1) | ~np.isfinite(self._seen[ids]).all((1, 2))
-        good = list(ids[~suspect])
-        for j in np.flatnonzero(suspect):  # the single loop's test names the fault
-            i = ids[j]
-            fault = step_fault(warn[j], self._seen[i], self.t_ok[i] + self.dt)
-            if fault is None:
-                good.append(i)
-                continue
-            self._diverged(i, fault)
-        ids = np.array(sorted(good), int)
-        if not len(ids):
-            return ids
-        self.t_ok[ids] = self.time[ids]
-        self.xy[ids] = self._seen[ids]
-        self.arrivals.observe(float(self.time[ids[0]]), self.xy)
-        f = np.abs(self._force[ids][:, self.acts]).max(axis=1, initial=0.0)
-        self.peak_force[ids] = np.maximum(self.peak_force[ids], f)
-        self.peak_residual[ids] = np.maximum(self.peak_residual[ids], self._residuals(ids))
-        return ids
-
     def block(self, ids: np.ndarray, nstep: int) -> None:
-        """``nstep`` physics steps of runs ``ids`` that need no work between their steps
-        (no exit, no feed), as the single loop's ``ConveyorTask._steps`` and
-        ``_Monitor.steps`` take them: per step only the rows are copied (a run whose MuJoCo
-        warns stops there); then per run the tracker's frames, the checks (the first step
-        with a warning or a non-finite position ends it) and, over the batch, the arrivals,
-        peak force and residual of the steps before."""
+        """``nstep`` physics steps of runs ``ids`` as the single loop's
+        ``ConveyorTask._steps`` and ``_Monitor.steps`` take them: per step the tasks' edits
+        (exit, feed: ``ConveyorTask._edit`` on the batch's rows) and a copy of the rows (a
+        run whose MuJoCo warns stops there); then per run the tracker's frames, the checks
+        (the first step with a warning or a non-finite position ends it) and, over the
+        batch, the arrivals, peak force and residual of the steps before."""
         b, q_xy = len(ids), self.loops[ids[0]].task._obj_q[:, :2]
+        tasks = [self.loops[i].task for i in ids]
+        edits = np.array([t.exit is not None or t._feeding for t in tasks])
+        for r in np.flatnonzero(edits):
+            tasks[r]._log.track(tasks[r].delivered, tasks[r].spawned)
         times, qpos = np.empty(nstep), np.empty((nstep, b, self._qpos.shape[1]))
         force = np.empty((nstep, b, len(self.acts)))
         residual = np.empty((nstep, b))
@@ -346,6 +308,9 @@ class _BatchLoop:
                     self._end(int(i), RuntimeError(f"MuJoCo error: {self.batch.error(int(i))}"))
                 going &= self.live[ids]
                 k[~self.live[ids]] = 0
+            self._steps += 1
+            for r in np.flatnonzero(edits & going):
+                tasks[r]._edit(j)
             times[j] = self.time[ids[going][0]] if going.any() else np.nan
             qpos[j], force[j] = self._qpos[ids], self._force[ids][:, self.acts]
             residual[j] = self._residuals(ids)
@@ -354,28 +319,30 @@ class _BatchLoop:
             going &= ~w
             if not going.any():
                 break
-        self._steps += 1
         xy = qpos[..., q_xy]  # (steps, runs, N, 2)
         seen = np.repeat(self.xy[None], nstep, 0)  # the arrivals' view: frozen but these
         for r, i in enumerate(ids):
             if not self.live[i]:
                 continue
-            cl, kr = self.loops[i], k[r]
-            cl.task.tracker.capture_steps(times[:kr], xy[:kr, r])
-            bad = ~np.isfinite(xy[:kr, r]).all(axis=(1, 2))
+            log, kr = tasks[r]._log, k[r]
+            raw = xy[:kr, r]
+            tasks[r].tracker.capture_steps(times[:kr],
+                                           log.tracker_view(raw) if edits[r] else raw)
+            xr = log.arrival_view(raw) if edits[r] else raw
+            bad = ~np.isfinite(xr).all(axis=(1, 2))
             good = int(bad.argmax()) if bad.any() else kr
             if warned[r] >= 0:
                 good = min(good, warned[r])
             if good:
-                seen[:good, i], seen[good:, i] = xy[:good, r], xy[good - 1, r]
-                self.xy[i] = xy[good - 1, r]
+                seen[:good, i], seen[good:, i] = xr[:good], xr[good - 1]
+                self.xy[i] = xr[good - 1]
                 self.peak_force[i] = max(self.peak_force[i], np.abs(force[:good, r]).max(
                     initial=0.0))
                 self.peak_residual[i] = max(self.peak_residual[i], residual[:good, r].max())
                 self.t_ok[i] = times[good - 1]
             if good < kr:  # a warning at that step comes first, as in the single loop
                 fault = step_fault(self.batch.warning[i, :, _NUMBER] if warned[r] == good
-                                   else np.zeros(0), xy[good, r], self.t_ok[i] + self.dt)
+                                   else np.zeros(0), xr[good], self.t_ok[i] + self.dt)
                 self._diverged(i, fault)
         self.arrivals.observe_steps(times[:k.max(initial=0)], seen[:k.max(initial=0)])
 
@@ -460,18 +427,10 @@ class _BatchLoop:
             ids = np.flatnonzero(self.live)
             left = np.maximum(0, np.minimum(self.k, np.round(
                 (self.end_time - self.time[ids]) / self.dt).astype(int)))
-            blocks = np.array([self.loops[i].task.exit is None
-                               and not self.loops[i].task._feeding for i in ids])
-            for n in np.unique(left[blocks & (left > 0)]):
-                self.block(ids[blocks & (left == n)], int(n))
-            for j in range(int(left[~blocks].max(initial=0))):
-                step = ids[~blocks & (left > j) & self.live[ids]]
-                if len(step):
-                    self.substep(step)
+            for n in np.unique(left[left > 0]):
+                self.block(ids[left == n], int(n))
             ids = np.flatnonzero(self.live)
             self.control(ids, first=False)
-        for cl in self.loops:
-            cl.task.on_substep = None
         return self.results
 
 

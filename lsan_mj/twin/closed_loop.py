@@ -39,7 +39,7 @@ the panels no longer sit on their tips: the timestep is too long for the mechani
 
 
 class _Monitor:
-    """Per-physics-step bookkeeping of `run`: arrivals, peaks, divergence."""
+    """The bookkeeping of `run` at physics-step resolution: arrivals, peaks, divergence."""
 
     def __init__(self, scenario: Scenario, task: ConveyorTask, physics: TwinPhysics):
         from lsan_mj.metrics import ArrivalTracker
@@ -55,9 +55,8 @@ class _Monitor:
         """Time of the last physics step that passed the checks, s."""
 
     def steps(self, log) -> None:
-        """The checks and samples of one control step's physics steps (`StepLog`), as
-        `__call__` at each of them: the steps before a divergence are recorded, then it
-        raises."""
+        """The checks and samples of a block of physics steps (`StepLog`), as if taken
+        after each of them: the steps before a divergence are recorded, then it raises."""
         t, xy = log.time, log.xy
         bad = ~np.isfinite(xy).all(axis=(1, 2))
         good = int(bad.argmax()) if bad.any() else log.k  # steps that pass the checks
@@ -69,28 +68,9 @@ class _Monitor:
                                   float(np.abs(log.force[:good]).max(initial=0.0)))
             self.peak_residual = max(self.peak_residual, float(log.residual[:good].max()))
             self.t_ok = float(t[good - 1])
-        if good < log.k:  # a warning at that step comes first, as in `__call__`
+        if good < log.k:  # a warning at that step comes first
             warned = self._warnings if log.warned == good else np.zeros(0)
             raise _Diverged(step_fault(warned, log.xy[good], self.t_ok + self.dt))
-
-    def __call__(self, t: float, xy: np.ndarray) -> None:
-        d = self.physics.data
-        fault = step_fault(self._warnings, xy, self.t_ok + self.dt)
-        if fault is not None:
-            raise _Diverged(fault)
-        self.t_ok = float(t)
-        self.arrivals.observe(t, xy[None])
-        f = np.abs(d.actuator_force[self.task.addresses.actuators]).max(initial=0.0)
-        if f > self.peak_force:
-            self.peak_force = float(f)
-        # Equality constraints come first among the efc rows, d.ne of them (MuJoCo docs,
-        # "Constraint model"); efc_pos of a connect constraint is its violation in metres.
-        ne = d.ne
-        if ne:
-            r = np.abs(d.efc_pos[:ne]).max()
-            if r > self.peak_residual:
-                self.peak_residual = float(r)
-
 
 def step_fault(warnings: np.ndarray, xy: np.ndarray, t_end: float) -> str | None:
     """Why a physics step ending at ``t_end`` (s) diverged, or None: any MuJoCo warning
@@ -362,17 +342,10 @@ class _ClosedLoop:
         ts = env.reset()
         monitor = self.monitor = _Monitor(scenario, task, physics)
         monitor.arrivals.observe(physics.data.time, task.object_xyz(physics)[None, :, :2])
-        task.on_substep = monitor  # where exits or the feed need every physics step
-        task.on_steps = monitor.steps  # elsewhere, once per control step
+        task.on_steps = monitor.steps
         if observer is not None:
-            task.on_steps = None
             observer(physics, float(physics.data.time))
-
-            def on_substep(t: float, xy: np.ndarray) -> None:
-                monitor(t, xy)
-                observer(physics, float(t))
-
-            task.on_substep = on_substep
+            task.observer = observer
         steps_per_report = max(1, round(1.0 / scenario.controller.period))
         step = 0
         try:
@@ -405,7 +378,7 @@ class _ClosedLoop:
             raise Interrupted(message, time=float(rec["time"][-1]), trajectory=traj,
                               summary=summary) from None
         finally:
-            task.on_substep = task.on_steps = None
+            task.on_steps = task.observer = None
         if progress is not None:
             progress(float(physics.data.time))
         traj, summary = self.results(None)

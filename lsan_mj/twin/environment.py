@@ -119,15 +119,32 @@ class TwinPhysics(dm_mujoco.Physics):
 
 class StepLog:
     """What `ConveyorTask` samples at every physics step of one control step, for its
-    ``on_steps`` callback: ``time`` ``(k,)`` s, ``xy`` ``(k, N, 2)`` m (object positions),
-    ``force`` ``(k, A)`` N (actuator forces), ``residual`` ``(k,)`` m (the largest
-    equality-constraint violation), and ``warned``: the step, if any, after which MuJoCo
-    raised a warning (stepping stops there, so ``k`` is that step + 1)."""
+    ``on_steps`` callback: ``time`` ``(k,)`` s, ``xy`` ``(k, N, 2)`` m (object positions as
+    the arrival bookkeeping sees them: a delivered object at the exit's point), ``seen``
+    ``(k, N, 2)`` m (as the tracker takes them: NaN for an object out of play, delivered
+    or not yet fed), ``force`` ``(k, A)`` N (actuator forces), ``residual`` ``(k,)`` m (the
+    largest equality-constraint violation), ``qpos`` ``(k, nq)`` (the state after each
+    step, the task's edits included), and ``warned``: the step, if any, after which MuJoCo
+    raised a warning (stepping stops there, so ``k`` is that step + 1). The exit's and
+    the feed's events within the block are kept as the first step of each object's new
+    state (`delivered`, `fed`), so the masks cost nothing per physics step."""
 
-    def __init__(self, nq: int, nu: int, object_xy: np.ndarray, actuators: np.ndarray):
+    _NEVER = np.iinfo(np.int64).max  # step index of an event that did not happen
+
+    def __init__(self, nq: int, nu: int, object_xy: np.ndarray, actuators: np.ndarray,
+                 exit_point: np.ndarray | None = None):
         self._sizes, self._xy_adr, self._act = (nq, nu), object_xy, actuators
+        # All actuators in model order (the twin's): no column selection per block.
+        self._all_act = np.array_equal(actuators, np.arange(nu))
+        self._exit_point = exit_point
         self.cap = self.k = 0
         self.warned: int | None = None
+        n = len(object_xy)
+        self.delivered = np.full(n, self._NEVER)
+        """``(N,)`` first step (of this block) at which each object counts delivered."""
+        self.fed = np.zeros(n, np.int64)
+        """``(N,)`` first step (of this block) at which each object is in play."""
+        self._events = False
         self._grow(0, 0)
 
     def _grow(self, cap: int, ne: int) -> None:
@@ -141,18 +158,56 @@ class StepLog:
         if nstep > self.cap or ne != self.ne:
             self._grow(max(nstep, self.cap), ne)
         self.k, self.warned = 0, None
+        self._events = False
+
+    def track(self, delivered: np.ndarray, spawned: np.ndarray) -> None:
+        """Keep this block's exit and feed events, from the objects' state before it
+        (``delivered``, ``spawned``: ``(N,)`` bool)."""
+        self._events = True
+        self.delivered[:] = np.where(delivered, 0, self._NEVER)
+        self.fed[:] = np.where(spawned, 0, self._NEVER)
 
     @property
     def time(self) -> np.ndarray:
         return self._time[:self.k]
 
     @property
+    def qpos(self) -> np.ndarray:
+        return self._qpos[:self.k]
+
+    @property
     def xy(self) -> np.ndarray:
-        return self._qpos[:self.k][:, self._xy_adr]
+        return self.arrival_view(self._qpos[:self.k][:, self._xy_adr])
+
+    @property
+    def seen(self) -> np.ndarray:
+        return self.tracker_view(self._qpos[:self.k][:, self._xy_adr])
+
+    def _gone(self, k: int) -> np.ndarray:
+        """``(k, N)`` bool: delivered at each of the block's first ``k`` steps."""
+        return np.arange(k)[:, None] >= self.delivered[None]
+
+    def arrival_view(self, xy: np.ndarray) -> np.ndarray:
+        """The block's ``(k, N, 2)`` positions ``xy`` as the arrival bookkeeping sees them
+        (a delivered object at the exit's point)."""
+        k = len(xy)
+        if self._events and self._exit_point is not None and (self.delivered < k).any():
+            xy = np.where(self._gone(k)[..., None], self._exit_point, xy)
+        return xy
+
+    def tracker_view(self, xy: np.ndarray) -> np.ndarray:
+        """The block's ``(k, N, 2)`` positions ``xy`` as the tracker takes them (NaN for
+        an object out of play: delivered, or not yet fed)."""
+        k = len(xy)
+        if self._events and ((self.delivered < k).any() or (self.fed > 0).any()):
+            out = self._gone(k) | (np.arange(k)[:, None] < self.fed[None])
+            xy = np.where(out[..., None], np.nan, xy)
+        return xy
 
     @property
     def force(self) -> np.ndarray:
-        return self._force[:self.k][:, self._act]
+        f = self._force[:self.k]
+        return f if self._all_act else f[:, self._act]
 
     @property
     def residual(self) -> np.ndarray:
@@ -213,13 +268,25 @@ class ConveyorTask(control.Task):
         """Objects seen lost over a wall at some control instant of this episode."""
         self.lost_at: dict[int, tuple[float, list[float]]] = {}
         """Object -> (time s, position [x, y, z] m) where it was first seen lost."""
-        self.on_substep: Callable[[float, np.ndarray], None] | None = None
-        """Called ``(time s, xy (N, 2) m)`` after every physics step (videos, the gym)."""
         self.on_steps: Callable[[StepLog], None] | None = None
-        """Called with the `StepLog` of each control step in place of ``on_substep``,
-        where no per-step work is due (no exit, no feed): the closed loop's bookkeeping,
-        vectorized. Set it to None for ``on_substep`` at every step."""
-        self._log = StepLog(m.nq, m.nu, self._obj_q[:, :2], self._act_ids)
+        """Called with the `StepLog` of each block of physics steps (a control step's, or
+        one step's with an `observer`): the closed loop's bookkeeping, vectorized."""
+        self.observer: Callable[[TwinPhysics, float], None] | None = None
+        """Called ``(physics, time s)`` after every physics step, read-only (videos): the
+        one consumer of the live state between steps. With one set, the physics steps in
+        blocks of one (`on_steps` after each)."""
+        self._log = StepLog(m.nq, m.nu, self._obj_q[:, :2], self._act_ids,
+                            None if self.exit is None else np.asarray(self.exit.point))
+        # What the exit and the feed do between physics steps (`_edit`), resolved at each
+        # change of the objects' state (`_held`): index arrays of the objects held still
+        # off the surface and of those the exit watches.
+        self._spot = np.array(park_spot(layout))
+        self._wait_q = self._park_q = np.zeros((0, 3), int)
+        self._wait_v = self._park_v = np.zeros((0, 6), int)
+        self._watch = np.zeros(0, int)
+        self._next_due = np.inf
+        if self.exit is not None:
+            self._past_edge = np.greater if self.exit.side else np.less
         self._physics = physics
         physics.stepper = self._steps
 
@@ -322,6 +389,7 @@ class ConveyorTask(control.Task):
             pending[:, None], np.nan, self.object_xyz(physics)[:, :2]))
         self.lost_ever = np.zeros(self.scenario.n_objects, bool)
         self.lost_at = {}
+        self._held()
 
     def before_step(self, action, physics) -> None:
         action = np.asarray(action, float)
@@ -341,72 +409,88 @@ class ConveyorTask(control.Task):
         self.lost_ever |= lost
 
     def _steps(self, nstep: int) -> None:
-        """``nstep`` physics steps: each followed by `_substep` where exits, the feed or
-        ``on_substep`` need the physics-step resolution (``on_steps`` None); otherwise
-        sampled into the `StepLog` (the tracker's frames taken from it), handed to
-        ``on_steps`` once."""
+        """``nstep`` physics steps as one block: after each, the exit's and the feed's
+        state edits (`_edit`) and a copy of the state into the `StepLog`; then the
+        tracker's frames from it and ``on_steps`` once. With an `observer`, blocks of one."""
+        if self.observer is not None and nstep > 1:
+            for _ in range(nstep):
+                self._steps(1)
+                if self._log.warned is not None:
+                    return
+            return
         physics = self._physics
         m, d = physics.model.ptr, physics.data.ptr
         step = physics.advance or mujoco.mj_step
-        if self.exit is not None or self._feeding or self.on_steps is None:
-            for _ in range(nstep):
-                step(m, d)
-                self._substep()
-            return
-        # Per step only copies (positions, forces, the equality rows); the indexing and
-        # reductions run once per control step (`StepLog`). d.ne stays the same within
-        # (no equality is switched during a run).
+        # Per step only copies (the state, forces, the equality rows); the indexing and
+        # reductions run once per block (`StepLog`). d.ne stays the same within (no
+        # equality is switched during a run).
         log, ne = self._log, d.ne
+        edits = self.exit is not None or self._feeding
         log.start(nstep, ne)
+        if edits:
+            log.track(self.delivered, self.spawned)
         t, qbuf, fbuf, ebuf = log._time, log._qpos, log._force, log._efc
         qpos, force, warned = d.qpos, d.actuator_force, physics.data.warning.number
         for i in range(nstep):
             step(m, d)
+            if edits:
+                self._edit(i)
             t[i] = d.time
             qbuf[i] = qpos
             fbuf[i] = force
-            ebuf[i] = d.efc_pos[:ne]
+            ebuf[i] = d.efc_pos[:ne]  # the arena moves with ncon: read it at each step
             if np.count_nonzero(warned):  # C-level (ndarray.any() goes through Python)
                 log.k, log.warned = i + 1, i
                 break
         else:
             log.k = nstep
-        self.tracker.capture_steps(log.time, log.xy)
+        self.tracker.capture_steps(log.time, log.seen)
         if self.on_steps is not None:
             self.on_steps(log)
+        if self.observer is not None:
+            self.observer(physics, float(d.time))
 
-    def _substep(self) -> None:
-        physics = self._physics
-        d = physics.data
-        xy = d.qpos[self._obj_q[:, :2]]
+    def _edit(self, i: int) -> None:
+        """The feed's and the exit's work after physics step ``i`` of a block: objects not
+        yet fed or parked held still off the surface, fed objects put on, deliveries and
+        parking (events recorded in the `StepLog`)."""
+        d = self._physics.data
         if self._feeding:
-            self._feed(physics)
-            xy = d.qpos[self._obj_q[:, :2]]
-        if self.exit is None and not self._feeding:
-            self.tracker.capture(d.time, xy)
-            if self.on_substep is not None:
-                self.on_substep(d.time, xy)
-            return
+            if len(self._wait_q):  # held still off the surface (as the exit's parked ones)
+                d.qpos[self._wait_q] = self._spot
+                d.qvel[self._wait_v] = 0.0
+            # The earliest spawn time of the objects waiting: none due before it.
+            if self._next_due <= d.time + 1e-12:
+                self._feed(i)
         if self.exit is not None:
-            self._exits(physics)
-        # Delivered objects are out of play: the laws see NaN (they ignore them), the
-        # arrival bookkeeping sees them at the exit (they made it); objects not yet fed
-        # too (NaN for the laws; where they are parked, off the surface, for the rest).
-        gone = self.delivered[:, None]
-        self.tracker.capture(d.time, np.where(gone | ~self.spawned[:, None], np.nan, xy))
-        if self.on_substep is not None:
-            self.on_substep(d.time, xy if self.exit is None else
-                            np.where(gone, np.asarray(self.exit.point), xy))
+            # Only an object in play past the exit's edge can be delivered or parked (a
+            # parked one is delivered already; one waiting for the feed sits at
+            # `park_spot`, off the opening's span): the rest of the test only then.
+            if self._past_edge(d.qpos[self._watch], self.exit.edge).any():
+                self._exits(i)
+            if len(self._park_q):
+                d.qpos[self._park_q] = self._spot
+                d.qvel[self._park_v] = 0.0
 
-    def _feed(self, physics) -> None:
+    def _held(self) -> None:
+        """Index arrays of `_edit` for the objects' state now (after a reset, a spawn, a
+        parking)."""
+        wait = np.flatnonzero(~self.spawned)
+        self._wait_q = self._obj_q[wait]
+        self._wait_v = self.addresses.object_qvel[wait, None] + np.arange(6)
+        park = np.flatnonzero(self.parked)
+        self._park_q = self._obj_q[park]
+        self._park_v = self.addresses.object_qvel[park, None] + np.arange(6)
+        self._next_due = float(self.spawn_time[wait].min(initial=np.inf))
+        if self.exit is not None:
+            self._watch = self._obj_q[~self.parked, self.exit.axis]
+
+    def _feed(self, i: int) -> None:
         """Put on the plate the parked objects whose spawn time has come and whose inlet
-        is clear (no object in play within two sizes of it)."""
+        is clear (no object in play within two sizes of it), at step ``i`` of a block."""
+        physics = self._physics
         d, m = physics.data, physics.model
         due = ~self.spawned & (self.spawn_time <= d.time + 1e-12)
-        waiting = np.flatnonzero(~self.spawned)
-        if len(waiting):  # held still off the surface (as `_exits` holds delivered ones)
-            d.qpos[self._obj_q[waiting]] = park_spot(self.layout)
-            d.qvel[self.addresses.object_qvel[waiting, None] + np.arange(6)] = 0.0
         if not due.any():
             return
         r = self.scenario.objects.size
@@ -422,10 +506,10 @@ class ConveyorTask(control.Task):
             q = self._obj_q[k]
             # Onto the plate under the inlet (its corners' heights, bilinear: the plate is
             # flat), at rest, upright, from 1 mm above its resting height.
-            i, j = lay.cell_of(p)
-            u, v = p / np.array(lay.cell_size) - (i, j)
-            z = ((1 - u) * (1 - v) * grid[i, j] + u * (1 - v) * grid[i + 1, j]
-                 + (1 - u) * v * grid[i, j + 1] + u * v * grid[i + 1, j + 1])
+            i0, j0 = lay.cell_of(p)
+            u, v = p / np.array(lay.cell_size) - (i0, j0)
+            z = ((1 - u) * (1 - v) * grid[i0, j0] + u * (1 - v) * grid[i0 + 1, j0]
+                 + (1 - u) * v * grid[i0, j0 + 1] + u * v * grid[i0 + 1, j0 + 1])
             d.qpos[q] = [p[0], p[1], z + self._rest + SPAWN_DROP]
             d.qpos[q[0] + 3:q[0] + 7] = [1.0, 0.0, 0.0, 0.0]
             d.qpos[self._spin_q[k]:self._spin_q[k] + 4] = [1.0, 0.0, 0.0, 0.0]
@@ -435,20 +519,25 @@ class ConveyorTask(control.Task):
             m.geom_contype[g], m.geom_conaffinity[g] = self._contype[k], self._conaffinity[k]
             self.spawned[k], self.parked[k] = True, False
             self.spawned_at[k] = d.time
+            self._log.fed[k] = i
             live[k] = True
             xy[k] = p
+        self._held()
 
-    def _exits(self, physics) -> None:
-        """Deliver objects whose centre crossed the exit; park those past the chute's
-        start (no contacts, held still under the surface)."""
+    def _exits(self, i: int) -> None:
+        """Deliver objects whose centre crossed the exit at step ``i`` of a block; park
+        those past the chute's start (no contacts; `_edit` holds them still under the
+        surface)."""
         from lsan_mj.twin.model.params import PARK_DISTANCE
 
+        physics = self._physics
         d, m, ex = physics.data, physics.model, self.exit
         xyz = d.qpos[self._obj_q]
         new = ~self.delivered & ex.crossed(xyz[:, :2])
         if new.any():
             self.delivered |= new
             self.exit_time[new] = d.time
+            self._log.delivered[new] = i
         past = (xyz[:, ex.axis] - ex.edge) * (1.0 if ex.side else -1.0)
         park = self.delivered & ~self.parked & (past > PARK_DISTANCE
                                                 * self.scenario.objects.size)
@@ -456,10 +545,7 @@ class ConveyorTask(control.Task):
             self.parked |= park
             m.geom_contype[self._object_geoms[park]] = 0
             m.geom_conaffinity[self._object_geoms[park]] = 0
-        if self.parked.any():
-            k = np.flatnonzero(self.parked)
-            d.qpos[self._obj_q[k]] = park_spot(self.layout)
-            d.qvel[self.addresses.object_qvel[k, None] + np.arange(6)] = 0.0
+            self._held()
 
     def action_spec(self, physics) -> specs.BoundedArray:
         return self._action_spec
