@@ -36,7 +36,6 @@ from __future__ import annotations
 import time as _time
 from collections.abc import Sequence
 
-import dm_env
 import mujoco
 import mujoco.batch
 import numpy as np
@@ -230,8 +229,6 @@ class _BatchLoop:
         sc = first.scenario
         self.dt, self.k = sc.twin.timestep, n_sub_steps(sc)
         self.end_time = first.physics.end_time
-        # dm_control's step limit (control.Environment: time_limit / control timestep).
-        self.step_limit = (self.end_time - self.dt / 2) / (self.dt * self.k)
         xy0 = np.stack([cl.task.object_xyz(cl.physics)[:, :2] for cl in loops])
         self.arrivals = ArrivalTracker(sc.layout, sc.reference, xy0.shape[:2])
         self.arrivals.observe(float(self.time[0]), xy0)
@@ -255,9 +252,8 @@ class _BatchLoop:
         # Each run's task and loop read the batch from here on.
         for i, cl in enumerate(loops):
             view = _SimPhysics(models[i], _SimData(self, i))
-            cl.task._physics = view
+            cl.task.bind(view)
             cl.physics = view
-        self.step_count = np.zeros(n, int)
         self.results: list = [None] * n
 
     def contacts(self, i: int) -> mujoco.MjData:
@@ -376,14 +372,7 @@ class _BatchLoop:
             if first:
                 steps.append(self.timesteps[i])
                 continue
-            task, view = cl.task, cl.physics
-            task.after_step(view)
-            obs = task.get_observation(view)
-            self.step_count[i] += 1
-            over = (self.step_count[i] >= self.step_limit
-                    or task.get_termination(view) is not None)
-            steps.append(dm_env.TimeStep(dm_env.StepType.LAST if over else dm_env.StepType.MID,
-                                         None, None, obs))
+            steps.append(cl.instant())
         commands = self._laws(ids, steps)
         for i, ts, cmd in zip(ids, steps, commands, strict=True):
             cl = self.loops[i]

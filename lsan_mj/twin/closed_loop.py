@@ -248,6 +248,33 @@ class _ClosedLoop:
         self.airborne = _Airborne(scenario.n_objects)
         self.rec: dict[str, list[np.ndarray]] = {k: [] for k in _RECORDED}
         self.grid = np.zeros((scenario.layout.n + 1, scenario.layout.m + 1))
+        # dm_control's step count and limit (`control.Environment`: time_limit over the
+        # control timestep), kept here: `step` takes a control step without its wrapper.
+        self.n_sub = n_sub_steps(scenario)
+        self.step_count = 0
+        self.step_limit = ((self.physics.end_time - scenario.twin.timestep / 2)
+                           / self.env.control_timestep())
+
+    def step(self, action: np.ndarray) -> dm_env.TimeStep:
+        """One control step, as `control.Environment.step` takes it but for the reward
+        (the fraction inside, which no result reads): the action, the physics steps
+        (one `ConveyorTask._steps` block), then `instant`."""
+        self.task.before_step(action, self.physics)
+        self.physics.step(self.n_sub)
+        return self.instant()
+
+    def instant(self) -> dm_env.TimeStep:
+        """The control instant after a control step's physics steps: losses, the
+        observation, the end (the duration, or every object lost) as `dm_env` marks it
+        (`lsan_mj.twin.batch_loop` steps the physics itself and calls this)."""
+        task, physics = self.task, self.physics
+        task.after_step(physics)
+        obs = task.get_observation(physics)
+        self.step_count += 1
+        over = (self.step_count >= self.step_limit
+                or task.get_termination(physics) is not None)
+        return dm_env.TimeStep(dm_env.StepType.LAST if over else dm_env.StepType.MID,
+                               None, None, obs)
 
     def record(self, ts: dm_env.TimeStep) -> np.ndarray:
         """The law at one control instant, and the samples: the action to step with."""
@@ -262,16 +289,16 @@ class _ClosedLoop:
         obs = ts.observation["positions"]
         h = self.grid.copy()
         h[layout.actuator_mask] = ts.observation["heights"]
-        rec["time"].append(physics.data.time)
-        rec["positions"].append(np.where((task.delivered | ~task.spawned)[:, None], np.nan,
-                                         task.object_xyz(physics)[:, :2]))
-        rec["velocities"].append(task.object_velocity(physics).copy())
+        t = float(physics.data.time)
+        out = task.delivered | ~task.spawned  # out of play: NaN; not yet fed: no fault
+        xy = task.object_xyz(physics)[:, :2]  # a copy (fancy indexing)
+        rec["time"].append(t)
+        rec["positions"].append(np.where(out[:, None], np.nan, xy) if out.any() else xy)
+        rec["velocities"].append(task.object_velocity(physics))  # a copy too
         rec["observed"].append(obs)
         rec["commands"].append(cmd)
         rec["heights"].append(h)
-        self.airborne.update(float(physics.data.time), task.on_surface(physics),
-                             task.lost_ever,
-                             task.delivered | ~task.spawned)  # not yet fed: no fault either
+        self.airborne.update(t, task.on_surface(physics), task.lost_ever, out)
         return cmd[layout.actuator_mask]
 
     def results(self, error: str | None, *, creep: bool = True):
@@ -351,7 +378,7 @@ class _ClosedLoop:
         try:
             action = self.record(ts)
             while True:
-                ts = env.step(action)
+                ts = self.step(action)
                 step += 1
                 if ts.last():
                     self.record(ts)

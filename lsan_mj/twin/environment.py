@@ -287,8 +287,18 @@ class ConveyorTask(control.Task):
         self._next_due = np.inf
         if self.exit is not None:
             self._past_edge = np.greater if self.exit.side else np.less
-        self._physics = physics
+        # The per-run constants of the per-control-step checks (`lost`, `on_surface`).
+        self._lost_box = np.array([-scenario.objects.size, *layout.extent])
+        self._lost_box[1:] += scenario.objects.size
+        self._lost_drop = max(scenario.objects.size, LOST_DROP)
+        self.bind(physics)
         physics.stepper = self._steps
+
+    def bind(self, physics) -> None:
+        """Read and write the state through ``physics`` (`lsan_mj.twin.batch_loop` hands
+        each run a view of its batch rows)."""
+        self._physics = physics
+        self._d = _raw(physics.data)
 
     def set_feed(self, spawn_time: np.ndarray, spawn_xy: np.ndarray) -> None:
         """Feed object ``k`` at ``spawn_xy[k]`` (m) at ``spawn_time[k]`` (s); objects with a
@@ -311,19 +321,19 @@ class ConveyorTask(control.Task):
 
     def object_xyz(self, physics) -> np.ndarray:
         """``(N, 3)`` object positions, metres."""
-        return physics.data.qpos[self._obj_q]
+        return _raw(physics.data).qpos[self._obj_q]
 
     def object_velocity(self, physics) -> np.ndarray:
         """``(N, 2)`` horizontal object velocities, m/s."""
-        return physics.data.qvel[self._obj_v]
+        return _raw(physics.data).qvel[self._obj_v]
 
     def actuator_heights(self, physics) -> np.ndarray:
         """``(A,)`` measured slide positions, metres."""
-        return physics.data.qpos[self._slide_qadr]
+        return _raw(physics.data).qpos[self._slide_qadr]
 
     def actuator_force(self, physics) -> np.ndarray:
         """``(A,)`` actuator forces, N."""
-        return physics.data.actuator_force[self._act_ids]
+        return _raw(physics.data).actuator_force[self._act_ids]
 
     def lost(self, physics) -> np.ndarray:
         """``(N,)`` bool, objects over a wall: off the footprint or below the surface.
@@ -333,32 +343,28 @@ class ConveyorTask(control.Task):
         actuators above the level reference cell, so the surface never sinks below its
         start; the contact's own sink is a few millimetres).
         """
-        xyz = self.object_xyz(physics)
-        size = self.scenario.objects.size
-        lx, ly = self.layout.extent
+        xyz = _raw(physics.data).qpos[self._obj_q]
         x, y = xyz[:, 0], xyz[:, 1]
-        outside = (x < -size) | (x > lx + size) | (y < -size) | (y > ly + size)
+        lo, hx, hy = self._lost_box  # -size, lx + size, ly + size
+        outside = (x < lo) | (x > hx) | (y < lo) | (y > hy)
         if self._full:  # every clipped point is on a cell, but for NaN (as `cell_of`)
             outside |= ~np.isfinite(xyz[:, :2]).all(-1)
         else:
-            outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, [lx, ly]))
-        return ((outside | (xyz[:, 2] < self._z0 - max(size, LOST_DROP)))
+            outside |= ~self.layout.contains(np.clip(xyz[:, :2], 0.0, self.layout.extent))
+        return ((outside | (xyz[:, 2] < self._z0 - self._lost_drop))
                 & ~self.delivered & self.spawned)
 
     def on_surface(self, physics) -> np.ndarray:
         """``(N,)`` bool, objects touching a panel's plate now (MuJoCo's contact list)."""
-        d = physics.data
-        ncon = d.ncon
+        d = _raw(physics.data)
         touching = np.zeros(self.scenario.n_objects, bool)
-        if not ncon:
+        if not d.ncon:
             return touching
-        pairs = np.asarray(d.contact.geom[:ncon])
-        plate = self._is_plate[pairs]
-        for a, b in ((0, 1), (1, 0)):
-            hit = plate[:, b]
-            if hit.any():
-                k = self._object_of_geom[pairs[hit, a]]
-                touching[k[k >= 0]] = True
+        pairs = d.contact.geom  # (ncon, 2) geom ids
+        plate, obj = self._is_plate[pairs], self._object_of_geom[pairs]
+        # An object geom on one side, a plate on the other (-1: no object).
+        hit = np.concatenate([obj[plate[:, 1], 0], obj[plate[:, 0], 1]])
+        touching[hit[hit >= 0]] = True
         return touching
 
     def inside_reference(self, xy: np.ndarray) -> np.ndarray:
@@ -454,7 +460,7 @@ class ConveyorTask(control.Task):
         """The feed's and the exit's work after physics step ``i`` of a block: objects not
         yet fed or parked held still off the surface, fed objects put on, deliveries and
         parking (events recorded in the `StepLog`)."""
-        d = self._physics.data
+        d = self._d
         if self._feeding:
             if len(self._wait_q):  # held still off the surface (as the exit's parked ones)
                 d.qpos[self._wait_q] = self._spot
@@ -567,6 +573,13 @@ class ConveyorTask(control.Task):
 
     def get_termination(self, physics) -> float | None:
         return 0.0 if self.lost_ever.all() else None
+
+
+def _raw(data):
+    """The `mujoco.MjData` under dm_control's wrapper (whose field access costs ~3 us
+    against MuJoCo's 0.5 us, measured); a batch row's view (`lsan_mj.twin.batch_loop`)
+    as it is."""
+    return getattr(data, "ptr", data)
 
 
 def make_physics(scenario: Scenario) -> TwinPhysics:
