@@ -151,3 +151,38 @@ def test_the_run_size_check_counts_the_fed_objects():
     s = _scenario(rate=100.0, until=100.0, duration=1000.0).with_controller(period=0.001)
     with pytest.raises(limits.OutOfBounds, match="x 10000 objects x"):
         limits.check_run(s, "analytic")
+
+
+def test_the_feed_and_the_exit_in_blocks_equal_them_step_by_step():
+    # The twin samples a control step's physics steps as one block (the exit's deliveries
+    # and the feed's spawns kept as step indices, `StepLog`); with an observer it steps in
+    # blocks of one. The same run, bit for bit, with objects fed, delivered and parked
+    # within blocks (inlets in the reference cell, before its exit).
+    from lsan_mj import twin
+
+    import dataclasses
+
+    s = _scenario(rate=3.0, inlets="[[0.45, 0.2], [0.45, 0.4]]", until=2.0, duration=2.5)
+    # A camera at 50 Hz, 20 ms late, captures between control instants too and the
+    # controller sees those frames (at 0.35 s the one of 0.32 s, before the fed object
+    # of 0.334 s went on; at 0.70 s the one of 0.68 s, after that of 0.668 s), with noise.
+    s = s.replace(tracker=dataclasses.replace(s.tracker, rate=50.0, delay=0.02, noise=0.002,
+                                              seed=4))
+    seen = []
+    block = twin.run(s)
+    each = twin.run(s, observer=lambda physics, t: seen.append(t))
+    assert len(seen) == round(s.duration / s.twin.timestep) + 1
+    for key in ("time", "positions", "velocities", "observed", "commands", "heights"):
+        np.testing.assert_array_equal(getattr(block.trajectory, key),
+                                      getattr(each.trajectory, key), err_msg=key)
+    a, b = block.summary, each.summary
+    for key in ("arrival_times", "converged_at", "first_all_inside", "exit_times",
+                "spawn_times", "peak_actuator_force", "max_constraint_residual",
+                "delivered", "spawned", "lost_objects", "airborne", "warnings"):
+        assert a[key] == b[key], key
+    # Fed within blocks (not on a control instant) and delivered.
+    period = s.controller.period
+    assert a["spawned"] == 6 and a["delivered"] >= 2
+    within = [t for t in a["exit_times"] + a["spawn_times"]
+              if t is not None and abs(t / period - round(t / period)) > 1e-6]
+    assert within, (a["exit_times"], a["spawn_times"])

@@ -9,7 +9,8 @@ ArrivalTracker`, updated as ``lsan run`` updates it), ``delivered`` and ``lost``
 bool), and ``qpos`` / ``grid`` for the renderer.
 
 * `TwinEngine`: the MuJoCo twin's `dm_env` environment (`lsan_mj.twin.make_environment`),
-  arrivals tracked at every physics step as `lsan_mj.twin.run` tracks them;
+  arrivals tracked at every physics step as `lsan_mj.twin.run` tracks them (from the
+  control step's `lsan_mj.twin.environment.StepLog`);
 * `AnalyticEngine`: the paper's model integrated exactly (`lsan_mj.hw.plant.AnalyticPlant`),
   the actuators' first-order lag or rate limit in closed form, the tracker's frames taken
   at its sample instants (as `lsan_mj.analytic.simulate` takes them).

@@ -15,9 +15,9 @@ physics view (`_SimPhysics`); the divergence test is `closed_loop.step_fault`. W
 batch does at once, over the runs still going: the physics step, the arrival tracking
 (one `ArrivalTracker` of shape ``(B, N)``), the peak actuator force, the corner
 constraints' residual, and the registry's laws (one call per law and control settings:
-they are vectorized over a leading batch axis). As in the single loop, runs with no exit
-and no feed are checked once per control step (`_BatchLoop.block`: per physics step only
-the rows are copied); the others get the task's work after every physics step. A run ends
+they are vectorized over a leading batch axis). As in the single loop, every run is
+checked once per control step (`_BatchLoop.block`: per physics step only the task's exit
+and feed edits, ``ConveyorTask._edit``, and a copy of the rows). A run ends
 where its single loop would (its duration, every object lost, a divergence) and stops
 stepping then.
 
@@ -203,10 +203,9 @@ def patch(model: mujoco.MjModel, scenario) -> mujoco.MjModel:
 class _BatchLoop:
     """The closed loops of runs of one model size in one `mujoco.batch.Batch`, in named
     steps: `__init__` (each run reset as its single loop resets, its state copied into
-    the batch), `block` (a control step's physics steps of the runs with no exit and no
-    feed, checked once after them), `substep` (one physics step of the others and its
-    bookkeeping), `control` (one control instant: the laws, the samples, the runs that
-    end), `run` (the loop)."""
+    the batch), `block` (a control step's physics steps, checked once after them),
+    `control` (one control instant: the laws, the samples, the runs that end), `run`
+    (the loop)."""
 
     def __init__(self, loops: list[_ClosedLoop], nthread: int):
         from lsan_mj.metrics import ArrivalTracker
