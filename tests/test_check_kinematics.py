@@ -23,6 +23,17 @@ def test_panels_match_paper_kinematics(name, configs):
     assert len(r["per_cell"]) == len(sc.load(name).layout.cells)
 
 
+def test_rod_corners_match_paper_kinematics_as_the_shoes_do():
+    """The one-row corners (`corner_rod`) against eqs. kinematic_1/kinematic_2, same bounds;
+    their residual is the tendon's length change (the tip sits off the panel's plane by
+    that plus the sphere's d^2 / 2 rod, 0.014 mm at full tilt on these 2 m cells)."""
+    r = checks.check_kinematics(sc.load("paper_s56"), configs=8, seed=3, corners="rod")
+    assert r["warnings"] == 0
+    assert r["max_pitch_error_deg"] < 0.1
+    assert r["max_roll_error_deg"] < 0.1
+    assert r["residual_rms_mm"] < 0.5
+
+
 def test_random_legal_heights_are_legal_and_flat():
     import numpy as np
 

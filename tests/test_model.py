@@ -63,10 +63,11 @@ def test_model_steps_one_second_without_warnings(name):
     dict(surface='preset = "prototype-t"', ref="[2, 2]", objects="positions = [[0.5, 2.5]]"),
     dict(surface='mask = "###\\n#.#\\n###"'),
 ])
-def test_names_and_dof_match_layout(layout_kw):
+@pytest.mark.parametrize("corners", mdl.CORNER_DESIGNS)
+def test_names_and_dof_match_layout(layout_kw, corners):
     s = _scenario(**layout_kw)
     layout = s.layout
-    m = mdl.build_model(s)
+    m = mdl.build_model(s, corners=corners)
     for ia, ja in layout.actuators:
         assert m.joint(f"slide_{ia}_{ja}").type == mujoco.mjtJoint.mjJNT_SLIDE
         np.testing.assert_allclose(m.joint(f"slide_{ia}_{ja}").range, [0, layout.stroke])
@@ -87,6 +88,15 @@ def test_names_and_dof_match_layout(layout_kw):
     jac = d.efc_J.reshape(d.nefc, m.nv)[rows][:, mech]
     assert len(mech) - np.linalg.matrix_rank(jac) == layout.dof == len(layout.actuators) - len(
         layout.cells)
+    # A shoe corner: 2 slides and 3 connect rows; a rod corner: no DOF and 1 tendon row.
+    per_corner = {"shoe": (2, 3), "rod": (0, 1)}[corners]
+    assert len(mech) == len(layout.actuators) + (2 + 3 * per_corner[0]) * len(layout.cells)
+    assert d.ne == 3 * per_corner[1] * len(layout.cells)
+
+
+def test_unknown_corner_design_is_refused_with_the_choices():
+    with pytest.raises(ValueError, match=r"corners must be one of \('shoe', 'rod'\), got 'pin'"):
+        mdl.build_model(_scenario("columns = 1\nrows = 1"), corners="pin")
 
 
 def test_walls_line_every_boundary_edge_including_holes():
@@ -186,10 +196,11 @@ def test_viscous_friction_damps_translation_not_rolling():
     assert d.qvel[adr] == pytest.approx(np.exp(-b * t / 1.4), rel=0.02)
 
 
-def test_planarity_breaking_command_shows_up_as_residual_and_force():
+@pytest.mark.parametrize("corners", mdl.CORNER_DESIGNS)
+def test_planarity_breaking_command_shows_up_as_residual_and_force(corners):
     from lsan_mj.twin.checks import equality_residuals
     s = _scenario("columns = 1\nrows = 1")
-    m = mdl.build_model(s, with_objects=False)
+    m = mdl.build_model(s, with_objects=False, corners=corners)
     d = mujoco.MjData(m)
     flat = np.zeros((2, 2))
     _tilt_and_settle(m, d, s.layout, flat)

@@ -50,10 +50,13 @@ def panel_angles(data: mujoco.MjData, addresses: Addresses) -> tuple[np.ndarray,
 
 
 def equality_residuals(model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
-    """Corner-constraint violations, metres: the norm of each ``connect``'s 3-D gap."""
+    """Corner-constraint violations, metres, one per equality: the norm of its rows' gaps
+    (a ``connect``'s 3-D gap, a ``rod`` corner's tendon length change)."""
     rows = data.efc_type[: data.nefc] == mujoco.mjtConstraint.mjCNSTR_EQUALITY
-    pos = data.efc_pos[: data.nefc][rows]
-    return np.linalg.norm(pos.reshape(-1, 3), axis=1) if pos.size else np.zeros(0)
+    pos, eq = data.efc_pos[: data.nefc][rows], data.efc_id[: data.nefc][rows]
+    if not pos.size:
+        return np.zeros(0)
+    return np.sqrt(np.bincount(eq, pos * pos)[np.unique(eq)])
 
 
 def settle_time(scenario: Scenario) -> float:
@@ -69,11 +72,13 @@ def settle_time(scenario: Scenario) -> float:
     return t
 
 
-def check_kinematics(scenario: Scenario, *, configs: int = 20, seed: int = 0) -> dict:
+def check_kinematics(scenario: Scenario, *, configs: int = 20, seed: int = 0,
+                     corners: str = "shoe") -> dict:
     """Drive random legal configurations and compare the twin's panels with the paper.
 
     The bare surface (no objects) starts level at height 0; each configuration is
-    commanded, held for `settle_time`, and measured.
+    commanded, held for `settle_time`, and measured. ``corners``: the model's corner
+    design (`lsan_mj.twin.model.CORNER_DESIGNS`).
 
     Returns a JSON-ready dict: ``configs``, ``seed``, ``settle_time`` (s),
     ``max_pitch_error_deg``, ``max_roll_error_deg`` (largest over panels and
@@ -83,7 +88,7 @@ def check_kinematics(scenario: Scenario, *, configs: int = 20, seed: int = 0) ->
     commands), ``warnings`` (MuJoCo warning count).
     """
     layout = scenario.layout
-    model = build_model(scenario, with_objects=False)
+    model = build_model(scenario, with_objects=False, corners=corners)
     data = mujoco.MjData(model)
     mujoco.mj_resetDataKeyframe(model, data, model.key("home").id)
     rng = np.random.default_rng(seed)

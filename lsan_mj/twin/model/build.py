@@ -14,7 +14,10 @@ indices as in `lsan_mj.layout`):
   tip by the ``connect`` equality ``corner_{i}_{j}_{c}``: net one point-on-plane
   constraint per corner, so the model has ``actuators - cells`` DOF (`Layout.dof`) and a
   command that breaks planarity (eq. ``4-1``) shows up as equality residuals (efc) and
-  actuator forces;
+  actuator forces; with ``corners="rod"`` no shoes: each corner is the spatial tendon
+  ``corner_{i}_{j}_{c}`` from site ``tip_{ia}_{ja}`` to site ``corner_{i}_{j}_{c}`` on the
+  panel (`corner_rod` below its level corner) held at its length by the tendon equality
+  ``corner_{i}_{j}_{c}`` (one row), the plates all on the panel;
 * ``obj_{k}`` object body with free joint ``obj_{k}`` (translation, damped by the paper's
   viscous friction), ``obj_{k}_shell`` its shape on an undamped ball joint ``obj_{k}_spin``
   at the centre of mass, geom ``obj_{k}``;
@@ -41,6 +44,8 @@ from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model.kinematic import _kinematic_panels, is_kinematic
 from lsan_mj.twin.model.objects import _objects
 from lsan_mj.twin.model.params import (
+    CORNER_DESIGNS,
+    DEFAULT_CORNERS,
     DEFAULT_SEAM,
     OBJECT_RGBA,
     bevel_chamfer,
@@ -86,7 +91,8 @@ def _defaults(spec: mujoco.MjSpec) -> None:
 
 
 def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFAULT_SEAM,
-               with_objects: bool = True, visual: bool = True) -> mujoco.MjSpec:
+               corners: str = DEFAULT_CORNERS, with_objects: bool = True,
+               visual: bool = True) -> mujoco.MjSpec:
     """The model of a scenario as an `mujoco.MjSpec` (see the module docstring for names).
 
     Args:
@@ -95,10 +101,14 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
       open_chain: build each panel on its own slide and two hinges, driven directly.
       seam: panel plate design, ``"corner"`` (the default, `DEFAULT_SEAM`), ``"overlap"``,
         ``"bevel"`` or ``"exact"`` (`panel_params`, docs/seams.md).
+      corners: how the panels' corners are tied to the tips, ``"shoe"`` (the default,
+        `DEFAULT_CORNERS`) or ``"rod"`` (`CORNER_DESIGNS`; the mechanism only).
       with_objects: add the scenario's objects (False: the bare surface, for checks).
       visual: False leaves out the kinematic surface's visual plates and rods (the twin's
         own model, which nothing renders; the mechanism keeps them).
     """
+    if corners not in CORNER_DESIGNS:
+        raise ValueError(f"corners must be one of {CORNER_DESIGNS}, got {corners!r}")
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
     w, l_ = layout.cell_size
     stroke = layout.stroke
@@ -145,7 +155,7 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     elif is_kinematic(scenario):
         _kinematic_panels(spec, scenario, pp, visual=visual)
     else:
-        _actuated_panels(spec, scenario, pp)
+        _actuated_panels(spec, scenario, pp, corners=corners)
     _walls(spec, scenario)
     # Where the objects start, computed once per model (the home key below holds it, and
     # `lsan_mj.twin.run` reads the shift off that key).

@@ -61,6 +61,16 @@ SERVO_SAG = 1e-4
 EQ_TIMECONST = 0.004
 EQ_MIN_STEPS = 2.0
 EQ_SOLIMP = (0.95, 0.99, 0.001)  # near-rigid connects (MuJoCo docs, "solimp")
+# The one-row corner ("rod", `corner_rod`): the tendon's length as a multiple of the larger
+# cell side (ours). The tip then sits d^2 / (2 rod) off the panel's plane at an in-plane
+# offset d from the level corner, d <= W (1 / cos theta - 1) = 0.24 m on the paper's 2 m
+# cells at full tilt (tan theta = l / W = 0.5): 0.015 mm at 1000 x 2 m, far below the
+# 0.5 mm residual bound of tests/test_check_kinematics.py; double precision leaves
+# ~1e-16 x 2 km = 2e-13 m of round-off on the length.
+CORNER_ROD_RATIO = 1000.0
+# Visibility group of the rods' sites and tendons: 5, hidden (MuJoCo's viewer and
+# mjvOption show groups 0-2 by default).
+HIDDEN_GROUP = 5
 # Wall contact: the period of the contact's unit-mass spring, s (solref given as
 # -stiffness, -damping; MuJoCo docs "Solver parameters", negative solref). 0.1 s: a 1 m/s
 # object sinks v T / (2 pi) = 16 mm into the wall. Floor 20 timesteps: resolved by fewer
@@ -99,6 +109,21 @@ class ActuatorParams:
     """Lag of the inner loop, d / kp, s."""
     armature: float = 0.0
     """Reflected inertia on the slide, kg."""
+
+
+DEFAULT_CORNERS = "shoe"
+"""How a panel's three other corners are tied to their tips (`CORNER_DESIGNS`)."""
+CORNER_DESIGNS = ("shoe", "rod")
+"""``shoe``: a shoe on two in-plane slides at each corner held on the tip by a connect
+equality (2 DOF, 3 rows), carrying the corner seam designs' plate at the tip; ``rod``: one
+tendon-equality row per corner (`corner_rod`), no shoe: exact for the one-plate seams
+(``overlap``, ``exact``); the corner designs' plates ride on the panel at the level
+corners, short of the tips by the cell's stretch when tilted (docs/twin.md#speed)."""
+
+
+def corner_rod(layout: Layout) -> float:
+    """Length of the ``rod`` corners' tendons, m: `CORNER_ROD_RATIO` x the larger cell side."""
+    return CORNER_ROD_RATIO * max(layout.cell_size)
 
 
 DEFAULT_SEAM = "corner"

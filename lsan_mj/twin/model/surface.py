@@ -1,5 +1,6 @@
-"""The surface in the spec: actuator slides and servos, hinged panels, corner shoes and
-their connect equalities, the seam plates; or open-chain panels for the benchmark.
+"""The surface in the spec: actuator slides and servos, hinged panels, their corners tied
+to the tips (shoes and connect equalities, or one-row rods), the seam plates; or
+open-chain panels for the benchmark.
 """
 
 from __future__ import annotations
@@ -12,23 +13,35 @@ from lsan_mj.layout import CORNERS
 from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model.params import (
     CORNER_PLATE_OVERHANG_RATIO,
+    DEFAULT_CORNERS,
     EQ_SOLIMP,
+    HIDDEN_GROUP,
     SHOE_MASS,
     TIP_MASS,
     ActuatorParams,
     PanelParams,
     actuator_params,
+    corner_rod,
     eq_timeconst,
 )
 from lsan_mj.twin.names import name as _name
 
 
-def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -> None:
+def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
+                     corners: str = DEFAULT_CORNERS) -> None:
+    """Panels hung on their SW tips by pitch and roll hinges, each other corner tied to its
+    actuator tip (`CORNER_DESIGNS`): ``"shoe"`` a shoe on two in-plane slides and a
+    connect equality (3 rows), which carries the corner seam designs' plate on the tip;
+    ``"rod"`` one row, `_corner_rod`, the plates riding on the panel."""
     layout, dt = scenario.layout, scenario.twin.timestep
     w, l_ = layout.cell_size
     tips = _tips(spec, scenario, pp)
     vis, col = spec.find_default("visual"), spec.find_default("panel")
     eq_solref = [eq_timeconst(dt), 1.0]
+    eq_solimp = list(EQ_SOLIMP) + [0.5, 2.0]
+    if corners == "rod":
+        for (ia, ja), tip in tips.items():
+            tip.add_site(name=_name("tip", ia, ja), group=HIDDEN_GROUP)
     for i, j in layout.cells:
         parent = tips[(i, j)]
         panel = parent.add_body(name=_name("cell", i, j))
@@ -36,30 +49,60 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
                         axis=[0, 1, 0])
         panel.add_joint(name=_name("roll", i, j), type=mujoco.mjtJoint.mjJNT_HINGE,
                         axis=[1, 0, 0])
-        _plates(panel, pp, w, l_, i, j, vis, col)
+        _plates(panel, pp, w, l_, i, j, vis, col, all_corners=corners == "rod")
         for c in (1, 2, 3):
-            di, dj = CORNERS[c]
-            shoe = panel.add_body(name=_name("shoe", i, j, c), pos=[di * w, dj * l_, 0.0])
-            shoe.mass = SHOE_MASS
-            shoe.explicitinertial = True
-            shoe.ipos = [0.0, 0.0, 0.0]
-            shoe.inertia = [1e-6, 1e-6, 1e-6]
-            shoe.add_joint(name=_name("shoe", i, j, c, "x"), type=mujoco.mjtJoint.mjJNT_SLIDE,
-                           axis=[1, 0, 0])
-            shoe.add_joint(name=_name("shoe", i, j, c, "y"), type=mujoco.mjtJoint.mjJNT_SLIDE,
-                           axis=[0, 1, 0])
-            eq = spec.add_equality(name=_name("corner", i, j, c),
-                                   type=mujoco.mjtEq.mjEQ_CONNECT,
-                                   objtype=mujoco.mjtObj.mjOBJ_BODY,
-                                   name1=_name("shoe", i, j, c),
-                                   name2=_name("tip", i + di, j + dj))
-            eq.data[:3] = [0.0, 0.0, 0.0]  # anchor: the shoe's origin, in the shoe frame
+            if corners == "rod":
+                eq = _corner_rod(spec, panel, layout, i, j, c)
+            else:
+                eq = _shoe(spec, panel, pp, w, l_, i, j, c, vis, col)
             eq.solref = eq_solref
-            eq.solimp = list(EQ_SOLIMP) + [0.5, 2.0]
-            if pp.seam in ("corner", "bevel"):
-                # The shoe sits on the cell's true corner (on the panel plane) at every
-                # tilt: its plate's outer edges lie on the cell's edges.
-                _corner_plate(shoe, pp, c, _name("shoe", i, j, c), vis, col)
+            eq.solimp = eq_solimp
+
+
+def _shoe(spec, panel, pp, w, l_, i, j, c, vis, col):
+    """Corner ``c``'s shoe: a body on two slides in the panel plane, its origin held on the
+    corner's tip by a connect equality; returns the equality."""
+    di, dj = CORNERS[c]
+    shoe = panel.add_body(name=_name("shoe", i, j, c), pos=[di * w, dj * l_, 0.0])
+    shoe.mass = SHOE_MASS
+    shoe.explicitinertial = True
+    shoe.ipos = [0.0, 0.0, 0.0]
+    shoe.inertia = [1e-6, 1e-6, 1e-6]
+    shoe.add_joint(name=_name("shoe", i, j, c, "x"), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                   axis=[1, 0, 0])
+    shoe.add_joint(name=_name("shoe", i, j, c, "y"), type=mujoco.mjtJoint.mjJNT_SLIDE,
+                   axis=[0, 1, 0])
+    eq = spec.add_equality(name=_name("corner", i, j, c), type=mujoco.mjtEq.mjEQ_CONNECT,
+                           objtype=mujoco.mjtObj.mjOBJ_BODY, name1=_name("shoe", i, j, c),
+                           name2=_name("tip", i + di, j + dj))
+    eq.data[:3] = [0.0, 0.0, 0.0]  # anchor: the shoe's origin, in the shoe frame
+    if pp.seam in ("corner", "bevel"):
+        # The shoe sits on the cell's true corner (on the panel plane) at every
+        # tilt: its plate's outer edges lie on the cell's edges.
+        _corner_plate(shoe, pp, c, _name("shoe", i, j, c), vis, col)
+    return eq
+
+
+def _corner_rod(spec, panel, layout, i, j, c):
+    """Corner ``c`` as one constraint row: a spatial tendon ``corner_{i}_{j}_{c}`` from the
+    corner's tip (site ``tip_*``) to a site `corner_rod` below the panel's level corner
+    along its normal, held at that length by a tendon equality. The tip then lies on the
+    sphere of that radius about the site: on the panel's plane but for ``d^2 / 2 rod`` at
+    an in-plane offset ``d`` from the level corner (the cell's stretch, ``W (1 / cos theta
+    - 1)`` along x; 0.015 mm on the paper's 2 m cells at full tilt), and the row's force
+    acts along the panel's normal, as the shoe's sliding does. Returns the equality."""
+    di, dj = CORNERS[c]
+    w, l_ = layout.cell_size
+    corner = _name("corner", i, j, c)
+    panel.add_site(name=corner, pos=[di * w, dj * l_, -corner_rod(layout)],
+                   group=HIDDEN_GROUP)
+    tendon = spec.add_tendon(name=corner, group=HIDDEN_GROUP)
+    tendon.wrap_site(_name("tip", i + di, j + dj))
+    tendon.wrap_site(corner)
+    eq = spec.add_equality(name=corner, type=mujoco.mjtEq.mjEQ_TENDON,
+                           objtype=mujoco.mjtObj.mjOBJ_TENDON, name1=corner)
+    eq.data[:5] = [0.0] * 5  # no tendon2: held at its length at qpos0 (level, the rod)
+    return eq
 
 
 def _tips(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
