@@ -16,6 +16,9 @@ Sections (all on one thread; MuJoCo steps single-threaded unless a thread pool i
    and, as a control, with one object's start moved by 1 um at each timestep.
 4. ``profile`` (``--profile``): MuJoCo's timers and the step time under option variants
    (solvers, tolerances, islands, sleep).
+5. ``corners`` (``--corners``): the corner designs (shoes, one-row rods,
+   `lsan_mj.twin.model.CORNER_DESIGNS`) on S(5,6): size, timer shares, bare ``mj_step``
+   best of interleaved runs.
 
 `figures` (for scripts/bench.py) gives issue 15 item 1's figures from one run: the
 closed-loop real-time factors, moving and with every object in, closed loop / bare, and
@@ -28,7 +31,7 @@ fitted exponent and the panel/open-chain ratio.
 
 Usage: ``python scripts/bench_twin.py [--timestep 0.0025] [--sizes 4 8 16 32] [--steps 40]
 [--duration 60] [--repeats 2] [--accuracy [--accuracy-duration 30] [--laws wave]]
-[--profile]``.
+[--profile] [--corners]``.
 """
 
 from __future__ import annotations
@@ -72,12 +75,14 @@ def grid_scenario(k: int, base: scenario_mod.Scenario) -> scenario_mod.Scenario:
     return base.replace(layout=layout, name=f"S({k},{k})").with_objects(positions=positions)
 
 
-def compiled(sc, *, open_chain: bool = False, solver=None) -> mujoco.MjModel:
-    """The scenario's model; ``solver`` (a ``mujoco.mjtSolver``) overrides the model's."""
+def compiled(sc, *, open_chain: bool = False, solver=None,
+             corners: str = model_builder.DEFAULT_CORNERS) -> mujoco.MjModel:
+    """The scenario's model; ``solver`` (a ``mujoco.mjtSolver``) overrides the model's;
+    ``corners`` the corner design (`lsan_mj.twin.model.CORNER_DESIGNS`)."""
     if open_chain:
         m = model_builder.build_spec(sc, open_chain=True).compile()
     else:
-        m = model_builder.build_model(sc)
+        m = model_builder.build_model(sc, corners=corners)
     m.opt.timestep = sc.twin.timestep
     if solver is not None:
         m.opt.solver = solver
@@ -343,6 +348,53 @@ def section_accuracy(base, duration: float, laws) -> None:
                   f"{change(out[h, 'moved'][0], out[h][0])}")
 
 
+def timer_shares(m: mujoco.MjModel, ctrl: np.ndarray, steps: int, top: int = 7) -> str:
+    """MuJoCo's timers over ``steps`` steps under held ``ctrl`` (after 50): the ``top``
+    stages' shares of ``mj_step``, one line."""
+    d = mujoco.MjData(m)
+    key = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home")
+    if key >= 0:
+        mujoco.mj_resetDataKeyframe(m, d, key)
+    d.ctrl[:] = ctrl
+    mujoco.mj_step(m, d, 50)
+    # MuJoCo's timers run only with a clock callback (MuJoCo docs, "mjcb_time").
+    mujoco.set_mjcb_time(time.perf_counter)
+    try:
+        for timer in d.timer:
+            timer.duration, timer.number = 0.0, 0
+        mujoco.mj_step(m, d, steps)
+    finally:
+        mujoco.set_mjcb_time(None)
+    timers = {t.name[len("mjTIMER_"):].lower(): d.timer[t.value].duration
+              for t in mujoco.mjtTimer.__members__.values() if t.name != "mjNTIMER"}
+    total = timers.pop("step")
+    timers.pop("forward")
+    return ", ".join(f"{name} {dur / total * 100:.0f}%"
+                     for name, dur in sorted(timers.items(), key=lambda kv: -kv[1])[:top])
+
+
+def section_corners(base, steps: int, repeats: int) -> None:
+    """The corner designs priced on ``base``: each model's size, MuJoCo's timer shares,
+    and the bare ``mj_step`` under the law's held command at the start, best of
+    ``repeats`` interleaved runs (`step_time`)."""
+    models = {c: compiled(base, corners=c) for c in model_builder.CORNER_DESIGNS}
+    ctrl = {c: held_command(base, m) for c, m in models.items()}
+    for c, m in models.items():
+        print(f"[corners] {c:>4}: nv {m.nv}, neq {m.neq}, share of mj_step: "
+              + timer_shares(m, ctrl[c], steps, top=5))
+    best = {c: np.inf for c in models}
+    for _ in range(repeats):
+        for c, m in models.items():
+            r = step_time(m, ctrl[c], steps, max(20, steps // 2))
+            best[c] = min(best[c], r["step"])
+            print(f"[corners] {c:>4}: {r['step'] * 1e6:7.1f} us/step, nefc {r['nefc']:.0f}, "
+                  f"iterations {r['iters']:.1f}, contacts {r['ncon']:.1f}"
+                  + (f", warnings {r['warnings']}" if r["warnings"] else ""))
+    print(f"[corners] best of {repeats}: " + ", ".join(
+        f"{c} {t * 1e6:.0f} us" for c, t in best.items())
+        + f"; shoe / rod {best['shoe'] / best['rod']:.2f}")
+
+
 def section_profile(base, sizes, steps: int) -> None:
     variants = {
         "as built": {},
@@ -366,24 +418,7 @@ def section_profile(base, sizes, steps: int) -> None:
         print(f"[profile] S({k},{k}): integrator {opt.integrator}, solver {opt.solver}, "
               f"cone {opt.cone}, jacobian {opt.jacobian}, iterations {opt.iterations}, "
               f"tolerance {opt.tolerance:g}")
-        d = mujoco.MjData(m0)
-        d.ctrl[:] = held_command(sc, m0)
-        mujoco.mj_step(m0, d, 50)
-        # MuJoCo's timers run only with a clock callback (MuJoCo docs, "mjcb_time").
-        mujoco.set_mjcb_time(time.perf_counter)
-        try:
-            for timer in d.timer:
-                timer.duration, timer.number = 0.0, 0
-            mujoco.mj_step(m0, d, steps)
-        finally:
-            mujoco.set_mjcb_time(None)
-        timers = {t.name[len("mjTIMER_"):].lower(): d.timer[t.value].duration
-                  for t in mujoco.mjtTimer.__members__.values() if t.name != "mjNTIMER"}
-        total = timers.pop("step")
-        timers.pop("forward")
-        print("[profile]   share of mj_step: " + ", ".join(
-            f"{name} {dur / total * 100:.0f}%"
-            for name, dur in sorted(timers.items(), key=lambda kv: -kv[1])[:7]))
+        print("[profile]   share of mj_step: " + timer_shares(m0, held_command(sc, m0), steps))
         ctrl = held_command(sc, m0)
         for name, change in variants.items():
             m = compiled(sc)
@@ -409,6 +444,8 @@ def main() -> None:
     p.add_argument("--accuracy-duration", type=float, default=600.0)
     p.add_argument("--laws", nargs="+", default=["funnel", "distributed", "wave"])
     p.add_argument("--profile", action="store_true")
+    p.add_argument("--corners", action="store_true",
+                   help="price the corner designs (shoe, rod) on S(5,6)")
     p.add_argument("--figures", action="store_true",
                    help="also print figures() (what scripts/bench.py prints) as a table")
     p.add_argument("--skip", nargs="*", default=[], choices=["rtf", "scaling"])
@@ -450,6 +487,8 @@ def main() -> None:
         section_accuracy(base, args.accuracy_duration, args.laws)
     if args.profile:
         section_profile(base, [args.sizes[0], args.sizes[-1]], args.steps)
+    if args.corners:
+        section_corners(base, max(args.steps, 500), max(args.repeats, 3))
     if args.figures:
         import benchlib
 
