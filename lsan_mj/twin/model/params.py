@@ -64,7 +64,7 @@ EQ_SOLIMP = (0.95, 0.99, 0.001)  # near-rigid connects (MuJoCo docs, "solimp")
 # The one-row corner ("rod", `corner_rod`): the tendon's length as a multiple of the larger
 # cell side (ours). The tip then sits d^2 / (2 rod) off the panel's plane at an in-plane
 # offset d from the level corner, d <= W (1 / cos theta - 1) = 0.24 m on the paper's 2 m
-# cells at full tilt (tan theta = l / W = 0.5): 0.015 mm at 1000 x 2 m, far below the
+# cells at full tilt (tan theta = l / W = 0.5): 0.014 mm at 1000 x 2 m, far below the
 # 0.5 mm residual bound of tests/test_check_kinematics.py; double precision leaves
 # ~1e-16 x 2 km = 2e-13 m of round-off on the length.
 CORNER_ROD_RATIO = 1000.0

@@ -89,7 +89,7 @@ def _corner_rod(spec, panel, layout, i, j, c):
     along its normal, held at that length by a tendon equality. The tip then lies on the
     sphere of that radius about the site: on the panel's plane but for ``d^2 / 2 rod`` at
     an in-plane offset ``d`` from the level corner (the cell's stretch, ``W (1 / cos theta
-    - 1)`` along x; 0.015 mm on the paper's 2 m cells at full tilt), and the row's force
+    - 1)`` along x; 0.014 mm on the paper's 2 m cells at full tilt), and the row's force
     acts along the panel's normal, as the shoe's sliding does. Returns the equality."""
     di, dj = CORNERS[c]
     w, l_ = layout.cell_size
