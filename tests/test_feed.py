@@ -2,6 +2,7 @@
 analytic engine, the twin's pool of parked bodies (one model, no rebuild), the count
 conservation spawned = delivered + on surface + lost, and the feed's result keys."""
 
+import dataclasses
 import subprocess
 import sys
 
@@ -159,8 +160,6 @@ def test_the_feed_and_the_exit_in_blocks_equal_them_step_by_step():
     # blocks of one. The same run, bit for bit, with objects fed, delivered and parked
     # within blocks (inlets in the reference cell, before its exit).
     from lsan_mj import twin
-
-    import dataclasses
 
     s = _scenario(rate=3.0, inlets="[[0.45, 0.2], [0.45, 0.4]]", until=2.0, duration=2.5)
     # A camera at 50 Hz, 20 ms late, captures between control instants too and the
