@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -137,14 +138,24 @@ class MultiCellLaw:
 
     def columns_rows(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Column ``i`` and row ``j`` of every object, two ``(B, N)`` int arrays."""
-        lay = self.layout
+        size, top, ref = self._grid
         # Objects out of play (positions not finite: delivered through an exit) count as
-        # in the reference cell, whose column and row every law ignores.
-        live = np.isfinite(positions).all(-1)
-        p = np.where(live[..., None], positions, 0.0)
-        i = np.clip((p[..., 0] // lay.width).astype(int), 0, lay.n - 1)
-        j = np.clip((p[..., 1] // lay.length).astype(int), 0, lay.m - 1)
-        return np.where(live, i, self.reference[0]), np.where(live, j, self.reference[1])
+        # in the reference cell, whose column and row every law ignores. Both axes in one
+        # pass of each step (a law is called on 20 objects: numpy's per-call cost rules).
+        finite = np.isfinite(positions)
+        live = finite[..., 0] & finite[..., 1]
+        ij = (np.where(finite, positions, 0.0) // size).astype(int)
+        np.minimum(np.maximum(ij, 0, out=ij), top, out=ij)  # np.clip(ij, 0, top)
+        ij = np.where(live[..., None], ij, ref)
+        return ij[..., 0], ij[..., 1]
+
+    @functools.cached_property
+    def _grid(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """`columns_rows`'s constants: the cell size ``(W, L)`` m, the last column and row
+        ``(n - 1, m - 1)``, the reference cell ``(ir, jr)``."""
+        lay = self.layout
+        return (np.array(lay.cell_size, float), np.array([lay.n - 1, lay.m - 1]),
+                np.array(self.reference))
 
     def occupied(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Columns ``(B, n)`` and rows ``(B, m)`` holding at least one object (the sets

@@ -29,14 +29,9 @@ def _ripple(index: np.ndarray, k: int, r: int, stroke: float) -> np.ndarray:
     """``(B, N)`` column (or row) of every object to the ``(B, k)`` wave drops."""
     out = np.zeros((index.shape[0], k + 2))  # two spare slots take the "no object" case
     batch = np.arange(index.shape[0])
-    first = np.where(index < r, index, k).min(-1)  # min(C_l), k if C_l is empty
-    last = _max_or(index, r, k + 1)  # max(C_r), k+1 if C_r is empty
+    first = np.minimum.reduce(np.where(index < r, index, k), axis=-1)  # min(C_l); k: empty
+    # max(C_r); -1 if C_r is empty, which indexes the last spare slot (k + 1)
+    last = np.maximum.reduce(np.where(index > r, index, -1), axis=-1)
     out[batch, first] = stroke
     out[batch, last] = -stroke
     return out[:, :k]
-
-
-def _max_or(index, r, empty):
-    """max of the indices above ``r`` along the last axis; ``empty`` where there are none."""
-    m = np.where(index > r, index, -1).max(-1)
-    return np.where(m < 0, empty, m)

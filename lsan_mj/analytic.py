@@ -327,14 +327,19 @@ class _Rollout:
             self.done = k
         return changed
 
-    def period_from(self, k: int, t0: float, changed: np.ndarray) -> None:
-        """Integrate control period ``k`` from ``t0`` in its pieces."""
+    def period_from(self, k: int, t0: float, changed: np.ndarray) -> int:
+        """Integrate control period ``k`` from ``t0`` in its pieces (and, on the compiled
+        kernel, the periods after it while the law need not look: `held_periods`); returns
+        the next control instant."""
         period, dt, steps = self.period, self.dt, self.steps
         # Control instants are k * period exactly, however the period is cut; the last
         # period ends at t_final (shorter when the duration is not whole periods).
         t_stop = (k + 1) * period if k < steps - 1 else self.t_final
         if self.actuator is None and self.stepper.compiled and self.uncut(t_stop):
-            return self.held_period(k, t0, t_stop, changed)
+            if k < steps - 1:
+                return self.held_periods(k, changed)
+            self.held_period(k, t0, t_stop, changed)
+            return k + 1
         for p in range(self.pieces):
             ts = t0 + p * dt
             if ts >= t_stop - TIME_EPS:
@@ -350,6 +355,7 @@ class _Rollout:
             elif p == 0 and _any(changed):
                 self.stepper.set_surface(self.heights, np.flatnonzero(changed))
             self.advance(ts, t1, (k + 1) * period)
+        return k + 1
 
     def uncut(self, t_stop: float) -> bool:
         """No spawn instant and no tracker frame before ``t_stop``: `advance` cuts none of
@@ -358,10 +364,50 @@ class _Rollout:
         return self.next_spawn() >= eps and not (self.seeing
                                                  and self.camera.next_capture < eps)
 
+    def quiet_until(self, k: int) -> int:
+        """The control instant up to which the periods from ``k`` may run in one kernel
+        call (`held_periods`): a law that sees only occupied cells (`cell_based`) needs
+        no look while no object changes cell, so every instant up to the last whole period
+        (the last one ends at ``t_final``) before the next spawn; any other law looks at
+        every instant (``k + 1``)."""
+        if not self.cell_based:
+            return k + 1
+        k1, spawn, period = self.steps - 1, self.next_spawn(), self.period
+        if spawn < math.inf:  # every period before it uncut, no spawn at its instants
+            k1 = min(k1, int((spawn + TIME_EPS) // period))
+            while k1 > k + 1 and k1 * period - TIME_EPS > spawn:
+                k1 -= 1
+        return max(k1, k + 1)
+
+    def held_periods(self, k: int, changed: np.ndarray) -> int:
+        """`period_from` of whole periods ``k..`` under a held surface with nothing to cut
+        at, in the compiled kernel (`lsan_mj.stepper.Stepper.advance_periods`: the same
+        pieces, each the same `advance`) up to the instant the law must look again
+        (`quiet_until`, or after a period in which an object changed cell), back here only
+        to book an entry into the reference cell. The instants passed are recorded as
+        `control` records them (the command held). Returns the instant reached."""
+        if _any(changed):
+            self.stepper.set_surface(self.heights, np.flatnonzero(changed))
+        k1 = self.quiet_until(k)
+        rec = (self.rec_p, self.rec_v) if self.record else (None, None)
+        at, p = k, 0
+        while True:
+            at, p, entered, inside = self.stepper.advance_periods(
+                at, p, k1, self.period, self.dt, self.pieces, TIME_EPS, *rec)
+            if entered is None:
+                break
+            self.arrive(entered, inside)
+        if self.record and at > k + 1:  # the instants the kernel passed (it kept x, v)
+            self.rec_c[:, k + 1:at] = self.command[:, None]
+            self.rec_h[:, k + 1:at] = self.heights[:, None]
+            self.done = at - 1
+        return at
+
     def held_period(self, k: int, t0: float, t_stop: float, changed: np.ndarray) -> None:
-        """`period_from` under a held surface with nothing to cut at, its pieces in the
-        compiled kernel (`lsan_mj.stepper.Stepper.advance_pieces`: the same pieces, each
-        the same `advance`), back here only to book an entry into the reference cell."""
+        """`period_from` of the last period (to ``t_stop``) under a held surface with
+        nothing to cut at, its pieces in the compiled kernel
+        (`lsan_mj.stepper.Stepper.advance_pieces`: the same pieces, each the same
+        `advance`), back here only to book an entry into the reference cell."""
         if t0 >= t_stop - TIME_EPS:
             return
         if _any(changed):
@@ -383,14 +429,17 @@ class _Rollout:
         """The control loop; Ctrl-C midway raises `Interrupted` with what was recorded."""
         steps, period = self.steps, self.period
         try:
-            for k in range(steps + 1):
+            k = 0
+            while True:
                 t0 = k * period if k < steps else self.t_final
                 changed = self.control(k, t0)
                 if k == steps:
                     break
-                self.period_from(k, t0, changed)
-                if progress is not None and k % 200 == 0:
-                    progress(t0 + period)
+                at = self.period_from(k, t0, changed)
+                last = (at - 1) // 200 * 200  # the last period passed that is a multiple of 200
+                if progress is not None and last >= k:
+                    progress(last * period + period)
+                k = at
         except KeyboardInterrupt:
             if not self.record or self.done < 0:
                 raise

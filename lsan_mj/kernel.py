@@ -30,8 +30,8 @@ import numpy as np
 
 from lsan_mj.packed import HI, NC, NF, NI, NP, P_M, P_MAX_EVENTS, P_PERIOD, P_SIZE0, P_SIZE1
 
-__all__ = ["available", "compiles", "warm_up", "advance", "advance_pieces", "FORCE_NUMPY_ENV",
-           "ENGINES"]
+__all__ = ["available", "compiles", "warm_up", "advance", "advance_pieces", "advance_periods",
+           "set_surface", "FORCE_NUMPY_ENV", "ENGINES"]
 
 ENGINES = ("auto", "numba", "numpy")
 """``kernel=`` of `lsan_mj.analytic.simulate`: numba when it imports (auto), or one path."""
@@ -39,7 +39,7 @@ FORCE_NUMPY_ENV = "LSAN_KERNEL"
 """Environment variable: what ``kernel="auto"`` means (``numpy``: the oracle, for any
 command); unset or ``auto``: numba when it imports."""
 
-_compiled = _pieces = None  # the compiled functions, set by `_compile` on first use
+_compiled = _pieces = _periods = _surface = None  # the compiled functions (`_compile`)
 
 
 def available() -> bool:
@@ -89,6 +89,30 @@ def advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, t0, dt, p0, 
                    t_stop, t_end, time_eps, coulomb)
 
 
+def advance_periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, p0, k1, period, dt,
+                    pieces, time_eps, rec_x, rec_v, record, coulomb):
+    """`advance_pieces` over whole control periods ``k0..`` (period ``k`` from ``k period``
+    to ``(k + 1) period``; the first from piece ``p0``) in one call, while the law need not
+    look: up to the first control instant after a period in which some run's object changed
+    cell (``crossed``), or instant ``k1``. It records positions and velocities at each
+    instant it passes (``rec_x``, ``rec_v (B, T, N, 2)``, when ``record``), and stops
+    mid-period after a piece in which an object crossed the reference cell's edge (masks
+    in ``counts`` as `advance`'s). Returns ``(instant or period, next piece, that stop)``."""
+    if _compiled is None:
+        _compile()
+    return _periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, p0, k1, period, dt,
+                    pieces, time_eps, rec_x, rec_v, record, coulomb)
+
+
+def set_surface(C, dz1, dz2, theta, phi, rows, stale, P, nobj):
+    """`lsan_mj.stepper.Stepper.set_surface` from its drops and tilt ``dz1, dz2, theta,
+    phi (len(rows), n, m)`` (numpy's): gravity on each cell's plane (eq. ``eom``) and its
+    slopes into ``C`` for runs ``rows``, their ``nobj`` objects each marked ``stale``."""
+    if _compiled is None:
+        _compile()
+    _surface(C, dz1, dz2, theta, phi, rows, stale, P, nobj)
+
+
 def warm_up() -> float:
     """Compile the kernel now, or load it from numba's cache; returns the seconds it took
     (0 when already done in this process). Safe in many processes at once (joblib, Dask
@@ -102,17 +126,20 @@ def warm_up() -> float:
 
 
 def _compile() -> None:
-    global _compiled, _pieces
+    global _compiled, _pieces, _periods, _surface
     from lsan_mj import kernel_jit
 
     with _compile_lock(kernel_jit.__file__):
-        _first_call(kernel_jit.advance, kernel_jit.advance_pieces)  # compiles, or loads
-    _compiled, _pieces = kernel_jit.advance, kernel_jit.advance_pieces
+        _first_call(kernel_jit)  # compiles, or loads
+    _compiled, _pieces, _periods, _surface = (
+        kernel_jit.advance, kernel_jit.advance_pieces, kernel_jit.advance_periods,
+        kernel_jit.set_surface)
 
 
-def _first_call(fn, pieces) -> None:
-    """Call ``fn`` and ``pieces`` once on a one-object, one-cell stepper (arrays of the types
-    `lsan_mj.stepper.Stepper` passes), so numba compiles the one signature it uses."""
+def _first_call(kj) -> None:
+    """Call every entry point of ``kj`` (`lsan_mj.kernel_jit`) once on a one-object,
+    one-cell stepper (arrays of the types `lsan_mj.stepper.Stepper` passes), so numba
+    compiles the one signature each uses."""
     F = np.zeros((1, NF))
     F[:, HI:HI + 2] = 1.0
     N = np.zeros((1, NI), np.int64)
@@ -121,9 +148,13 @@ def _first_call(fn, pieces) -> None:
     arrays = (F, N, np.zeros((1, NC)), np.ones(1, np.bool_), np.zeros(1, np.bool_),
               np.zeros((1, 1, 2, 2), np.bool_), np.zeros((1, 2, 2), np.bool_), P,
               np.zeros(4, np.int64))
+    rec, cells = np.zeros((1, 3, 1, 2)), np.zeros((1, 1, 1))
+    kj.set_surface(arrays[2], cells, cells, cells, cells, np.zeros(1, np.int64), arrays[3], P,
+                   1)
     for coulomb in (False, True):
-        fn(*arrays, 0.0, 1.0, 1.0, coulomb)
-        pieces(*arrays, 1.0, 0.5, 0, 2, 2.0, 2.0, 1e-9, coulomb)
+        kj.advance(*arrays, 0.0, 1.0, 1.0, coulomb)
+        kj.advance_pieces(*arrays, 1.0, 0.5, 0, 2, 2.0, 2.0, 1e-9, coulomb)
+        kj.advance_periods(*arrays, 0, 0, 2, 1.0, 0.5, 2, 1e-9, rec, rec, True, coulomb)
 
 
 @contextlib.contextmanager

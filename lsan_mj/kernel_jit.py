@@ -448,3 +448,59 @@ def advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, t0, dt, p0, 
         if advance(F, N, C, stale, crossed, opn, valley, P, counts, ts, t1, t_end, coulomb):
             return p + 1, True
     return pieces, False
+
+
+@_jit
+def advance_periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, p0, k1, period, dt,
+                    pieces, time_eps, rec_x, rec_v, record, coulomb):
+    # Whole control periods k0.. (the first from piece p0) under a held surface, each one
+    # `advance_pieces` from k period to (k + 1) period, while the law need not look: it
+    # stops at the first control instant after a period in which some run's object changed
+    # cell (`crossed`), or at instant k1. At each instant it passes it records the objects'
+    # positions and velocities (rec_x, rec_v (B, T, N, 2), when record), as
+    # analytic._Rollout.control does. It also stops, mid-period, after a piece in which an
+    # object crossed the reference cell's edge (the masks then in counts, as `advance`'s).
+    # Returns (the control instant or period reached, its next piece, that stop).
+    nobj = rec_x.shape[2]
+    k, p = k0, p0
+    while True:
+        t_end = (k + 1) * period
+        p, hit = advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, k * period,
+                                dt, p, pieces, t_end, t_end, time_eps, coulomb)
+        if hit:
+            return k, p, True
+        k += 1
+        if k >= k1:
+            return k, 0, False
+        for b in range(crossed.shape[0]):
+            if crossed[b]:
+                return k, 0, False
+        if record:
+            for q in range(F.shape[0]):
+                b, n = q // nobj, q % nobj
+                for a in range(2):
+                    rec_x[b, k, n, a] = F[q, X + a]
+                    rec_v[b, k, n, a] = F[q, V + a]
+        p = 0
+
+
+@_jit
+def set_surface(C, dz1, dz2, theta, phi, rows, stale, P, nobj):
+    # Stepper.set_surface after its drops and tilt (numpy's, kinematics.drops and .tilt, so
+    # the angles are numpy's arctan): eq. `eom`'s gravity (kinematics.eom, velocity 0)
+    # and the slopes into the cells of runs rows, and their objects' anchors marked stale.
+    # dz1, dz2, theta, phi (len(rows), n, m).
+    g, w, l_ = P[P_G], P[P_SIZE0], P[P_SIZE0 + 1]
+    n, m = dz1.shape[1], dz1.shape[2]
+    for r in range(len(rows)):
+        run = rows[r]
+        for i in range(n):
+            for j in range(m):
+                th, ph = theta[r, i, j], phi[r, i, j]
+                ct, st, cp, sp = math.cos(th), math.sin(th), math.cos(ph), math.sin(ph)
+                f = g * ct * cp
+                c = run * n * m + i * m + j
+                C[c, ACCEL], C[c, ACCEL + 1] = f * (cp * st), f * -sp
+                C[c, SLOPE], C[c, SLOPE + 1] = dz1[r, i, j] / w, dz2[r, i, j] / l_
+        for q in range(run * nobj, (run + 1) * nobj):
+            stale[q] = True

@@ -118,10 +118,13 @@ class Stepper:
     def set_surface(self, heights: np.ndarray, rows: np.ndarray | None = None) -> None:
         """Hold the surface ``heights (B, n+1, m+1)`` (only runs ``rows`` if given)."""
         lay = self.layout
-        if rows is None:
-            rows = np.arange(heights.shape[0])
-        dz1, dz2 = kinematics.drops(heights[rows])
+        rows = np.arange(heights.shape[0]) if rows is None else np.asarray(rows, np.int64)
+        dz1, dz2 = kinematics.drops(np.asarray(heights, float)[rows])
         theta, phi = kinematics.tilt(dz1, dz2, lay.cell_size)
+        if self.compiled:  # the rest (eq. eom, the slopes, stale) in one call
+            _kernel.set_surface(self._c, dz1, dz2, theta, phi, rows, self.stale,
+                                self._constants(), self.nobj)
+            return
         cells = lay.n * lay.m
         per_run = self._c.reshape(-1, cells, packed.NC)  # a view: the runs' cells
         per_run[rows, :, packed.ACCEL:packed.ACCEL + 2] = kinematics.eom(
@@ -239,6 +242,12 @@ class Stepper:
         p[packed.P_MAX_EVENTS] = MAX_EVENTS
         return p
 
+    def _constants(self) -> np.ndarray:
+        """`_params`, made once per exit setting."""
+        if self._p is None or self._p_exit is not self.exit:
+            self._p, self._p_exit = self._params(), self.exit
+        return self._p
+
     def _advance_compiled(self, t0, t1, t_end):
         """`advance` by `lsan_mj.kernel` (the same arithmetic, one object at a time)."""
         crossed = self._call(_kernel.advance, float(t0), float(t1), float(t_end))
@@ -255,14 +264,29 @@ class Stepper:
                                 float(t_stop), float(t_end), time_eps)
         return (p, *self._masks()) if crossed else (p, None, None)
 
+    def advance_periods(self, k0: int, p0: int, k1: int, period: float, dt: float,
+                        pieces: int, time_eps: float, rec_x: np.ndarray | None,
+                        rec_v: np.ndarray | None):
+        """The compiled path only: `advance_pieces` over whole control periods ``k0..`` (the
+        first from piece ``p0``) in one call, up to the first control instant after a
+        period in which some run's object changed cell (``crossed``: the law looks again),
+        or instant ``k1`` (`lsan_mj.kernel.advance_periods`); positions and velocities at
+        the instants passed go to ``rec_x``, ``rec_v (B, T, N, 2)`` unless None. Returns
+        ``(instant or period, next piece, entered, inside)``: masks as `advance`'s when it
+        stopped mid-period on an entry into or exit from the reference cell, else None."""
+        record = rec_x is not None
+        if not record:
+            rec_x = rec_v = _NO_RECORD
+        k, p, crossed = self._call(_kernel.advance_periods, k0, p0, k1, float(period),
+                                   float(dt), pieces, time_eps, rec_x, rec_v, record)
+        return (k, p, *self._masks()) if crossed else (k, p, None, None)
+
     def _call(self, fn, *times):
         """``fn`` (`lsan_mj.kernel`) on the packed state; counts its events."""
         counts = self._counts
         counts[:2] = 0
-        if self._p is None or self._p_exit is not self.exit:
-            self._p, self._p_exit = self._params(), self.exit
         out = fn(self._f, self._i, self._c, self.stale, self.crossed, self.open,
-                 self.valley, self._p, counts, *times, self._coulomb)
+                 self.valley, self._constants(), counts, *times, self._coulomb)
         self.events += int(counts[0])
         self.overflows += int(counts[1])
         return out
@@ -359,4 +383,5 @@ class Stepper:
 
 
 _NO_VALLEY = np.zeros((1, 2, 2), bool)  # the viscous model has no footprint bands
+_NO_RECORD = np.zeros((1, 1, 1, 2))  # `advance_periods` without a record
 _any = np.logical_or.reduce  # ndarray.any without its Python-level wrapper (hot loop)
