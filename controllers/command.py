@@ -65,15 +65,21 @@ class MultiCellLaw:
         positions = np.asarray(positions, float)
         if positions.ndim != 3 or positions.shape[-1] != 2:
             raise ValueError(f"positions must be (B, N, 2), got {positions.shape}")
+        dz1, dz2, heights = self.surface(positions)
+        if self.exit is not None:
+            heights = self.exit_tilt(heights)
+        grid = self._grid
+        if not grid.full:
+            heights = heights * grid.actuators
+        return Command(dz1, dz2, heights)
+
+    def surface(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(dz1, dz2, heights)`` before the exit's tilt and the holes' mask: the law's
+        drops (`break_away` applied) and their heights by the length update."""
         dz1, dz2 = self.drops(positions)
         if self.static_friction is not None:
             dz1, dz2 = self.break_away(positions, dz1, dz2)
-        heights = length_update(dz1, dz2, self.reference)
-        if self.exit is not None:
-            heights = self.exit_tilt(heights)
-        if not self.layout.is_full:
-            heights = heights * self.layout.actuator_mask
-        return Command(dz1, dz2, heights)
+        return dz1, dz2, length_update(dz1, dz2, self.reference)
 
     def exit_tilt(self, heights: np.ndarray) -> np.ndarray:
         """Tilt the reference cell towards the exit by the stroke left unused.
@@ -138,24 +144,32 @@ class MultiCellLaw:
 
     def columns_rows(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Column ``i`` and row ``j`` of every object, two ``(B, N)`` int arrays."""
-        size, top, ref = self._grid
+        ij = self.cells(positions)
+        return ij[..., 0], ij[..., 1]
+
+    def cells(self, positions: np.ndarray) -> np.ndarray:
+        """`columns_rows` as one ``(B, N, 2)`` int array."""
+        grid = self._grid
         # Objects out of play (positions not finite: delivered through an exit) count as
         # in the reference cell, whose column and row every law ignores. Both axes in one
         # pass of each step (a law is called on 20 objects: numpy's per-call cost rules).
         finite = np.isfinite(positions)
+        every = _all(finite, axis=None)
+        ij = ((positions if every else np.where(finite, positions, 0.0)) // grid.size
+              ).astype(int)
+        np.minimum(np.maximum(ij, 0, out=ij), grid.top, out=ij)  # np.clip(ij, 0, top)
+        if every:
+            return ij
         live = finite[..., 0] & finite[..., 1]
-        ij = (np.where(finite, positions, 0.0) // size).astype(int)
-        np.minimum(np.maximum(ij, 0, out=ij), top, out=ij)  # np.clip(ij, 0, top)
-        ij = np.where(live[..., None], ij, ref)
-        return ij[..., 0], ij[..., 1]
+        return np.where(live[..., None], ij, grid.ref)
 
     @functools.cached_property
-    def _grid(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """`columns_rows`'s constants: the cell size ``(W, L)`` m, the last column and row
-        ``(n - 1, m - 1)``, the reference cell ``(ir, jr)``."""
+    def _grid(self) -> _Grid:
+        """The layout's constants the laws read at every call, made once."""
         lay = self.layout
-        return (np.array(lay.cell_size, float), np.array([lay.n - 1, lay.m - 1]),
-                np.array(self.reference))
+        return _Grid(size=np.array(lay.cell_size, float), top=np.array([lay.n - 1, lay.m - 1]),
+                     ref=np.array(self.reference), n=lay.n, m=lay.m, full=lay.is_full,
+                     actuators=lay.actuator_mask)
 
     def occupied(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Columns ``(B, n)`` and rows ``(B, m)`` holding at least one object (the sets
@@ -176,7 +190,23 @@ class MultiCellLaw:
         return self.a * self.layout.stroke, self.b * self.layout.stroke
 
 
+@dataclasses.dataclass(frozen=True)
+class _Grid:
+    """`MultiCellLaw._grid`: a layout's constants (numpy arrays where the laws compute)."""
+
+    size: np.ndarray  # (2,) the cell size (W, L), m
+    top: np.ndarray  # (2,) the last column and row (n - 1, m - 1)
+    ref: np.ndarray  # (2,) the reference cell (ir, jr)
+    n: int
+    m: int
+    full: bool  # Layout.is_full
+    actuators: np.ndarray  # (n+1, m+1) bool, Layout.actuator_mask
+
+
 def sides(k: int, r: int) -> tuple[np.ndarray, np.ndarray]:
     """Masks of the indices below and above the reference index ``r`` among ``k``."""
     idx = np.arange(k)
     return idx < r, idx > r
+
+
+_all = np.logical_and.reduce  # ndarray.all without its Python-level wrapper (called per step)
