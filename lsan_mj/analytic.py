@@ -235,7 +235,7 @@ class _Rollout:
         # view changes on its own clock, so then the law runs every period.
         self.cell_based = getattr(law, "cell_based", False) and not self.seeing
         self.command = np.zeros((bsz,) + grid)
-        self.rows_none, self.unchanged = np.zeros(0, int), np.zeros(bsz, bool)
+        self.unchanged = np.zeros(bsz, bool)
         self.done = -1  # the last control instant recorded
 
     def spawn(self, t: float) -> None:
@@ -299,20 +299,15 @@ class _Rollout:
             seen = self.camera.observe(t0)
         else:
             seen = self.x
-        if not self.cell_based:
-            rows = np.arange(bsz)
-        elif _any(stepper.crossed):
-            rows = np.flatnonzero(stepper.crossed)
-        else:
-            rows = self.rows_none
-        if rows.size == bsz:
+        rows = stepper.crossed.nonzero()[0] if self.cell_based else None
+        if rows is None or rows.size == bsz:
             new = self.law(seen).heights
-            changed = (new != command).any((1, 2)) if k else np.ones(bsz, bool)
+            changed = _any(new != command, axis=(1, 2)) if k else np.ones(bsz, bool)
             command[:] = new
         elif rows.size:
             new = self.law(seen[rows]).heights
             changed = np.zeros(bsz, bool)
-            changed[rows] = (new != command[rows]).any((1, 2))
+            changed[rows] = _any(new != command[rows], axis=(1, 2))
             command[rows] = new
         else:
             changed = self.unchanged
@@ -383,20 +378,16 @@ class _Rollout:
         """`period_from` of whole periods ``k..`` under a held surface with nothing to cut
         at, in the compiled kernel (`lsan_mj.stepper.Stepper.advance_periods`: the same
         pieces, each the same `advance`) up to the instant the law must look again
-        (`quiet_until`, or after a period in which an object changed cell), back here only
-        to book an entry into the reference cell. The instants passed are recorded as
-        `control` records them (the command held). Returns the instant reached."""
-        if _any(changed):
-            self.stepper.set_surface(self.heights, np.flatnonzero(changed))
-        k1 = self.quiet_until(k)
+        (`quiet_until`, or after a period in which an object changed cell), the entries
+        into the reference cell booked there as `arrive` books them. The instants passed
+        are recorded as `control` records them (the command held). Returns the instant
+        reached."""
+        rows = changed.nonzero()[0]
+        if rows.size:
+            self.stepper.set_surface(self.heights, rows)
         rec = (self.rec_p, self.rec_v) if self.record else (None, None)
-        at, p = k, 0
-        while True:
-            at, p, entered, inside = self.stepper.advance_periods(
-                at, p, k1, self.period, self.dt, self.pieces, TIME_EPS, *rec)
-            if entered is None:
-                break
-            self.arrive(entered, inside)
+        at = self.stepper.advance_periods(k, self.quiet_until(k), self.period, self.dt,
+                                          self.pieces, TIME_EPS, self.arrivals, *rec)
         if self.record and at > k + 1:  # the instants the kernel passed (it kept x, v)
             self.rec_c[:, k + 1:at] = self.command[:, None]
             self.rec_h[:, k + 1:at] = self.heights[:, None]

@@ -89,19 +89,22 @@ def advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, t0, dt, p0, 
                    t_stop, t_end, time_eps, coulomb)
 
 
-def advance_periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, p0, k1, period, dt,
-                    pieces, time_eps, rec_x, rec_v, record, coulomb):
+def advance_periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, k1, period, dt,
+                    pieces, time_eps, rec_x, rec_v, record, inside, last_entry,
+                    first_all_inside, coulomb):
     """`advance_pieces` over whole control periods ``k0..`` (period ``k`` from ``k period``
-    to ``(k + 1) period``; the first from piece ``p0``) in one call, while the law need not
-    look: up to the first control instant after a period in which some run's object changed
-    cell (``crossed``), or instant ``k1``. It records positions and velocities at each
-    instant it passes (``rec_x``, ``rec_v (B, T, N, 2)``, when ``record``), and stops
-    mid-period after a piece in which an object crossed the reference cell's edge (masks
-    in ``counts`` as `advance`'s). Returns ``(instant or period, next piece, that stop)``."""
+    to ``(k + 1) period``) in one call, while the law need not look: up to the first control
+    instant after a period in which some run's object changed cell (``crossed``), or instant
+    ``k1``; returns the instant reached. It books the entries into the reference cell in
+    the arrays of a `lsan_mj.metrics.ArrivalTracker` (``inside``, ``last_entry (B, N)``,
+    ``first_all_inside (B,)``, in place, as its ``update`` after each such piece) and
+    records positions and velocities at each instant it passes (``rec_x``, ``rec_v (B, T,
+    N, 2)``, when ``record``)."""
     if _compiled is None:
         _compile()
-    return _periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, p0, k1, period, dt,
-                    pieces, time_eps, rec_x, rec_v, record, coulomb)
+    return _periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, k1, period, dt,
+                    pieces, time_eps, rec_x, rec_v, record, inside, last_entry,
+                    first_all_inside, coulomb)
 
 
 def set_surface(C, dz1, dz2, theta, phi, rows, stale, P, nobj):
@@ -154,7 +157,8 @@ def _first_call(kj) -> None:
     for coulomb in (False, True):
         kj.advance(*arrays, 0.0, 1.0, 1.0, coulomb)
         kj.advance_pieces(*arrays, 1.0, 0.5, 0, 2, 2.0, 2.0, 1e-9, coulomb)
-        kj.advance_periods(*arrays, 0, 0, 2, 1.0, 0.5, 2, 1e-9, rec, rec, True, coulomb)
+        kj.advance_periods(*arrays, 0, 2, 1.0, 0.5, 2, 1e-9, rec, rec, True,
+                           np.zeros((1, 1), np.bool_), np.zeros((1, 1)), np.zeros(1), coulomb)
 
 
 @contextlib.contextmanager

@@ -450,38 +450,71 @@ def advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, t0, dt, p0, 
     return pieces, False
 
 
+@_njit
+def arrivals_update(F, counts, inside, last_entry, first_all_inside):
+    # metrics.ArrivalTracker.update(t_entry, inside, entered) in place on its arrays (B, N),
+    # (B,), from the masks of the last `advance` (counts, as lsan_mj.analytic.arrive books
+    # them).
+    K = F.shape[0]
+    bsz, nobj = inside.shape
+    for q in range(K):
+        b, n = q // nobj, q % nobj
+        if counts[2 + q] != 0:
+            last_entry[b, n] = F[q, T_ENTRY]
+        inside[b, n] = counts[2 + K + q] != 0
+    for b in range(bsz):
+        if not math.isnan(first_all_inside[b]):
+            continue
+        every = True
+        for n in range(nobj):
+            every = every and inside[b, n]
+        if every:  # the last object in completes the set: nanmax of the entries
+            best = np.nan
+            for n in range(nobj):
+                e = last_entry[b, n]
+                if not math.isnan(e) and not e <= best:
+                    best = e
+            first_all_inside[b] = best
+
+
 @_jit
-def advance_periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, p0, k1, period, dt,
-                    pieces, time_eps, rec_x, rec_v, record, coulomb):
-    # Whole control periods k0.. (the first from piece p0) under a held surface, each one
-    # `advance_pieces` from k period to (k + 1) period, while the law need not look: it
-    # stops at the first control instant after a period in which some run's object changed
-    # cell (`crossed`), or at instant k1. At each instant it passes it records the objects'
-    # positions and velocities (rec_x, rec_v (B, T, N, 2), when record), as
-    # analytic._Rollout.control does. It also stops, mid-period, after a piece in which an
-    # object crossed the reference cell's edge (the masks then in counts, as `advance`'s).
-    # Returns (the control instant or period reached, its next piece, that stop).
+def advance_periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, k1, period, dt,
+                    pieces, time_eps, rec_x, rec_v, record, inside, last_entry,
+                    first_all_inside, coulomb):
+    # Whole control periods k0.. under a held surface, each cut into pieces as
+    # `advance_pieces` cuts them (from k period to (k + 1) period), while the law need not
+    # look: it stops at the first control instant after a period in which some run's
+    # object changed cell (`crossed`), or at instant k1. After each piece in which an
+    # object crossed the reference cell's edge it books the arrivals (`arrivals_update`);
+    # at each instant it passes it records the objects' positions and velocities (rec_x,
+    # rec_v (B, T, N, 2), when record), as analytic._Rollout.control does. Returns the
+    # control instant reached.
     nobj = rec_x.shape[2]
-    k, p = k0, p0
+    k = k0
     while True:
-        t_end = (k + 1) * period
-        p, hit = advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, k * period,
-                                dt, p, pieces, t_end, t_end, time_eps, coulomb)
-        if hit:
-            return k, p, True
+        t0, t_end = k * period, (k + 1) * period
+        for p in range(pieces):
+            ts = t0 + p * dt
+            if ts >= t_end - time_eps:
+                break
+            t1 = t_end if p == pieces - 1 else min(t0 + (p + 1) * dt, t_end)
+            if t1 <= ts:
+                continue
+            if advance(F, N, C, stale, crossed, opn, valley, P, counts, ts, t1, t_end,
+                       coulomb):
+                arrivals_update(F, counts, inside, last_entry, first_all_inside)
         k += 1
         if k >= k1:
-            return k, 0, False
+            return k
         for b in range(crossed.shape[0]):
             if crossed[b]:
-                return k, 0, False
+                return k
         if record:
             for q in range(F.shape[0]):
                 b, n = q // nobj, q % nobj
                 for a in range(2):
                     rec_x[b, k, n, a] = F[q, X + a]
                     rec_v[b, k, n, a] = F[q, V + a]
-        p = 0
 
 
 @_jit

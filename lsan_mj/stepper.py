@@ -17,6 +17,7 @@ from lsan_mj import kinematics, packed
 from lsan_mj.closed_form import first_exit, kernels, reflect
 from lsan_mj.exits import Exit
 from lsan_mj.layout import Layout
+from lsan_mj.metrics import ArrivalTracker
 
 __all__ = ["Stepper", "REST_SPEED", "MAX_EVENTS"]
 
@@ -264,22 +265,22 @@ class Stepper:
                                 float(t_stop), float(t_end), time_eps)
         return (p, *self._masks()) if crossed else (p, None, None)
 
-    def advance_periods(self, k0: int, p0: int, k1: int, period: float, dt: float,
-                        pieces: int, time_eps: float, rec_x: np.ndarray | None,
-                        rec_v: np.ndarray | None):
-        """The compiled path only: `advance_pieces` over whole control periods ``k0..`` (the
-        first from piece ``p0``) in one call, up to the first control instant after a
-        period in which some run's object changed cell (``crossed``: the law looks again),
-        or instant ``k1`` (`lsan_mj.kernel.advance_periods`); positions and velocities at
-        the instants passed go to ``rec_x``, ``rec_v (B, T, N, 2)`` unless None. Returns
-        ``(instant or period, next piece, entered, inside)``: masks as `advance`'s when it
-        stopped mid-period on an entry into or exit from the reference cell, else None."""
+    def advance_periods(self, k0: int, k1: int, period: float, dt: float, pieces: int,
+                        time_eps: float, arrivals: ArrivalTracker,
+                        rec_x: np.ndarray | None, rec_v: np.ndarray | None) -> int:
+        """The compiled path only: `advance_pieces` over whole control periods ``k0..`` in
+        one call, up to the first control instant after a period in which some run's
+        object changed cell (``crossed``: the law looks again), or instant ``k1``
+        (`lsan_mj.kernel.advance_periods`); returns the instant reached. Entries into the
+        reference cell are booked in ``arrivals`` (as `lsan_mj.analytic` books those of
+        `advance`), positions and velocities at the instants passed go to ``rec_x``,
+        ``rec_v (B, T, N, 2)`` unless None."""
         record = rec_x is not None
         if not record:
             rec_x = rec_v = _NO_RECORD
-        k, p, crossed = self._call(_kernel.advance_periods, k0, p0, k1, float(period),
-                                   float(dt), pieces, time_eps, rec_x, rec_v, record)
-        return (k, p, *self._masks()) if crossed else (k, p, None, None)
+        return self._call(_kernel.advance_periods, k0, k1, float(period), float(dt), pieces,
+                          time_eps, rec_x, rec_v, record, arrivals.inside,
+                          arrivals.last_entry, arrivals.first_all_inside)
 
     def _call(self, fn, *times):
         """``fn`` (`lsan_mj.kernel`) on the packed state; counts its events."""
