@@ -145,31 +145,33 @@ class MultiCellLaw:
     def columns_rows(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Column ``i`` and row ``j`` of every object, two ``(B, N)`` int arrays."""
         ij = self.cells(positions)
-        return ij[..., 0], ij[..., 1]
+        return ij[:, 0], ij[:, 1]
 
     def cells(self, positions: np.ndarray) -> np.ndarray:
-        """`columns_rows` as one ``(B, N, 2)`` int array."""
+        """`columns_rows` as one ``(B, 2, N)`` int array (columns, then rows)."""
         grid = self._grid
         # Objects out of play (positions not finite: delivered through an exit) count as
         # in the reference cell, whose column and row every law ignores. Both axes in one
-        # pass of each step (a law is called on 20 objects: numpy's per-call cost rules).
-        finite = np.isfinite(positions)
+        # pass of each step (a law is called on 20 objects: numpy's per-call cost rules),
+        # the objects along the last axis (a batch's reductions over them run contiguous).
+        p = np.ascontiguousarray(positions.transpose(0, 2, 1))
+        finite = np.isfinite(p)
         every = _all(finite, axis=None)
-        ij = ((positions if every else np.where(finite, positions, 0.0)) // grid.size
-              ).astype(int)
+        ij = ((p if every else np.where(finite, p, 0.0)) // grid.size).astype(int)
         np.minimum(np.maximum(ij, 0, out=ij), grid.top, out=ij)  # np.clip(ij, 0, top)
         if every:
             return ij
-        live = finite[..., 0] & finite[..., 1]
-        return np.where(live[..., None], ij, grid.ref)
+        live = finite[:, :1] & finite[:, 1:]
+        return np.where(live, ij, grid.ref)
 
     @functools.cached_property
     def _grid(self) -> _Grid:
         """The layout's constants the laws read at every call, made once."""
         lay = self.layout
-        return _Grid(size=np.array(lay.cell_size, float), top=np.array([lay.n - 1, lay.m - 1]),
-                     ref=np.array(self.reference), n=lay.n, m=lay.m, full=lay.is_full,
-                     actuators=lay.actuator_mask)
+        return _Grid(size=np.array(lay.cell_size, float)[:, None],
+                     top=np.array([[lay.n - 1], [lay.m - 1]]),
+                     ref=np.array(self.reference)[:, None], n=lay.n, m=lay.m,
+                     full=lay.is_full, actuators=lay.actuator_mask)
 
     def occupied(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Columns ``(B, n)`` and rows ``(B, m)`` holding at least one object (the sets
@@ -194,9 +196,9 @@ class MultiCellLaw:
 class _Grid:
     """`MultiCellLaw._grid`: a layout's constants (numpy arrays where the laws compute)."""
 
-    size: np.ndarray  # (2,) the cell size (W, L), m
-    top: np.ndarray  # (2,) the last column and row (n - 1, m - 1)
-    ref: np.ndarray  # (2,) the reference cell (ir, jr)
+    size: np.ndarray  # (2, 1) the cell size (W, L), m
+    top: np.ndarray  # (2, 1) the last column and row (n - 1, m - 1)
+    ref: np.ndarray  # (2, 1) the reference cell (ir, jr)
     n: int
     m: int
     full: bool  # Layout.is_full
