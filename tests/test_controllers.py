@@ -109,3 +109,43 @@ def test_every_law_is_a_controller_with_the_protocols_shapes(name):
         assert cmd.dz1.shape == (2, n) and cmd.dz2.shape == (2, m)
     assert cmd.heights.shape == (2, n + 1, m + 1)
     assert isinstance(getattr(law, "cell_based", False), bool)
+
+
+def _columns_rows_by_the_formula(law, positions):
+    """The objects' columns and rows written out plainly: ``floor(x / W)`` clipped to the
+    grid, objects out of play (not finite) in the reference cell."""
+    lay = law.layout
+    live = np.isfinite(positions).all(-1)
+    p = np.where(live[..., None], positions, 0.0)
+    i = np.clip((p[..., 0] // lay.width).astype(int), 0, lay.n - 1)
+    j = np.clip((p[..., 1] // lay.length).astype(int), 0, lay.m - 1)
+    return np.where(live, i, law.reference[0]), np.where(live, j, law.reference[1])
+
+
+@pytest.mark.parametrize("text, cell, ref", [
+    ("#####\n#####\n#####", (0.3, 0.7), (1, 2)),  # cells whose division rounds
+    ("###\n#.#\n###", (2.0, 2.0), (0, 0)),  # a hole
+    ("#", (0.25, 0.25), (0, 0)),
+    ("######", (0.3, 0.3), (5, 0)),  # one row: no column above the reference
+])
+def test_the_wave_tables_give_the_general_path_bit_for_bit(text, cell, ref):
+    """`Wave.surface` (its per-layout tables) against `MultiCellLaw.surface` (the drops,
+    then `kinematics.length_update`), and `columns_rows` against the plain formula, on
+    random positions with objects out of play, on cell edges and on the outer margins."""
+    from lsan_mj.controllers.command import MultiCellLaw
+
+    lay = Layout.from_text(text, cell_size=cell, stroke=0.1)
+    rng = np.random.default_rng(3)
+    extent = np.array([lay.n * cell[0], lay.m * cell[1]])
+    x = np.stack([random_positions(lay, 9, rng) for _ in range(40)])
+    x[:5, :3] = np.round(x[:5, :3] / cell) * cell  # on the grid lines
+    x[5, :2] = extent  # the north-east corner
+    x[6:9, 4] = np.nan  # out of play
+    for a in (0.5, 1.0, 0.3):
+        law = controllers.Wave(layout=lay, reference=ref, a=a, b=1 - a)
+        fast, general = law.surface(x), MultiCellLaw.surface(law, x)
+        for u, v in zip(fast, general, strict=True):
+            assert u.shape == v.shape and u.tobytes() == v.tobytes()  # every bit
+        for u, v in zip(law.columns_rows(x), _columns_rows_by_the_formula(law, x),
+                        strict=True):
+            np.testing.assert_array_equal(u, v)
