@@ -87,8 +87,9 @@ def _compile_times() -> tuple[float, float]:
     return out[0], out[1]
 
 
-def measure(*, batch: int = 1000, law: str = "wave", quick: bool = False) -> dict:
-    """Every measurement of this benchmark, in one run (see the module doc)."""
+def _cases(batch: int, law: str, quick: bool):
+    """The runs measured: ``(sim, x0, xb, (long, short, batch) durations, nobj, period)``;
+    ``sim(x, duration, kernel, **kw)`` is a callable doing one."""
     sc = load("paper_s56").with_controller(name=law)
     lay, period = sc.layout, sc.controller.period
     ctl = controllers.make(sc)
@@ -96,13 +97,69 @@ def measure(*, batch: int = 1000, law: str = "wave", quick: bool = False) -> dic
     nobj = x0.shape[1]
     rng = np.random.default_rng(0)
     xb = np.stack([random_positions(lay, nobj, rng) for _ in range(batch)])
-    long_run, short_run, batch_run = (60.0, 10.0, 5.0) if quick else (600.0, 60.0, 30.0)
-    repeat = 1 if quick else 3
 
     def sim(x, duration, k, **kw):
         return lambda: analytic.simulate(lay, ctl, x, reference=sc.reference,
                                          duration=duration, period=period, record=False,
                                          kernel=k, **kw)
+
+    durations = (60.0, 10.0, 5.0) if quick else (600.0, 60.0, 30.0)
+    return sim, x0, xb, durations, nobj, period
+
+
+def _compiled_once(batch: int, law: str, quick: bool) -> dict:
+    """Seconds of ``long``, ``short`` (best of 5: it is short) and ``batch`` on the compiled
+    path (what `_baseline` asks of the baseline's tree, in its own process)."""
+    sim, x0, xb, durations, _, _ = _cases(batch, law, quick)
+    kernel.warm_up()
+    return {key: _best_of({"t": sim(x, d, "numba")}, rep)["t"]
+            for key, x, d, rep in zip(("long", "short", "batch"), (x0, x0, xb), durations,
+                                      (1, 5, 1), strict=True)}
+
+
+_BASELINE = """
+import json, sys
+sys.path.insert(0, {scripts!r})
+import bench_analytic, lsan_mj
+out = bench_analytic._compiled_once({batch}, {law!r}, {quick})
+print(json.dumps(dict(out, source=lsan_mj.__file__)))
+"""
+
+
+def _baseline(tree: str, *, batch: int, law: str, quick: bool) -> dict:
+    """The compiled path's speeds of the code in ``tree`` (another checkout, e.g. main's)
+    against this one's, interleaved: each round one run of each case in a fresh process
+    on ``tree``'s ``lsan_mj`` (its own numba cache, filled once), then here; the best of
+    the rounds. Returns ``{"source", "long", "short", "batch"}`` of the baseline and
+    ``"here"`` (the same keys), in steps/s (object-steps/s for the batch)."""
+    _, x0, xb, durations, _, period = _cases(batch, law, quick)
+    cache = os.path.join(tempfile.gettempdir(), "lsan_mj-bench-baseline-cache")
+    env = dict(os.environ, PYTHONPATH=os.path.abspath(tree), NUMBA_CACHE_DIR=cache)
+    code = _BASELINE.format(scripts=str(Path(__file__).resolve().parent), batch=batch,
+                            law=law, quick=quick)
+    best = {"there": {}, "here": {}}
+    for _ in range(1 if quick else 2):
+        p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                           env=env, check=True, cwd=tree)  # cwd: `-c` puts it on sys.path
+        there = json.loads(p.stdout.strip().splitlines()[-1])
+        best["source"] = there.pop("source")
+        for side, times in (("there", there), ("here", _compiled_once(batch, law, quick))):
+            for key, t in times.items():
+                best[side][key] = min(best[side].get(key, np.inf), t)
+    per = {"long": 1, "short": 1, "batch": xb.shape[0] * xb.shape[1]}
+    steps = dict(zip(("long", "short", "batch"),
+                     (round(d / period) for d in durations), strict=True))
+    speed = {side: {k: steps[k] * per[k] / t for k, t in best[side].items()}
+             for side in ("there", "here")}
+    return {"source": best["source"], **speed["there"], "here": speed["here"]}
+
+
+def measure(*, batch: int = 1000, law: str = "wave", quick: bool = False,
+            baseline: str | None = None) -> dict:
+    """Every measurement of this benchmark, in one run (see the module doc); with
+    ``baseline`` (a checkout's folder) also `_baseline`'s speeds of that code."""
+    sim, x0, xb, (long_run, short_run, batch_run), nobj, period = _cases(batch, law, quick)
+    repeat = 1 if quick else 3
 
     cold, cached = _compile_times()
     kernel.warm_up()  # this process: from the cache, before any timing
@@ -125,13 +182,20 @@ def measure(*, batch: int = 1000, law: str = "wave", quick: bool = False) -> dic
     out["piece"] = piece
     out["multiply_single"] = _multiply_time((nobj, 2), 20000)
     out["multiply_batch"] = _multiply_time(xb.shape, 200 if quick else 2000)
+    if baseline:
+        out["baseline"] = _baseline(baseline, batch=batch, law=law, quick=quick)
     out["load_after"] = benchlib.load()
     return out
 
 
+BASELINE_ENV = "LSAN_BENCH_BASELINE"
+"""Environment variable: a checkout (e.g. main's) whose compiled-path speeds `figures`
+also measures against this tree's (`_baseline`), as ``--baseline`` does."""
+
+
 def figures(quick: bool = False) -> list[benchlib.Figure]:
     """The item's goals as figures (scripts/bench.py), from one `measure` run."""
-    return _figures(measure(quick=quick))
+    return _figures(measure(quick=quick, baseline=os.environ.get(BASELINE_ENV)))
 
 
 def _figures(m: dict) -> list[benchlib.Figure]:
@@ -154,7 +218,22 @@ def _figures(m: dict) -> list[benchlib.Figure]:
         F("analytic kernel, first-call compile (fresh process, empty numba cache)",
           m["compile_s"], "s", None, False,
           f"then {m['cache_load_s']:.2f} s from the cache in a fresh process"),
-    ]
+    ] + _baseline_figures(m, head)
+
+
+def _baseline_figures(m: dict, head: str) -> list[benchlib.Figure]:
+    """This tree's compiled speeds over the baseline's (`_baseline`), when measured."""
+    bl = m.get("baseline")
+    if not bl:
+        return []
+    src = str(Path(bl["source"]).parent.parent)
+    cases = (("long", f"one scenario, {m['long']['duration']:.0f} s", "steps/s"),
+             ("short", f"one scenario, first {m['short']['duration']:.0f} s", "steps/s"),
+             ("batch", f"batch of {m['batch_size']}", "object-steps/s"))
+    return [benchlib.Figure(
+        f"{head}, {what}: this tree over the baseline ({src})", bl["here"][key] / bl[key],
+        "x", None, True, f"{bl['here'][key]:,.0f} against {bl[key]:,.0f} {unit}, best of "
+        "rounds interleaved, each in its own process") for key, what, unit in cases]
 
 
 def main() -> None:
@@ -162,8 +241,11 @@ def main() -> None:
     parser.add_argument("--batch", type=int, default=1000, help="scenarios in the batch")
     parser.add_argument("--law", default="wave", choices=["funnel", "distributed", "wave"])
     parser.add_argument("--quick", action="store_true", help="shorter runs, fewer repeats")
+    parser.add_argument("--baseline", metavar="DIR", default=os.environ.get(BASELINE_ENV),
+                        help="also time the compiled path of the lsan_mj in DIR (another "
+                        f"checkout, e.g. main's) against this one's (env {BASELINE_ENV})")
     args = parser.parse_args()
-    m = measure(batch=args.batch, law=args.law, quick=args.quick)
+    m = measure(batch=args.batch, law=args.law, quick=args.quick, baseline=args.baseline)
     nobj, period = m["nobj"], m["period"]
     print(f"analytic engine, paper S(5,6), {nobj} objects, {args.law} law, period {period} s"
           f" ({m['load']})")
