@@ -191,9 +191,10 @@ class _Rollout:
     """One `simulate` call in named steps: `__init__` (the feed's queue, the arrivals, the
     tracker, the records, the first heights), `spawn` and the `advance*` cuts (the feed's
     spawn instants, the tracker's sample instants), `control` (the law at one control
-    instant), `period_from` (the pieces of one control period; `held_period` on the compiled
-    kernel), `arrive` (an entry into the reference cell booked), `run` (the loop) and
-    `rollout` (what was recorded up to a control instant)."""
+    instant), `period_from` (the pieces of one control period; on the compiled kernel
+    `held_periods`, the periods up to the instant the law must look again, `quiet_until`,
+    and `held_period`, the last one), `arrive` (an entry into the reference cell booked),
+    `run` (the loop) and `rollout` (what was recorded up to a control instant)."""
 
     def __init__(self, layout: Layout, law: Controller, stepper: Stepper, x0: np.ndarray,
                  spawn_at: np.ndarray, *, reference, duration: float, period: float,

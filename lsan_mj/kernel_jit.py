@@ -1,8 +1,11 @@
 """The numba-compiled body of `lsan_mj.kernel` (imported only where numba is installed):
 `advance`, one `lsan_mj.stepper.Stepper.advance`, object by object, built from one scalar
 function per numpy step of the oracle (`lsan_mj.closed_form`, `lsan_mj.stepper`,
-`lsan_mj.coulomb`), each named after it. Module-level functions, so ``cache=True`` finds
-them again in a fresh process."""
+`lsan_mj.coulomb`), each named after it; `advance_pieces` and `advance_periods` (the
+pieces of a period, and whole periods while the law need not look, with
+`metrics.ArrivalTracker.update`'s bookkeeping, `arrivals_update`); `set_surface` (eq.
+``eom`` and the slopes from numpy's drops and tilt). Module-level functions, so
+``cache=True`` finds them again in a fresh process."""
 
 from __future__ import annotations
 
