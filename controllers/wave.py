@@ -50,10 +50,10 @@ class Wave(MultiCellLaw):
         ``(k,)`` then the heights its length update gives the ``k + 1`` actuator lines
         (eqs. ``Z_IA_A``, ``Z_JA_A``; `length_update`'s own numbers, the other axis level):
         two ``(k + 2, k + 2, 2k + 1)`` tables, made once. None past `TABLE_LIMIT`."""
-        lay, (ir, jr) = self.layout, self.reference
+        lay = self.layout
         out = []
-        for axis, (k, r, stroke) in enumerate(((lay.n, ir, self.strokes[0]),
-                                               (lay.m, jr, self.strokes[1]))):
+        for axis, (k, stroke) in enumerate(((lay.n, self.strokes[0]),
+                                            (lay.m, self.strokes[1]))):
             if (k + 2) ** 2 * (2 * k + 1) > TABLE_LIMIT:
                 return None
             first, last = (g.ravel() for g in np.indices((k + 2, k + 2)))
