@@ -19,10 +19,13 @@ from lsan_mj.exits import Exit
 from lsan_mj.layout import Layout
 from lsan_mj.metrics import ArrivalTracker
 
-__all__ = ["Stepper", "REST_SPEED", "MAX_EVENTS"]
+__all__ = ["Stepper", "REST_SPEED", "MAX_EVENTS", "SURFACES_KEPT"]
 
 REST_SPEED = 1e-4
 """m/s. Below this normal speed a wall hit ends in resting contact (see module doc)."""
+SURFACES_KEPT = 64
+"""Surfaces of one run `Stepper.set_surface` keeps the cells' planes of (a law's surfaces
+repeat: the wave law's 148 changes over the first 60 s of paper_s56 are 20 surfaces)."""
 MAX_EVENTS = 200
 """Events per object and period before the engine gives up locating them (then counted
 in ``event_overflows`` and the object is clamped to its cell for the rest of the period)."""
@@ -91,6 +94,7 @@ class Stepper:
         self.accel = self._c[:, packed.ACCEL:packed.ACCEL + 2]  # m/s^2
         self.slope = self._c[:, packed.SLOPE:packed.SLOPE + 2]  # (DZ1/W, DZ2/L)
         self.stale = np.zeros(k, bool)  # anchor may not match the surface
+        self._surfaces: dict[bytes, np.ndarray] = {}  # one run's heights -> its rows of _c
         self.period = period
         self.exit: Exit | None = None  # the reference cell's exit (`simulate` sets it)
         # The compiled path's events, overflows, entered (K,), inside (K,).
@@ -119,13 +123,33 @@ class Stepper:
     def set_surface(self, heights: np.ndarray, rows: np.ndarray | None = None) -> None:
         """Hold the surface ``heights (B, n+1, m+1)`` (only runs ``rows`` if given)."""
         lay = self.layout
+        heights = np.asarray(heights, float)
         rows = np.arange(heights.shape[0]) if rows is None else np.asarray(rows, np.int64)
-        dz1, dz2 = kinematics.drops(np.asarray(heights, float)[rows])
+        cells = lay.n * lay.m
+        one = None  # one run's surface: the cells' planes of the surfaces seen (they repeat)
+        if len(rows) == 1:
+            r = int(rows[0])
+            one = (slice(r * cells, (r + 1) * cells), heights[r].tobytes())
+            seen = self._surfaces.get(one[1])
+            if seen is not None:
+                self._c[one[0]] = seen
+                self.stale[r * self.nobj:(r + 1) * self.nobj] = True
+                return
+        dz1, dz2 = kinematics.drops(heights[rows])
         theta, phi = kinematics.tilt(dz1, dz2, lay.cell_size)
         if self.compiled:  # the rest (eq. eom, the slopes, stale) in one call
             _kernel.set_surface(self._c, dz1, dz2, theta, phi, rows, self.stale,
                                 self._constants(), self.nobj)
-            return
+        else:
+            self._planes(dz1, dz2, theta, phi, rows)
+        if one is not None:
+            if len(self._surfaces) >= SURFACES_KEPT:
+                del self._surfaces[next(iter(self._surfaces))]  # the oldest
+            self._surfaces[one[1]] = self._c[one[0]].copy()
+
+    def _planes(self, dz1, dz2, theta, phi, rows):
+        """`set_surface`'s numpy path from the drops and tilt ``(len(rows), n, m)``."""
+        lay = self.layout
         cells = lay.n * lay.m
         per_run = self._c.reshape(-1, cells, packed.NC)  # a view: the runs' cells
         per_run[rows, :, packed.ACCEL:packed.ACCEL + 2] = kinematics.eom(

@@ -197,3 +197,32 @@ class _StepAfter(Held):
         scale = 0.0 if self.calls <= 1 else 1.0  # call 1: t = 0 (a level start)
         return controllers.Command(None, None, np.broadcast_to(
             self.heights * scale, (positions.shape[0], 2, 2)))
+
+
+@pytest.mark.parametrize("kernel", ["numba", "numpy"])
+def test_a_surface_seen_again_gets_the_same_cell_planes(kernel):
+    """`Stepper.set_surface` keeps the planes of one run's surfaces (`SURFACES_KEPT`): a
+    surface set again, from the cache, gives every cell the numbers a fresh stepper
+    computes for it, and marks the run's anchors stale."""
+    from lsan_mj.stepper import SURFACES_KEPT
+
+    sc = load("paper_s56")
+    lay, x = sc.layout, sc.objects.positions[None]
+    rng = np.random.default_rng(5)
+    surfaces = [kinematics.length_update(rng.uniform(-0.1, 0.1, (1, lay.n)),
+                                         rng.uniform(-0.1, 0.1, (1, lay.m)), sc.reference)
+                for _ in range(3)]
+
+    def stepper():
+        return analytic.make_stepper(lay, G, np.array([0.1]), x, sc.reference, 0.05,
+                                     kernel=kernel)
+
+    st = stepper()
+    for h in surfaces + surfaces[:1]:  # the first one again: from the cache
+        st.stale[:] = False
+        st.set_surface(h)
+        assert st.stale.all()
+    fresh = stepper()
+    fresh.set_surface(surfaces[0])
+    assert len(st._surfaces) == 3 <= SURFACES_KEPT
+    assert st._c.tobytes() == fresh._c.tobytes()  # every bit
