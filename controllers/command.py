@@ -156,7 +156,7 @@ class MultiCellLaw:
         # the objects along the last axis (a batch's reductions over them run contiguous).
         p = np.ascontiguousarray(positions.transpose(0, 2, 1))
         finite = np.isfinite(p)
-        every = _all(finite, axis=None)
+        every = np.count_nonzero(finite) == finite.size  # ndarray.all, 3x cheaper here
         ij = ((p if every else np.where(finite, p, 0.0)) // grid.size).astype(int)
         np.minimum(np.maximum(ij, 0, out=ij), grid.top, out=ij)  # np.clip(ij, 0, top)
         if every:
@@ -169,7 +169,7 @@ class MultiCellLaw:
         """The layout's constants the laws read at every call, made once."""
         lay = self.layout
         return _Grid(size=np.array(lay.cell_size, float)[:, None],
-                     top=np.array([[lay.n - 1], [lay.m - 1]]),
+                     top=np.array([[lay.n - 1], [lay.m - 1]]), k=np.array([[lay.n], [lay.m]]),
                      ref=np.array(self.reference)[:, None], n=lay.n, m=lay.m,
                      full=lay.is_full, actuators=lay.actuator_mask)
 
@@ -198,6 +198,7 @@ class _Grid:
 
     size: np.ndarray  # (2, 1) the cell size (W, L), m
     top: np.ndarray  # (2, 1) the last column and row (n - 1, m - 1)
+    k: np.ndarray  # (2, 1) the columns and rows (n, m)
     ref: np.ndarray  # (2, 1) the reference cell (ir, jr)
     n: int
     m: int
@@ -210,5 +211,3 @@ def sides(k: int, r: int) -> tuple[np.ndarray, np.ndarray]:
     idx = np.arange(k)
     return idx < r, idx > r
 
-
-_all = np.logical_and.reduce  # ndarray.all without its Python-level wrapper (called per step)

@@ -36,7 +36,7 @@ class Wave(MultiCellLaw):
         ij, grid = self.cells(positions), self._grid
         ref = grid.ref
         # (B, 2): min(C_l), min(R_d) (n, m: none); max(C_r), max(R_u) (-1: none, slot k + 1)
-        first = np.minimum.reduce(np.where(ij < ref, ij, grid.top + 1), axis=-1)
+        first = np.minimum.reduce(np.where(ij < ref, ij, grid.k), axis=-1)
         last = np.maximum.reduce(np.where(ij > ref, ij, -1), axis=-1)
         x = waves[0][first[:, 0], last[:, 0]]  # (B, 2n + 1): dz1, then the columns' heights
         y = waves[1][first[:, 1], last[:, 1]]
