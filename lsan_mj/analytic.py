@@ -82,6 +82,10 @@ class BatchRollout:
         )
 
 
+PROGRESS_EVERY = 200
+"""Control periods between two calls of `simulate`'s ``progress``."""
+
+
 def control_steps(duration: float, period: float) -> tuple[int, float]:
     """``(steps, end)``: control periods a run of ``duration`` takes and the time it ends.
 
@@ -364,11 +368,14 @@ class _Rollout:
         """The control instant up to which the periods from ``k`` may run in one kernel
         call (`held_periods`): a law that sees only occupied cells (`cell_based`) needs
         no look while no object changes cell, so every instant up to the last whole period
-        (the last one ends at ``t_final``) before the next spawn; any other law looks at
-        every instant (``k + 1``)."""
+        (the last one ends at ``t_final``) before the next spawn, at most
+        `PROGRESS_EVERY` of them; any other law looks at every instant (``k + 1``)."""
         if not self.cell_based:
             return k + 1
-        k1, spawn, period = self.steps - 1, self.next_spawn(), self.period
+        # At most to the next multiple of PROGRESS_EVERY: `run` reports progress there,
+        # and a Ctrl-C waits for the kernel call.
+        k1 = min(self.steps - 1, (k // PROGRESS_EVERY + 1) * PROGRESS_EVERY)
+        spawn, period = self.next_spawn(), self.period
         if spawn < math.inf:  # every period before it uncut, no spawn at its instants
             k1 = min(k1, int((spawn + TIME_EPS) // period))
             while k1 > k + 1 and k1 * period - TIME_EPS > spawn:
@@ -428,7 +435,7 @@ class _Rollout:
                 if k == steps:
                     break
                 at = self.period_from(k, t0, changed)
-                last = (at - 1) // 200 * 200  # the last period passed that is a multiple of 200
+                last = (at - 1) // PROGRESS_EVERY * PROGRESS_EVERY  # the last such period
                 if progress is not None and last >= k:
                     progress(last * period + period)
                 k = at

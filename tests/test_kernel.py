@@ -39,6 +39,12 @@ def _assert_agree(fast, slow):
         assert _gap(a, b) <= AGREE
     assert _gap(fast.exit_times, slow.exit_times) <= 1e-12  # s
     np.testing.assert_allclose(fast.converged_at(), slow.converged_at(), atol=1e-12)
+    # The arrivals the compiled path books itself (kernel_jit.arrivals_update) as the
+    # tracker's own update books them on the numpy path.
+    np.testing.assert_array_equal(fast.arrivals.inside, slow.arrivals.inside)
+    for a, b in ((fast.arrivals.last_entry, slow.arrivals.last_entry),
+                 (fast.arrivals.first_all_inside, slow.arrivals.first_all_inside)):
+        assert _gap(a, b) <= 1e-12  # s
 
 
 def _gap(a, b):
