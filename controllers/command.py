@@ -210,4 +210,3 @@ def sides(k: int, r: int) -> tuple[np.ndarray, np.ndarray]:
     """Masks of the indices below and above the reference index ``r`` among ``k``."""
     idx = np.arange(k)
     return idx < r, idx > r
-
