@@ -1,6 +1,8 @@
 """The kinematic surface (``[twin] surface = "kinematic"``, `lsan_mj.twin.model.kinematic`)
 against the paper's kinematics, textbook mechanics and the full mechanism.
 
+* servos: the numpy tips (`lsan_mj.twin.model.tip_servos`) against MuJoCo's own tip
+  slides and position servos (`lsan_mj.twin.model.surface._tips`), to 1e-9 m;
 * pose: every plate on the plane through its cell's tips, rotated by ``Ry(theta) Rx(phi)``;
 * lift: an object on a rising panel rides it (and sinks into it without the plates'
   velocity: the control that shows the check can fail);
@@ -23,6 +25,9 @@ from lsan_mj import kinematics, twin
 from lsan_mj import scenario as sc
 from lsan_mj.twin import model as mdl
 from lsan_mj.twin.environment import make_physics
+from lsan_mj.twin.model import tip_servos
+from lsan_mj.twin.model.params import panel_params
+from lsan_mj.twin.model.surface import _tips
 from lsan_mj.twin.names import Addresses
 
 G = 9.81
@@ -47,7 +52,7 @@ timestep = 0.0025
     m = mdl.build_model(s)
     d = mujoco.MjData(m)
     mujoco.mj_resetDataKeyframe(m, d, 0)
-    surf = mdl.KinematicSurface(m, s.layout) if surface == "kinematic" else None
+    surf = mdl.KinematicSurface(m, s) if surface == "kinematic" else None
 
     def step():
         if surf is None:
@@ -84,14 +89,104 @@ def test_tilt_quaternion_is_the_papers_rotation():
         np.testing.assert_allclose(mat.reshape(3, 3), r, atol=1e-12)
 
 
-def test_model_solves_only_tips_and_objects():
+def test_model_solves_only_the_objects():
     s = sc.load("paper_s56_twin")
     full = mdl.build_model(s)
-    kin = mdl.build_model(s.replace(twin=dataclasses.replace(s.twin, surface="kinematic")))
+    kin = mdl.build_model(s.replace(twin=dataclasses.replace(s.twin, surface="kinematic")),
+                          visual=False)
     lay = s.layout
-    assert kin.nmocap == len(lay.cells) and kin.neq == 0
-    assert kin.nv == len(lay.actuators) + 9 * s.n_objects  # free joint + spin ball each
-    assert full.nv == kin.nv + 8 * len(lay.cells)  # two hinges and three shoes' slides
+    assert kin.nmocap == len(lay.cells) and kin.neq == 0 and kin.nu == 0
+    assert kin.nv == 9 * s.n_objects  # free joint + spin ball each
+    # The tips' slides, two hinges and three shoes' slides per cell.
+    assert full.nv == kin.nv + len(lay.actuators) + 8 * len(lay.cells)
+    assert kin.nuserdata == len(mdl.kinematic.TIP_STATE) * len(lay.actuators)
+
+
+def _servo_oracle(s: sc.Scenario) -> mujoco.MjModel:
+    """MuJoCo's tips of ``s``: the mechanism's slides and servos (`surface._tips`), each
+    with the kinematic surface's moving mass, weight compensated, nothing else."""
+    spec = mujoco.MjSpec()
+    spec.compiler.autolimits = True
+    spec.option.timestep = s.twin.timestep
+    spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
+    spec.option.solver = mujoco.mjtSolver.mjSOL_CG  # the twin's (`build_spec`)
+    spec.option.gravity = [0.0, 0.0, -s.gravity]
+    spec.add_default("visual", spec.default)
+    tips = _tips(spec, s, panel_params(s.layout), rods=False)
+    for tip, mass in zip(tips.values(), tip_servos.tip_masses(s), strict=True):
+        tip.mass, tip.gravcomp = mass, 1.0
+    return spec.compile()
+
+
+@pytest.mark.parametrize("actuators", [
+    "time_constant = 0.1",  # the twin's default cascade: filter and servo
+    "time_constant = 0.1\nspeed_limit = 0.3\nforce_limit = 200",  # force-limited
+    "time_constant = 0.002",  # no filter (below the servo's own lag): the stroke's ends
+])
+def test_numpy_tips_follow_mujocos_tips(actuators):
+    # Random commands (some outside the stroke: clamped) held 0.1 s, and at 2.5 s every
+    # tip thrown down at 3 m/s: the numpy servos against MuJoCo's slides and position
+    # servos, 2000 steps. Measured: equal to 1e-16 m while no tip is past an end of the
+    # stroke (the same floating-point steps); past one, the joint-limit force is MuJoCo's
+    # CG solution (tolerance 1e-8) against the exact one: 5e-10 m.
+    s = sc.parse(f"""
+[surface]
+columns = 3
+rows = 2
+cell = [1.0, 1.0]
+stroke = 0.5
+[reference]
+cell = [1, 1]
+[objects]
+count = 1
+[actuators]
+{actuators}
+[twin]
+surface = "kinematic"
+timestep = 0.0025
+""")
+    m = _servo_oracle(s)
+    d = mujoco.MjData(m)
+    p = tip_servos.tip_servo_params(s)
+    slides = [m.joint(f"slide_{ia}_{ja}").id for ia, ja in s.layout.actuators]
+    dofs, qadr = m.jnt_dofadr[slides], m.jnt_qposadr[slides]
+    acts = [m.actuator(f"act_{ia}_{ja}").id for ia, ja in s.layout.actuators]
+    q, v, act = np.zeros((3, len(dofs)))
+    rng = np.random.default_rng(1)
+    past_end = 0
+    for k in range(2000):
+        if k % 40 == 0:
+            ctrl = rng.uniform(-0.1, 0.6, len(dofs))  # m; the stroke is [0, 0.5]
+        if k == 1000:
+            d.qvel[dofs] = v[:] = -3.0  # m/s
+        d.ctrl[acts] = ctrl
+        mujoco.mj_step(m, d)
+        q, v, act, force, _ = tip_servos.step(p, m.opt.timestep, q, v, act, ctrl)
+        past_end += d.nefc > 0
+        np.testing.assert_allclose(d.qpos[qadr], q, rtol=0,
+                                   atol=1e-9)
+        np.testing.assert_allclose(d.qvel[dofs], v, rtol=0, atol=1e-6)
+        np.testing.assert_allclose(d.actuator_force[acts], force, rtol=1e-6, atol=1e-3)
+    if "0.002" in actuators:
+        assert past_end > 10  # the limit rows were exercised
+    else:
+        np.testing.assert_allclose(d.act[[m.actuator_actadr[a] for a in acts]], act,
+                                   rtol=0, atol=1e-12)
+
+
+def test_a_reset_data_is_the_level_surface_at_rest():
+    s = sc.parse(_TWO + "[objects]\ncount = 1\n[twin]\nsurface = \"kinematic\"\n")
+    m = mdl.build_model(s)
+    d = mujoco.MjData(m)
+    surf = mdl.KinematicSurface(m, s)
+    d.userdata[surf.ctrl_adr] = 0.3
+    for _ in range(50):
+        surf.step(m, d)
+    assert (d.userdata[surf.height_adr] > 0.01).all()
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    assert not d.userdata.any()  # commands, heights, velocities, filters, forces: 0
+    with pytest.raises(ValueError, match="userdata holds"):
+        mdl.KinematicSurface(mdl.build_model(sc.parse(_TWO + "[objects]\ncount = 1\n")), s)
 
 
 def test_plates_lie_on_the_plane_through_the_tips():
@@ -109,10 +204,10 @@ surface = "kinematic"
 """)
     m = mdl.build_model(s)
     d = mujoco.MjData(m)
-    surf = mdl.KinematicSurface(m, s.layout)
+    surf = mdl.KinematicSurface(m, s)
     h = kinematics.length_update([0.2, -0.15], [0.1, -0.25], (0, 0)) + 0.25
     adr = Addresses(m, s.layout)
-    d.qpos[adr.slide_qpos] = h[s.layout.actuator_mask]
+    d.userdata[surf.height_adr] = h[s.layout.actuator_mask]
     surf.pose(d)
     mujoco.mj_kinematics(m, d)
     w, l_ = s.layout.cell_size
@@ -123,6 +218,8 @@ surface = "kinematic"
         np.testing.assert_allclose(d.xmat[body].reshape(3, 3),
                                    kinematics.rotation(theta[i, j], phi[i, j]), atol=1e-12)
         np.testing.assert_allclose(d.xpos[body], [i * w, j * l_, h[i, j]], atol=1e-12)
+        np.testing.assert_allclose(d.xpos[m.body(f"tip_{i}_{j}").id], [i * w, j * l_, h[i, j]],
+                                   atol=1e-12)  # the rods' tips
         for c in (1, 2, 3):
             g = m.geom(f"shoe_{i}_{j}_{c}").id
             # The plate's corner: its centre less its offset from the corner, in the cell.
@@ -142,21 +239,22 @@ def _lift(surface: str, carry: bool = True, cone: str = "elliptic") -> np.ndarra
 positions = [[0.5, 0.5]]
 shape = "box"
 size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
-    if not carry:
-        def step():
-            surf.pose(d)
-            mujoco.mj_step(m, d)
+    if not carry:  # the control: plates posed, their motion not given to the contacts
+        surf.carry = lambda data: None
     for _ in range(200):  # settle
         step()
     obj = m.jnt_qposadr[m.joint("obj_0").id] + 2
-    tip = m.jnt_qposadr[m.joint("slide_0_0").id]
-    rest = d.qpos[obj] - d.qpos[tip]
-    d.ctrl[:] = 0.4
+    if surf is None:
+        tip, state, ctrl = m.jnt_qposadr[m.joint("slide_0_0").id], d.qpos, np.arange(m.nu)
+    else:  # the SW tip is layout.actuators[0]
+        tip, state, ctrl = surf.height_adr[0], d.userdata, surf.ctrl_adr
+    rest = d.qpos[obj] - state[tip]
+    (d.ctrl if surf is None else d.userdata)[ctrl] = 0.4
     gap = []
     for _ in range(200):
         step()
-        gap.append(d.qpos[obj] - d.qpos[tip] - rest)
-    assert d.qpos[tip] > 0.25  # it did rise
+        gap.append(d.qpos[obj] - state[tip] - rest)
+    assert state[tip] > 0.25  # it did rise
     return np.array(gap)
 
 
@@ -183,7 +281,7 @@ shape = "{shape}"
 size = 0.1
 friction = {mu}
 viscous_friction = 0.0""")
-    tilt_commands(m, d, tan_theta)
+    tilt_commands(m, d, tan_theta, surf)
     for _ in range(300):
         step()
     start, downhill, theta = place_on_tilt(m, d, shape, 0.1, tan_theta, y)
@@ -240,9 +338,8 @@ surface = "kinematic"
     theta, phi = kinematics.cell_angles(h, s.layout.cell_size)
     adr = scene.addresses
     qpos = scene.data.qpos.copy()
-    qpos[adr.slide_qpos] = h[s.layout.actuator_mask]
-    for pose in (lambda: scene.set_state(h, np.array([[0.5, 0.5]])),
-                 lambda: scene.set_qpos(qpos)):  # the analytic replay; the twin's state
+    for pose in (lambda: scene.set_state(h, np.array([[0.5, 0.5]])),  # the analytic replay
+                 lambda: scene.set_qpos(qpos, h[s.layout.actuator_mask])):  # the twin's
         scene.data.mocap_quat[:] = [1.0, 0.0, 0.0, 0.0]
         pose()
         for (i, j), body in zip(s.layout.cells, adr.panel_bodies, strict=True):

@@ -9,11 +9,17 @@ from lsan_mj.twin import model as mdl
 CELL = 4.0  # m, the cell's side in both tests' one-cell scenarios
 
 
-def tilt_commands(m: mujoco.MjModel, d: mujoco.MjData, tan_theta: float) -> None:
-    """Command the cell's west actuators to CELL tan_theta and the east ones to 0."""
+def tilt_commands(m: mujoco.MjModel, d: mujoco.MjData, tan_theta: float,
+                  surface: mdl.KinematicSurface | None = None) -> None:
+    """Command the cell's west actuators to CELL tan_theta and the east ones to 0 (the
+    kinematic ``surface``'s commands in ``d.userdata``)."""
     h = CELL * tan_theta
-    for name, z in (("act_0_0", h), ("act_0_1", h), ("act_1_0", 0.0), ("act_1_1", 0.0)):
-        d.ctrl[m.actuator(name).id] = z
+    for (ia, ja), z in (((0, 0), h), ((0, 1), h), ((1, 0), 0.0), ((1, 1), 0.0)):
+        if surface is None:
+            d.ctrl[m.actuator(f"act_{ia}_{ja}").id] = z
+        else:
+            k = [tuple(a) for a in surface.layout.actuators].index((ia, ja))
+            d.userdata[surface.ctrl_adr[k]] = z
 
 
 def place_on_tilt(m: mujoco.MjModel, d: mujoco.MjData, shape: str, size: float,

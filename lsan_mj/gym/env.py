@@ -143,7 +143,7 @@ class ConveyorEnv(gymnasium.Env):
                                       f"({self.engine_name})")
         scene = self._renderer.scene
         if self.engine_name == "mujoco":
-            scene.set_qpos(self.engine.qpos)
+            scene.set_qpos(self.engine.qpos, self.engine.heights)
         else:
             xy = np.where(self._in_play()[:, None], self.engine.true_positions, np.nan)
             scene.set_state(self.engine.grid, xy)

@@ -34,6 +34,9 @@ class Pose(NamedTuple):
     """The visual copy's ``(nq,)`` joint positions (objects lifted and parked)."""
     parked: np.ndarray
     """``(N,)`` bool: object delivered, shown parked beyond the exit chute."""
+    heights: np.ndarray | None = None
+    """``(A,)`` tip heights, m, of a kinematic surface (its qpos holds no tips); None: in
+    ``qpos``."""
 
 
 class Scene:
@@ -76,12 +79,14 @@ class Scene:
         self.addresses = adr = Addresses(m, lay, n)
         self._acts = lay.actuators
         self._cells = lay.cells
-        self._tip_q, self._tip_body = adr.slide_qpos, adr.tip_bodies
-        # The kinematic surface's panels are mocap bodies posed from the tips
-        # (`lsan_mj.twin.model.KinematicSurface`); the mechanism's sit on hinges and shoes.
-        self._surface = (model_builder.KinematicSurface(m, lay)
+        self._tip_body = adr.tip_bodies
+        # The kinematic surface's tips and panels are mocap bodies posed from the tips'
+        # heights (`lsan_mj.twin.model.KinematicSurface`); the mechanism's tips sit on
+        # slides, its panels on hinges and shoes.
+        self._surface = (model_builder.KinematicSurface(m, scenario)
                          if model_builder.is_kinematic(scenario) else None)
         if self._surface is None:
+            self._tip_q = adr.slide_qpos
             self._pitch_q, self._roll_q = adr.pitch_qpos, adr.roll_qpos
             self._shoe_q = adr.shoe_qpos
         self._obj_q, self._spin_q = adr.object_qpos, adr.object_spin_qpos
@@ -117,17 +122,20 @@ class Scene:
             raise ValueError("the twin's model and the visual copy have different joints "
                              f"(nq {model.nq} vs {self.model.nq}); cannot copy its state")
 
-    def set_qpos(self, qpos: np.ndarray) -> None:
-        """Pose the scene from the twin's ``qpos`` (same model joints; `check_compatible`)."""
-        self.show(self.pose_from_qpos(qpos))
+    def set_qpos(self, qpos: np.ndarray, heights: np.ndarray | None = None) -> None:
+        """Pose the scene from the twin's ``qpos`` (same model joints; `check_compatible`)
+        and, for a kinematic surface, its tips' ``heights`` (`pose_from_qpos`)."""
+        self.show(self.pose_from_qpos(qpos, heights))
 
     def set_state(self, heights: np.ndarray, positions: np.ndarray) -> None:
         """Pose the scene from the paper's kinematics (`pose_from_state`)."""
         self.show(self.pose_from_state(heights, positions))
 
-    def pose_from_qpos(self, qpos: np.ndarray) -> Pose:
+    def pose_from_qpos(self, qpos: np.ndarray, heights: np.ndarray | None = None) -> Pose:
         """The pose of the twin's ``qpos``: objects lifted by the display scale, the parked
         ones (the twin parks them under the surface) in their places beyond the chute.
+        ``heights``: ``(A,)`` the tips' heights (m) of a kinematic surface, whose qpos
+        holds none (`lsan_mj.twin.environment.TwinPhysics.surface`); unused otherwise.
 
         Reads nothing the scene shows (only what is fixed at construction), so another
         thread may compute poses while frames are drawn (`lsan_mj.render.pipeline`).
@@ -137,7 +145,11 @@ class Scene:
             q[self._obj_q + 2] += self._lift
         parked = q[self._obj_q + 2] < -1.5 * self.layout.stroke
         self._park(q, parked)
-        return Pose(q, parked)
+        if self._surface is None:
+            return Pose(q, parked)
+        if heights is None:
+            raise ValueError("a kinematic surface's qpos holds no tips: pass their heights")
+        return Pose(q, parked, np.array(heights, float))
 
     def pose_from_state(self, heights: np.ndarray, positions: np.ndarray) -> Pose:
         """The pose of the paper's kinematics (thread-safe as `pose_from_qpos`).
@@ -151,7 +163,9 @@ class Scene:
         q = self._home.copy()
         w, l_ = self.cell_size
         h = np.asarray(heights, float)
-        q[self._tip_q] = h[self._acts[:, 0], self._acts[:, 1]]
+        tips = h[self._acts[:, 0], self._acts[:, 1]]
+        if self._surface is None:
+            q[self._tip_q] = tips
         ci, cj = self._cells[:, 0], self._cells[:, 1]
         theta, phi = (a[ci, cj] for a in kinematics.cell_angles(h, self.cell_size))
         rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world
@@ -186,14 +200,15 @@ class Scene:
             q[adr[:, None] + np.arange(3, 7)] = quat
             q[self._spin_q[:, None] + np.arange(4)] = [1.0, 0.0, 0.0, 0.0]
             self._park(q, gone)
-        return Pose(q, gone)
+        return Pose(q, gone, None if self._surface is None else tips)
 
     def show(self, pose: Pose) -> None:
         """Pose the scene: its ``qpos``, the parked objects coloured `PARKED_RGBA`, the
         others `OBJECT_RGBA`."""
         m = self.model
         self.data.qpos[:] = pose.qpos
-        if self._surface is not None:  # mocap panels from the tips (kinematic surface)
+        if self._surface is not None:  # mocap tips and panels (kinematic surface)
+            self.data.userdata[self._surface.height_adr] = pose.heights
             self._surface.pose(self.data)
         m.geom_rgba[self._obj_geoms] = OBJECT_RGBA
         if self._tray is not None and pose.parked.any():

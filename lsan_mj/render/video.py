@@ -292,7 +292,9 @@ class TwinVideo:
             self.scene.check_compatible(physics.model.ptr if hasattr(physics.model, "ptr")
                                         else physics.model)
             self._checked = True
-        pose = self.scene.pose_from_qpos(np.asarray(physics.data.qpos))
+        surface = getattr(physics, "surface", None)  # a kinematic twin's tips: in userdata
+        pose = self.scene.pose_from_qpos(np.asarray(physics.data.qpos), None if surface is None
+                                         else physics.data.userdata[surface.height_adr])
         while self._next < len(times) and t + eps >= times[self._next]:
             tf = float(times[self._next])
             self._stages.put(tf, pose, None if self._ghost is None else self._ghost(tf))

@@ -80,7 +80,7 @@ class _Monitor:
             raise _Diverged(fault)
         self.t_ok = float(t)
         self.arrivals.observe(t, xy[None])
-        f = np.abs(d.actuator_force[self.task.addresses.actuators]).max(initial=0.0)
+        f = np.abs(self.task.actuator_force(self.physics)).max(initial=0.0)
         if f > self.peak_force:
             self.peak_force = float(f)
         # Equality constraints come first among the efc rows, d.ne of them (MuJoCo docs,

@@ -6,7 +6,8 @@ Built on dm_control (`dm_control.mujoco.Physics`, `dm_control.rl.control.Environ
   ``layout.actuators`` in that order (the ``(n+1, m+1)`` grid of a `controllers` Command
   restricted to ``layout.actuator_mask``: ``heights[layout.actuator_mask]``; the grid
   itself is accepted too, its non-actuator points ignored). They go to
-  the position servos ``act_{ia}_{ja}`` through ``data.ctrl``, held for one control step.
+  the position servos ``act_{ia}_{ja}`` through ``data.ctrl`` (the kinematic surface's
+  numpy servos through ``data.userdata``, `TwinPhysics.surface`), held for one control step.
 * **observation**: ``positions`` ``(N, 2)``, the objects' horizontal positions (metres) as
   the tracker sees them (`lsan_mj.tracker.Tracker`: sample rate, delay and Gaussian noise of
   ``scenario.tracker``), and ``heights`` ``(A,)``, the measured slide positions (metres).
@@ -99,6 +100,9 @@ class TwinPhysics(dm_mujoco.Physics):
     advance: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None
     """One physics step in place of ``mj_step`` (the kinematic surface's,
     `lsan_mj.twin.model.KinematicSurface.step`); None: ``mj_step``."""
+    surface = None
+    """The kinematic surface (`lsan_mj.twin.model.KinematicSurface`) whose ``step`` is
+    ``advance``, its tips' state in ``data.userdata``; None: the mechanism's MuJoCo tips."""
     end_time: float = np.inf
     """No step goes past this time, s (a run's last control step may be shorter)."""
 
@@ -170,13 +174,22 @@ class ConveyorTask(control.Task):
         m = physics.model
         # Named access, resolved once to index arrays (lsan_mj.twin.names).
         self.addresses = adr = Addresses(m, layout, scenario.n_objects)
-        self._act_ids = adr.actuators
-        self._slide_qadr = adr.slide_qpos
+        # The tips' commands, heights and forces: (MjData field, (A,) index) of the
+        # mechanism's actuators and slides, or of the kinematic surface's numpy servos.
+        surf = physics.surface
+        if surf is None:
+            self._ctrl = ("ctrl", adr.actuators)
+            self._height = ("qpos", adr.slide_qpos)
+            self._force = ("actuator_force", adr.actuators)
+        else:
+            self._ctrl = ("userdata", surf.ctrl_adr)
+            self._height = ("userdata", surf.height_adr)
+            self._force = ("userdata", surf.force_adr)
         self._obj_q = adr.object_xyz
         self._obj_v = adr.object_qvel[:, None] + np.arange(2)
         count = len(layout.actuators)
-        if m.nu and m.actuator_ctrllimited[self._act_ids].all():
-            lo, hi = m.actuator_ctrlrange[self._act_ids].T
+        if surf is None and m.nu and m.actuator_ctrllimited[adr.actuators].all():
+            lo, hi = m.actuator_ctrlrange[adr.actuators].T
         else:
             lo = np.zeros(count)
             hi = np.full(count, layout.stroke)
@@ -219,7 +232,8 @@ class ConveyorTask(control.Task):
         """Called with the `StepLog` of each control step in place of ``on_substep``,
         where no per-step work is due (no exit, no feed): the closed loop's bookkeeping,
         vectorized. Set it to None for ``on_substep`` at every step."""
-        self._log = StepLog(m.nq, m.nu, self._obj_q[:, :2], self._act_ids)
+        self._log = StepLog(m.nq, getattr(physics.data, self._force[0]).size,
+                            self._obj_q[:, :2], self._force[1])
         self._physics = physics
         physics.stepper = self._steps
 
@@ -252,11 +266,13 @@ class ConveyorTask(control.Task):
 
     def actuator_heights(self, physics) -> np.ndarray:
         """``(A,)`` measured slide positions, metres."""
-        return physics.data.qpos[self._slide_qadr]
+        field, index = self._height
+        return getattr(physics.data, field)[index]
 
     def actuator_force(self, physics) -> np.ndarray:
         """``(A,)`` actuator forces, N."""
-        return physics.data.actuator_force[self._act_ids]
+        field, index = self._force
+        return getattr(physics.data, field)[index]
 
     def lost(self, physics) -> np.ndarray:
         """``(N,)`` bool, objects over a wall: off the footprint or below the surface.
@@ -331,7 +347,8 @@ class ConveyorTask(control.Task):
             raise ValueError(f"action has shape {action.shape}, expected "
                              f"{self._action_spec.shape} (one height per layout.actuators) or "
                              f"the grid {self.layout.actuator_mask.shape}")
-        physics.data.ctrl[self._act_ids] = action
+        field, index = self._ctrl
+        getattr(physics.data, field)[index] = action
 
     def after_step(self, physics) -> None:
         lost = self.lost(physics)
@@ -359,7 +376,8 @@ class ConveyorTask(control.Task):
         log, ne = self._log, d.ne
         log.start(nstep, ne)
         t, qbuf, fbuf, ebuf = log._time, log._qpos, log._force, log._efc
-        qpos, force, warned = d.qpos, d.actuator_force, physics.data.warning.number
+        qpos, force = d.qpos, getattr(d, self._force[0])
+        warned = physics.data.warning.number
         for i in range(nstep):
             step(m, d)
             t[i] = d.time
@@ -493,8 +511,8 @@ def make_physics(scenario: Scenario) -> TwinPhysics:
     m.opt.timestep = scenario.twin.timestep
     physics = TwinPhysics.from_model(wrapper.MjModel(m))
     if model_builder.is_kinematic(scenario):
-        physics.advance = model_builder.KinematicSurface(physics.model.ptr,
-                                                         scenario.layout).step
+        physics.surface = model_builder.KinematicSurface(physics.model.ptr, scenario)
+        physics.advance = physics.surface.step
     return physics
 
 

@@ -1,16 +1,21 @@
 """The kinematic surface (``[twin] surface = "kinematic"``): panels posed from the actuator
-tips every physics step, only the objects (and the tips' servos) solved.
+model every physics step, only the objects solved.
 
-The model keeps every actuator of the mechanism (``tip_*``, ``slide_*``, ``act_*``: the
-same position servos, first-order lag, speed and force limits, `actuator_params`; each tip
-moves its share of the panels' and shoes' inertia, weight compensated), but each cell is
-one mocap body ``cell_{i}_{j}`` at its SW tip instead of hinges, shoes and corner
-equalities, holding the full model's plates (geoms ``cell_{i}_{j}`` and, for the corner
-seam designs, ``shoe_{i}_{j}_{c}`` at its other three corners). `KinematicSurface` poses
-them before every step from the tips' heights with the paper's kinematics (a cell is the
-plane through P1, P2, P4, rotated by ``R = Ry(theta) Rx(phi)``, eqs. ``kinematic_1``,
-``kinematic_2``, ``rotation_matrix_euler``: `lsan_mj.kinematics.drops`, ``tilt``,
-``rotation``), the corner plates moved to the tilted cell's corners.
+The model holds no actuator: each tip's slide and position servo (the mechanism's
+``tip_*``, ``slide_*``, ``act_*``: first-order lag, speed and force limits,
+`actuator_params`; each tip moving its share of the panels' and shoes' inertia, weight
+compensated) is integrated in numpy (`lsan_mj.twin.model.tip_servos`: MuJoCo's own step
+of those tips, to 1e-9 m), its state in ``data.userdata`` (`KinematicSurface`: commands,
+heights, velocities, filter states, forces), so it is reset, copied and saved with the
+``MjData``. Each cell is one mocap body ``cell_{i}_{j}`` at its SW tip instead of hinges,
+shoes and corner equalities, holding the full model's plates (geoms ``cell_{i}_{j}`` and,
+for the corner seam designs, ``shoe_{i}_{j}_{c}`` at its other three corners); with
+``visual`` each tip is a mocap body ``tip_{ia}_{ja}`` holding its rod (the videos' copy).
+`KinematicSurface` poses them before every step from the tips' heights with the paper's
+kinematics (a cell is the plane through P1, P2, P4, rotated by ``R = Ry(theta) Rx(phi)``,
+eqs. ``kinematic_1``, ``kinematic_2``, ``rotation_matrix_euler``:
+`lsan_mj.kinematics.drops`, ``tilt``, ``rotation``), the corner plates moved to the
+tilted cell's corners.
 
 A mocap body moves by teleport: MuJoCo's contact sees it at rest. `KinematicSurface.step`
 therefore gives the contact solver the plates' motion too: between ``mj_step1`` and
@@ -33,10 +38,11 @@ import mujoco
 import numpy as np
 
 from lsan_mj import kinematics
-from lsan_mj.layout import CORNERS, Layout
+from lsan_mj.layout import CORNERS
 from lsan_mj.scenario import Scenario
-from lsan_mj.twin.model.params import SHOE_MASS, TIP_MASS, PanelParams
-from lsan_mj.twin.model.surface import _plates, _tips
+from lsan_mj.twin.model import tip_servos
+from lsan_mj.twin.model.params import PanelParams
+from lsan_mj.twin.model.surface import _plates, _rod
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
 
@@ -48,28 +54,27 @@ def is_kinematic(scenario: Scenario) -> bool:
     return scenario.twin.surface == "kinematic"
 
 
+TIP_STATE = ("ctrl", "height", "velocity", "act", "force")
+"""The tips' state in ``data.userdata``, one ``(A,)`` block each in this order (layout.actuators
+order): commands (m), heights (m), velocities (m/s), command filter states (m), the servo
+forces of the last step (N)."""
+
+
 def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
                       visual: bool = True) -> None:
-    """The actuators (`_tips`, weightless: no panel hangs on them) and one mocap body per
-    cell holding its plates, at the level pose; ``visual``: with the plates' visual copies
-    and the rods (the twin's own model leaves them out: nothing renders it, and their
-    kinematics cost a quarter of a step on S(32,32))."""
+    """Room for the tips' state (`TIP_STATE`, in ``userdata``) and one mocap body per cell
+    holding its plates, at the level pose; ``visual``: with the plates' visual copies and
+    the tips as mocap bodies holding their rods (the twin's own model leaves them out:
+    nothing renders it, and their kinematics cost a quarter of a step on S(32,32))."""
     layout = scenario.layout
     w, l_ = layout.cell_size
-    # Each tip moves a quarter of every adjacent cell's panel and shoes, as the
-    # mechanism's servos do (their inertia is comparable to the servo's armature: 2.8 kg
-    # of panel and 0.9 kg of shoes against 2.7 kg on the paper's 2 m cells), but their
-    # weight is compensated: nothing sags onto the stroke's end (a limit row per tip).
-    share = (pp.mass + 3 * SHOE_MASS) / 4
-    carried = np.zeros(layout.actuator_mask.shape)
-    for di, dj in CORNERS:
-        carried[layout.cells[:, 0] + di, layout.cells[:, 1] + dj] += share
-    for (ia, ja), tip in _tips(spec, scenario, pp, rods=visual).items():
-        tip.mass = TIP_MASS + carried[ia, ja]
-        tip.gravcomp = 1.0
+    spec.nuserdata = len(TIP_STATE) * len(layout.actuators)
+    world = spec.worldbody
+    for ia, ja in layout.actuators if visual else ():
+        tip = world.add_body(name=_name("tip", ia, ja), pos=[ia * w, ja * l_, 0.0], mocap=True)
+        _rod(spec, tip, scenario, pp)
     vis = spec.find_default("visual") if visual else None
     col = spec.find_default("panel")
-    world = spec.worldbody
     for i, j in layout.cells:
         panel = world.add_body(name=_name("cell", i, j), pos=[i * w, j * l_, 0.0], mocap=True)
         # The corner plates at the level cell's corners; `KinematicSurface.pose` moves
@@ -94,34 +99,49 @@ poses the plates every step (ours: twice what the object can touch)."""
 
 
 class KinematicSurface:
-    """Poses a kinematic-surface model's plates from its tips and steps it.
+    """Steps a kinematic-surface model: the tips' servos (numpy, `tip_servos`), the
+    plates posed from them, the objects (MuJoCo).
 
     Every cell's mocap body sits at its SW tip (P1) with the cell's rotation; for the
     corner seam designs its plates at P2, P3, P4 move (``model.geom_pos``, in the body
-    frame) to those corners of the tilted cell, as the mechanism's shoes do.
+    frame) to those corners of the tilted cell, as the mechanism's shoes do. The tips'
+    state lives in ``data.userdata`` (`TIP_STATE`): ``data.userdata[surface.ctrl_adr]``
+    are the commands (m; the mechanism's ``data.ctrl``), ``height_adr`` the heights (m;
+    its slides' ``qpos``), ``force_adr`` the servo forces (N; its ``actuator_force``),
+    each ``(A,)`` in ``layout.actuators`` order; a reset ``MjData`` (zeros) is the level
+    surface at rest.
 
     Args:
       model: a compiled model of `lsan_mj.twin.model.build_spec` for a scenario with
         ``[twin] surface = "kinematic"`` (or dm_control's wrapper around one); its
         ``geom_pos`` is changed by `pose`.
-      layout: the surface it was built for.
+      scenario: the scenario it was built for (its layout and actuators).
     """
 
-    def __init__(self, model: mujoco.MjModel, layout: Layout):
+    def __init__(self, model: mujoco.MjModel, scenario: Scenario):
         m = self.model = getattr(model, "ptr", model)
-        self.layout = layout
+        self.layout = layout = scenario.layout
+        self.servos = tip_servos.tip_servo_params(scenario)
         adr = Addresses(m, layout)
+        n_act = len(layout.actuators)
+        if m.nuserdata != len(TIP_STATE) * n_act:
+            raise ValueError(f"the model's userdata holds {m.nuserdata} numbers, the tips' "
+                             f"state {len(TIP_STATE)} x {n_act}: it was not built with "
+                             "[twin] surface = \"kinematic\" for this layout")
+        (self.ctrl_adr, self.height_adr, self._vel_adr, self._act_adr,
+         self.force_adr) = np.arange(len(TIP_STATE) * n_act).reshape(len(TIP_STATE), n_act)
         self._grid = np.zeros(layout.actuator_mask.shape)
         self._ia, self._ja = layout.actuators[:, 0], layout.actuators[:, 1]
         self._ci, self._cj = layout.cells[:, 0], layout.cells[:, 1]
-        self._slide_q = adr.slide_qpos
-        self._slide_v = m.jnt_dofadr[[m.joint(_name("slide", ia, ja)).id
-                                      for ia, ja in layout.actuators]]
         body = adr.panel_bodies
         self._mocap = m.body_mocapid[body]
         if (self._mocap < 0).any():
             raise ValueError("the model's panels are not mocap bodies: it was not built "
                              "with [twin] surface = \"kinematic\"")
+        # The tips' mocap bodies (their rods), where the model has them (videos' copy).
+        tips = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, _name("tip", ia, ja))
+                for ia, ja in layout.actuators]
+        self._tip_mocap = m.body_mocapid[tips] if min(tips) >= 0 else None
         # Each cell's geoms: a collision plate per corner for the corner designs (in
         # corner order SW, SE, NE, NW), one otherwise, each followed by its visual copy
         # when the model has them.
@@ -190,24 +210,28 @@ class KinematicSurface:
         cells = np.unique(self._cell_index[i[:, [0, 0, 1, 1]], j[:, [0, 1, 0, 1]]])
         return cells[cells >= 0]
 
-    def pose(self, data: mujoco.MjData, cells: np.ndarray | None = None) -> None:
+    def pose(self, data: mujoco.MjData, cells: np.ndarray | None = None,
+             acc: np.ndarray | None = None) -> None:
         """Set the mocap poses and plates of ``cells`` (indices into ``layout.cells``;
-        None: every cell) from the tips' heights (``data.qpos``), and the plates' motion
-        over the coming step for `carry`.
+        None: every cell) from the tips' heights (``data.userdata``), and the plates'
+        motion over the coming step for `carry`.
 
-        The plates move with the tips: at their velocity ``qvel`` at the step's start,
-        with the acceleration ``qacc`` of the last step (no contact acts on the tips, so
-        it changes only with the commands and the servo; MuJoCo's semi-implicit Euler
-        then moves positions by ``dt (qvel + dt qacc)``).
+        The plates move with the tips: at their velocity at the step's start, with their
+        acceleration ``acc`` ``(A,)`` m/s^2 over the step (`step` passes the servos'; None:
+        at rest), as the semi-implicit Euler step moves them, ``dt (v + dt acc)``.
         """
         a = np.arange(len(self._ci)) if cells is None else np.asarray(cells, int)
         dt, k = self.model.opt.timestep, self._k
+        u = data.userdata
         # Tip heights, velocities and accelerations on the actuator grid.
         g = np.zeros((3,) + self._grid.shape)
-        g[0, self._ia, self._ja] = data.qpos[self._slide_q]
-        g[1, self._ia, self._ja] = data.qvel[self._slide_v]
-        g[2, self._ia, self._ja] = data.qacc[self._slide_v]
-        # The cells' tilt now, after dt at qvel, and after a further dt at qvel + dt qacc
+        g[0, self._ia, self._ja] = u[self.height_adr]
+        g[1, self._ia, self._ja] = u[self._vel_adr]
+        if acc is not None:
+            g[2, self._ia, self._ja] = acc
+        if self._tip_mocap is not None:
+            data.mocap_pos[self._tip_mocap, 2] = u[self.height_adr]
+        # The cells' tilt now, after dt at v, and after a further dt at v + dt acc
         # (`kinematics.tilt`): their angular velocity and its change.
         h1 = g[0] + dt * g[1]
         dz1, dz2 = kinematics.drops(np.stack([g[0], h1, h1 + dt * (g[1] + dt * g[2])]))
@@ -277,10 +301,17 @@ class KinematicSurface:
         data.efc_aref[rows] -= data.efc_KBIP[rows, 1] * dv_edge[use] + da_edge[use]
 
     def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """One physics step: `pose` (every cell on the first step, then the cells `near`
-        the objects: the others touch nothing), ``mj_step1``, `carry`, ``mj_step2``."""
-        self.pose(data, self.near(data) if self._posed else None)
+        """One physics step: the tips' servos (`tip_servos.step`), `pose` from them (every
+        cell on the first step, then the cells `near` the objects: the others touch
+        nothing), ``mj_step1``, `carry`, ``mj_step2``; then the tips' new state."""
+        u = data.userdata
+        q1, v1, act1, force, acc = tip_servos.step(
+            self.servos, model.opt.timestep, u[self.height_adr], u[self._vel_adr],
+            u[self._act_adr], u[self.ctrl_adr])
+        self.pose(data, self.near(data) if self._posed else None, acc)
         self._posed = True
         mujoco.mj_step1(model, data)
         self.carry(data)
         mujoco.mj_step2(model, data)
+        u[self.height_adr], u[self._vel_adr], u[self._act_adr] = q1, v1, act1
+        u[self.force_adr] = force

@@ -65,25 +65,20 @@ def _actuated_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams) -
 def _tips(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
           rods: bool = True) -> dict:
     """Every actuator: its tip on a vertical slide and its position servo (the actuator
-    model, `actuator_params`), shared by the mechanism and the kinematic surface
-    (`lsan_mj.twin.model.kinematic`); ``rods``: with the visual rods. Returns
-    ``{(ia, ja): tip body}``."""
+    model, `actuator_params`; the kinematic surface integrates the same in numpy,
+    `lsan_mj.twin.model.tip_servos`, tested against this); ``rods``: with the visual rods.
+    Returns ``{(ia, ja): tip body}``."""
     layout = scenario.layout
     w, l_ = layout.cell_size
     stroke = layout.stroke
     ap = actuator_params(scenario)
     world = spec.worldbody
-    rod_r = 0.01 * min(w, l_)
     tips = {}
     for ia, ja in layout.actuators:
         tip = _slide_body(world, _name("tip", ia, ja), _name("slide", ia, ja),
                           [ia * w, ja * l_, 0.0], stroke, ap)
-        # Visual rod: the actuator's body below the tip.
         if rods:
-            tip.add_geom(default=spec.find_default("visual"),
-                         type=mujoco.mjtGeom.mjGEOM_CYLINDER,
-                         fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
-                         size=[rod_r, 0, 0], material="rod")
+            _rod(spec, tip, scenario, pp)
         tips[(ia, ja)] = tip
         act = spec.add_actuator(name=_name("act", ia, ja), target=_name("slide", ia, ja),
                                 trntype=mujoco.mjtTrn.mjTRN_JOINT)
@@ -98,6 +93,16 @@ def _tips(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, *,
         act.forcerange = [-ap.force_limit, ap.force_limit]
         act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
     return tips
+
+
+def _rod(spec: mujoco.MjSpec, tip, scenario: Scenario, pp: PanelParams) -> None:
+    """Visual rod on ``tip``: the actuator's body below it (the mechanism's and the
+    kinematic surface's)."""
+    w, l_ = scenario.layout.cell_size
+    stroke = scenario.layout.stroke
+    tip.add_geom(default=spec.find_default("visual"), type=mujoco.mjtGeom.mjGEOM_CYLINDER,
+                 fromto=[0, 0, -stroke - 0.1 * stroke, 0, 0, -pp.thickness],
+                 size=[0.01 * min(w, l_), 0, 0], material="rod")
 
 
 def _plates(panel, pp, w, l_, i, j, vis, col, *, all_corners: bool = False) -> None:
