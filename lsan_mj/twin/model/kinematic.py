@@ -186,15 +186,21 @@ class KinematicSurface:
         obj_geoms = np.isin(m.geom_bodyid, m.jnt_bodyid[free]) | np.isin(
             m.body_parentid[m.geom_bodyid], m.jnt_bodyid[free])
         self._size = float(m.geom_rbound[obj_geoms].max(initial=0.0))
+        # Each cell's P1, P2, P4 tips (indices into layout.actuators), and the plate
+        # corners on their plane: P1, P2, P3 = P2 + P4 - P1 (eq. ``four-actuators``), P4.
+        tip_index = np.full(layout.actuator_mask.shape, -1)
+        tip_index[self._ia, self._ja] = np.arange(n_act)
+        self._corner_tips = np.stack([tip_index[self._ci, self._cj],
+                                      tip_index[self._ci + 1, self._cj],
+                                      tip_index[self._ci, self._cj + 1]], -1)  # (C, 3)
+        self._plane = np.array([[1.0, 0.0, -1.0, 0.0], [0.0, 1.0, 1.0, 0.0],
+                                [0.0, 0.0, 1.0, 1.0]])[:, :k]  # (3, K): P1, P2, P4 -> corners
+        # `step` lets only the cells `near` an object collide (the others are not posed):
+        # their bodies' conaffinity, the rest 0, so the broadphase skips them (a third of
+        # the collision time on S(32,32) with 100 objects).
+        self._panel_bodies = body
+        self._affinity = m.body_conaffinity[body].copy()
         self._posed = False
-
-    def _heights(self, h: np.ndarray, a: np.ndarray) -> np.ndarray:
-        """``(..., len(a), K)`` heights of cells ``a``'s plate corners on their cell's
-        plane (P1, P2, P4 and P3 = P2 + P4 - P1, eq. ``four-actuators``) for heights ``h``
-        ``(..., n+1, m+1)``, metres."""
-        i, j = self._ci[a], self._cj[a]
-        z1, z2, z4 = h[..., i, j], h[..., i + 1, j], h[..., i, j + 1]
-        return np.stack([z1, z2, z2 + z4 - z1, z4], -1)[..., : self._k]
 
     def near(self, data: mujoco.MjData) -> np.ndarray:
         """Indices (into ``layout.cells``) of the cells an object can touch this step:
@@ -221,34 +227,35 @@ class KinematicSurface:
         at rest), as the semi-implicit Euler step moves them, ``dt (v + dt acc)``.
         """
         a = np.arange(len(self._ci)) if cells is None else np.asarray(cells, int)
-        dt, k = self.model.opt.timestep, self._k
+        dt = self.model.opt.timestep
         u = data.userdata
-        # Tip heights, velocities and accelerations on the actuator grid.
-        g = np.zeros((3,) + self._grid.shape)
-        g[0, self._ia, self._ja] = u[self.height_adr]
-        g[1, self._ia, self._ja] = u[self._vel_adr]
-        if acc is not None:
-            g[2, self._ia, self._ja] = acc
+        h = u[self.height_adr]
         if self._tip_mocap is not None:
-            data.mocap_pos[self._tip_mocap, 2] = u[self.height_adr]
+            data.mocap_pos[self._tip_mocap, 2] = h
+        # Heights, velocities, accelerations of each cell's P1, P2, P4 (3, a, 3).
+        tips = self._corner_tips[a]
+        zva = np.zeros((3,) + tips.shape)
+        zva[0], zva[1] = h[tips], u[self._vel_adr][tips]
+        if acc is not None:
+            zva[2] = acc[tips]
         # The cells' tilt now, after dt at v, and after a further dt at v + dt acc
         # (`kinematics.tilt`): their angular velocity and its change.
-        h1 = g[0] + dt * g[1]
-        dz1, dz2 = kinematics.drops(np.stack([g[0], h1, h1 + dt * (g[1] + dt * g[2])]))
-        i, j = self._ci[a], self._cj[a]
-        theta, phi = kinematics.tilt(dz1[:, i, j], dz2[:, i, j], self.layout.cell_size)
-        z = self._heights(g, a)  # (3, a, K): heights, velocities, accelerations
+        z1 = zva[0] + dt * zva[1]
+        zs = np.stack([zva[0], z1, z1 + dt * (zva[1] + dt * zva[2])])
+        theta, phi = kinematics.tilt(zs[..., 0] - zs[..., 1], zs[..., 0] - zs[..., 2],
+                                     self.layout.cell_size)  # (3, a) each
+        z = zva @ self._plane  # (3, a, K): the plate corners' heights, velocities, accelerations
         corners = np.concatenate([self._xy[a], z[0, ..., None]], -1)
         mocap = self._mocap[a]
         data.mocap_pos[mocap] = corners[:, 0]
         data.mocap_quat[mocap] = tilt_quaternion(theta[0], phi[0])
-        if k > 1:
+        if self._k > 1:
             rot = kinematics.rotation(theta[0], phi[0])  # (a, 3, 3) cell -> world
             local = np.matmul(corners - corners[:, :1], rot)  # R^T d, as rows
             self.model.geom_pos[self._geoms[a]] = self._offset[a] + local[:, self._corner_of]
         # Angular velocity over this step and the next, theta' y + phi' x' (x' = Ry(theta)
         # x, the roll axis of R = Ry(theta) Rx(phi)); its change, the acceleration.
-        td, pd = np.diff(theta, axis=0) / dt, np.diff(phi, axis=0) / dt
+        td, pd = (theta[1:] - theta[:2]) / dt, (phi[1:] - phi[:2]) / dt
         omega = np.stack([pd * np.cos(theta[:2]), td, -pd * np.sin(theta[:2])], -1)
         self._w[a] = omega[0]
         self._alpha[a] = (omega[1] - omega[0]) / dt
@@ -266,22 +273,22 @@ class KinematicSurface:
         if not ncon:
             return
         con = data.contact
-        slot = self._slot_of_geom[con.geom[:ncon]]  # (ncon, 2)
-        plate_first = slot[:, 0] >= 0
+        slot = self._slot_of_geom[con.geom]  # (ncon, 2); objects never touch two plates
+        s = slot.max(1)
         # Contacts in the solver only (efc_address -1: no rows).
-        idx = np.flatnonzero((plate_first | (slot[:, 1] >= 0)) & (con.efc_address[:ncon] >= 0))
+        idx = np.flatnonzero((s >= 0) & (con.efc_address >= 0))
         if not idx.size:
             return
-        s = np.where(plate_first[idx], slot[idx, 0], slot[idx, 1])
-        cell, corner = np.divmod(s, self._k)
+        s = s[idx]
+        cell = s // self._k
         # The plate's own motion enters a row with -1 as geom1, +1 as geom2.
-        sign = np.where(plate_first[idx], -1.0, 1.0)[:, None]
-        r = con.pos[idx] - self._origin[cell, corner]
+        sign = np.where(slot[idx, 0] >= 0, -1.0, 1.0)[:, None]
+        r = con.pos[idx] - self._origin.reshape(-1, 3)[s]
         w = self._w[cell]
         wr, ar = np.cross(np.stack([w, self._alpha[cell]]), r)
         motion = np.stack([wr, ar + np.cross(w, wr)])  # (2, n, 3): velocity, acceleration
-        motion[0, :, 2] += self._vz[cell, corner]
-        motion[1, :, 2] += self._az[cell, corner]
+        motion[0, :, 2] += self._vz.ravel()[s]
+        motion[1, :, 2] += self._az.ravel()[s]
         frame = con.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent 1, tangent 2
         dv, da = np.matmul(frame, motion[..., None])[..., 0] * sign  # (n, 3) each
         dim, first = con.dim[idx][:, None], con.efc_address[idx][:, None]
@@ -302,13 +309,18 @@ class KinematicSurface:
 
     def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
         """One physics step: the tips' servos (`tip_servos.step`), `pose` from them (every
-        cell on the first step, then the cells `near` the objects: the others touch
-        nothing), ``mj_step1``, `carry`, ``mj_step2``; then the tips' new state."""
+        cell on the first step, then the cells `near` the objects, the only ones left to
+        collide), ``mj_step1``, `carry`, ``mj_step2``; then the tips' new state."""
         u = data.userdata
         q1, v1, act1, force, acc = tip_servos.step(
             self.servos, model.opt.timestep, u[self.height_adr], u[self._vel_adr],
             u[self._act_adr], u[self.ctrl_adr])
-        self.pose(data, self.near(data) if self._posed else None, acc)
+        cells = self.near(data) if self._posed else None
+        self.pose(data, cells, acc)
+        if cells is not None:
+            affinity = model.body_conaffinity
+            affinity[self._panel_bodies] = 0
+            affinity[self._panel_bodies[cells]] = self._affinity[cells]
         self._posed = True
         mujoco.mj_step1(model, data)
         self.carry(data)
