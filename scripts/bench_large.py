@@ -1,15 +1,18 @@
 """Benchmark of the kinematic surface (issue 15, item 1: large surfaces). Not a test.
 
 ``[twin] surface = "kinematic"`` (`lsan_mj.twin.model.kinematic`) poses the panels from
-the actuator tips each step, so only the objects (and the tips' servos) are solved. This
-script prices it against the full mechanism and measures how far it moves the results:
+the actuator model each step (the tips' servos integrated in numpy,
+`lsan_mj.twin.model.tip_servos`), so only the objects are solved. This script prices it
+against the full mechanism and measures how far it moves the results:
 
 1. ``speed``: the closed loop (the law at every control instant, `make_environment`'s
    ``env.step`` between them, model build excluded) on S(32,32) with 100 objects in
    kinematic mode (goal: real-time factor >= 1), the full mechanism on the same surface
    (context), and the kinematic / full speed-up on the paper's S(5,6) with 20 objects.
    Best of N interleaved repeats (kinematic, full, kinematic, ...), so both modes see the
-   same machine load.
+   same machine load. Then where one kinematic S(32,32) step goes (``breakdown``: the
+   step, and apart ``mj_step1`` + ``mj_step2``, `pose` of the cells near the objects,
+   `carry`, the servos; best of 5 x 100 steps on the loop's state).
 2. ``deviation``: kinematic against full on the closed-form cases (a box and a rolling
    sphere set on a fixed tilt, against g (sin - mu cos) t^2 / 2 and (5/7) g sin t^2 / 2;
    a box on a rising panel) and the cross-engine cases (arrival times on track10 with
@@ -34,6 +37,7 @@ import time
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # scripts may set it; the library never does
 
+import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -43,6 +47,7 @@ from bench_twin import grid_scenario  # noqa: E402
 from lsan_mj import controllers, twin  # noqa: E402
 from lsan_mj import scenario as scenario_mod  # noqa: E402
 from lsan_mj.twin.environment import make_environment  # noqa: E402
+from lsan_mj.twin.model import tip_servos  # noqa: E402
 
 LARGE_OBJECTS = 100  # issue 15: S(32,32) with 100 objects
 
@@ -73,9 +78,9 @@ class Loop:
 
 
 def real_time_factors(s: scenario_mod.Scenario, steps: dict[str, int], repeats: int
-                      ) -> dict[str, float]:
+                      ) -> tuple[dict[str, float], dict[str, Loop]]:
     """Real-time factor of each mode (best of ``repeats`` interleaved chunks of
-    ``steps[mode]`` control steps, after one chunk of warm-up each)."""
+    ``steps[mode]`` control steps, after one chunk of warm-up each), and the loops."""
     loops = {mode: Loop(with_surface(s, mode)) for mode in steps}
     period = s.controller.period
     for mode, loop in loops.items():
@@ -84,7 +89,50 @@ def real_time_factors(s: scenario_mod.Scenario, steps: dict[str, int], repeats: 
     for _ in range(repeats):
         for mode, loop in loops.items():
             best[mode] = min(best[mode], loop.run(steps[mode]))
-    return {mode: steps[mode] * period / best[mode] for mode in steps}
+    return {mode: steps[mode] * period / best[mode] for mode in steps}, loops
+
+
+def _best_us(fn, steps: int = 100, repeats: int = 5) -> float:
+    best = np.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(steps):
+            fn()
+        best = min(best, time.perf_counter() - t0)
+    return 1e6 * best / steps
+
+
+def breakdown(loop: Loop) -> list[benchlib.Figure]:
+    """Where one physics step of a kinematic loop goes, microseconds (its state held)."""
+    physics = loop.env.physics
+    m, d, surf = physics.model.ptr, physics.data.ptr, physics.surface
+    u = d.userdata
+    acc = tip_servos.step(surf.servos, m.opt.timestep, u[surf.height_adr],
+                          u[surf._vel_adr], u[surf._act_adr], u[surf.ctrl_adr])[-1]
+    cells = surf.near(d)
+    total = _best_us(lambda: surf.step(m, d))
+
+    def mujoco_only():
+        mujoco.mj_step1(m, d)
+        mujoco.mj_step2(m, d)
+
+    parts = {"mj_step1 + mj_step2": _best_us(mujoco_only),
+             f"pose ({len(cells)} cells near the objects)": _best_us(
+                 lambda: surf.pose(d, cells, acc)),
+             "near": _best_us(lambda: surf.near(d)),
+             "the tips' servos (numpy)": _best_us(lambda: tip_servos.step(
+                 surf.servos, m.opt.timestep, u[surf.height_adr], u[surf._vel_adr],
+                 u[surf._act_adr], u[surf.ctrl_adr]))}
+    mujoco.mj_step1(m, d)
+    parts[f"carry ({d.ncon} contacts)"] = _best_us(lambda: surf.carry(d))
+    mujoco.mj_step2(m, d)
+    note = "best of 5 x 100 steps on the loop's state, timed apart"
+    out = [benchlib.Figure("S(32,32), 100 objects, kinematic: one physics step", total, "us",
+                           None, False, f"real-time factor of the step alone "
+                           f"{1e6 * m.opt.timestep / total:.2f}; {note}")]
+    out += [benchlib.Figure(f"  of which {what}", t, "us", None, False,
+                            f"{100 * t / total:.0f} % of the step") for what, t in parts.items()]
+    return out
 
 
 def speed(quick: bool) -> list[benchlib.Figure]:
@@ -94,9 +142,10 @@ def speed(quick: bool) -> list[benchlib.Figure]:
     repeats = 2 if quick else 5
     # Control steps per chunk: 0.5 s of simulation kinematic, 0.1 s full (31 ms a step).
     per = round(1.0 / base.controller.period)
-    big = real_time_factors(large, {"kinematic": max(1, per // 2 // (2 if quick else 1)),
-                                    "full": max(1, per // 10)}, repeats)
-    small = real_time_factors(base, {"kinematic": per, "full": per}, repeats)
+    big, loops = real_time_factors(
+        large, {"kinematic": max(1, per // 2 // (2 if quick else 1)), "full": max(1, per // 10)},
+        repeats)
+    small, _ = real_time_factors(base, {"kinematic": per, "full": per}, repeats)
     note = (f"closed loop, best of {repeats} interleaved repeats, model build excluded; "
             f"timestep {base.twin.timestep:g} s")
     return [
@@ -110,7 +159,7 @@ def speed(quick: bool) -> list[benchlib.Figure]:
                         small["kinematic"] / small["full"], "x", None, True,
                         f"real-time factors {small['kinematic']:.2f} / {small['full']:.2f}; "
                         + note),
-    ]
+    ] + breakdown(loops["kinematic"])
 
 
 def _arrivals(s: scenario_mod.Scenario) -> np.ndarray:

@@ -139,7 +139,7 @@ def test_wrong_action_shape_is_refused():
     # The (n+1, m+1) grid of a controllers.Command is accepted and masked.
     grid = np.full((3, 3), 0.05)
     env.step(grid)
-    np.testing.assert_array_equal(env.physics.data.ctrl[env.task._act_ids], 0.05)
+    np.testing.assert_array_equal(env.physics.data.ctrl[env.task.addresses.actuators], 0.05)
 
 
 def test_timestep_must_divide_the_period():

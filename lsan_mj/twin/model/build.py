@@ -20,9 +20,11 @@ indices as in `lsan_mj.layout`):
   at the centre of mass, geom ``obj_{k}``;
 * ``wall_{w}`` walls along every boundary edge of the mask (outer margins and holes).
 
-With ``[twin] surface = "kinematic"`` the actuators stay and every cell is one mocap body
-``cell_{i}_{j}`` holding its plates (geoms ``cell_*``, ``shoe_*``), posed from the tips each
-step (`lsan_mj.twin.model.kinematic`): no hinges, shoe bodies, slides or equalities.
+With ``[twin] surface = "kinematic"`` every cell is one mocap body ``cell_{i}_{j}`` holding
+its plates (geoms ``cell_*``, ``shoe_*``), posed each step from the tips, whose slides and
+servos are integrated in numpy, their state in ``userdata`` (`lsan_mj.twin.model.kinematic`);
+with ``visual`` each tip is a mocap body ``tip_{ia}_{ja}`` holding its rod: no actuators,
+slides, hinges, shoe bodies or equalities.
 
 With ``open_chain=True`` each panel instead rides on its own vertical slide
 ``oc_z_{i}_{j}`` and hinges ``pitch_{i}_{j}``/``roll_{i}_{j}``, driven directly by
@@ -96,8 +98,8 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
       seam: panel plate design, ``"corner"`` (the default, `DEFAULT_SEAM`), ``"overlap"``,
         ``"bevel"`` or ``"exact"`` (`panel_params`, docs/seams.md).
       with_objects: add the scenario's objects (False: the bare surface, for checks).
-      visual: False leaves out the kinematic surface's visual plates and rods (the twin's
-        own model, which nothing renders; the mechanism keeps them).
+      visual: False leaves out the kinematic surface's visual plates and its tips' rods
+        (the twin's own model, which nothing renders; the mechanism keeps them).
     """
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
     w, l_ = layout.cell_size
