@@ -213,8 +213,9 @@ class KinematicSurface:
         n, m = self._shape
         i = np.clip(np.floor((xy[:, :1] + [-reach, reach]) / w).astype(int) + 1, 0, n + 1)
         j = np.clip(np.floor((xy[:, 1:] + [-reach, reach]) / l_).astype(int) + 1, 0, m + 1)
-        cells = np.unique(self._cell_index[i[:, [0, 0, 1, 1]], j[:, [0, 1, 0, 1]]])
-        return cells[cells >= 0]
+        mark = np.zeros(len(self._ci) + 1, bool)  # the last: off the mask (index -1)
+        mark[self._cell_index[i[:, [0, 0, 1, 1]], j[:, [0, 1, 0, 1]]]] = True
+        return np.flatnonzero(mark[:-1])
 
     def pose(self, data: mujoco.MjData, cells: np.ndarray | None = None,
              acc: np.ndarray | None = None) -> None:
