@@ -260,8 +260,8 @@ size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
 
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
 def test_rising_panel_lifts_its_object(cone):
-    # Measured (docs/twin.md "Kinematic surface"): the box sinks 1.45 mm (elliptic) and
-    # 1.84 mm (pyramidal) below its resting height as the panel sets off, the full
+    # Measured (docs/twin.md "Kinematic surface"): the box sinks 0.85 mm (elliptic) and
+    # 1.13 mm (pyramidal) below its resting height as the panel sets off, the full
     # mechanism 0.97 and 0.78 mm; without the plates' motion it sinks 27 mm. (Both
     # surfaces then throw it a few mm where the servo's speed overshoots and the tips
     # decelerate faster than g.)
@@ -351,8 +351,8 @@ surface = "kinematic"
 def test_track10_object_follows_the_full_twin_until_its_first_hop():
     # One object from x = 19 m on track10: both surfaces carry it west; the first
     # airborne span (the servos' speed overshoot throws it) starts at 1.1 s on both.
-    # Measured (docs/twin.md "Kinematic surface"): positions within 13 mm over the first
-    # second (later the hops part the trajectories: arrival 31.6 s full, 35.7 s kinematic).
+    # Measured (docs/twin.md "Kinematic surface"): positions within 14 mm over the first
+    # second (later the hops part the trajectories: arrival 31.6 s full, 35.5 s kinematic).
     s = sc.load("track10").replace(duration=1.0).with_objects(positions=[[19.0, 1.0]])
     xy = {surface: twin.run(s.replace(twin=dataclasses.replace(s.twin, surface=surface)))
           .trajectory.positions[:, 0] for surface in ("full", "kinematic")}

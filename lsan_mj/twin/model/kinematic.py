@@ -65,7 +65,8 @@ def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, 
     """Room for the tips' state (`TIP_STATE`, in ``userdata``) and one mocap body per cell
     holding its plates, at the level pose; ``visual``: with the plates' visual copies and
     the tips as mocap bodies holding their rods (the twin's own model leaves them out:
-    nothing renders it, and their kinematics cost a quarter of a step on S(32,32))."""
+    nothing renders it, and the visual plates' kinematics cost a quarter of a step on
+    S(32,32), measured with MuJoCo tips)."""
     layout = scenario.layout
     w, l_ = layout.cell_size
     spec.nuserdata = len(TIP_STATE) * len(layout.actuators)
