@@ -137,7 +137,8 @@ def step(p: TipServoParams, dt: float, q: np.ndarray, v: np.ndarray, act: np.nda
     force = np.clip(p.kp * act1 - p.kp * q, -p.force_limit, p.force_limit)
     smooth = force - p.damping * v
     inertia = p.mass + p.armature
-    smooth = smooth + limit_force(p, dt, q, v, smooth / inertia)
+    if q.min() < 0.0 or q.max() > p.stroke:  # a tip past an end of the stroke
+        smooth = smooth + limit_force(p, dt, q, v, smooth / inertia)
     acc = smooth / (inertia + dt * p.damping)
     v1 = v + dt * acc
     return q + dt * v1, v1, act1, force, acc
