@@ -163,8 +163,7 @@ timestep = 0.0025
         mujoco.mj_step(m, d)
         q, v, act, force, _ = tip_servos.step(p, m.opt.timestep, q, v, act, ctrl)
         past_end += d.nefc > 0
-        np.testing.assert_allclose(d.qpos[qadr], q, rtol=0,
-                                   atol=1e-9)
+        np.testing.assert_allclose(d.qpos[qadr], q, rtol=0, atol=1e-9)
         np.testing.assert_allclose(d.qvel[dofs], v, rtol=0, atol=1e-6)
         np.testing.assert_allclose(d.actuator_force[acts], force, rtol=1e-6, atol=1e-3)
     if "0.002" in actuators:
@@ -315,6 +314,8 @@ def test_twin_run_and_environment_step_the_kinematic_surface():
     res = twin.run(s)
     assert res.summary["max_constraint_residual"] == 0.0  # no equalities to violate
     assert res.summary["warnings"] == {}
+    # The numpy servos' forces (data.userdata) reach the summary: the law moves the tips.
+    assert res.summary["peak_actuator_force"] > 0.0
 
 
 def test_video_scene_poses_the_kinematic_panels_from_the_tips():
