@@ -160,6 +160,17 @@ def test_identify_says_when_the_sysid_extra_is_missing(slide_log, monkeypatch, c
     assert len(err.splitlines()) == 1 and 'pip install "mujoco[sysid]"' in err
 
 
+def test_identify_refuses_the_kinematic_surface(slide_log, tmp_path, capsys):
+    # Its tips are stepped in numpy: there is no MuJoCo actuator lag to replay.
+    _, path, _ = slide_log
+    scen = tmp_path / "kinematic.toml"
+    scen.write_text(SLIDE.replace("[twin]\n", '[twin]\nsurface = "kinematic"\n'))
+    assert main(["identify", str(path), str(scen)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1
+    assert 'surface = "kinematic"' in err and 'allowed: "full"' in err
+
+
 def test_a_bridge_style_log_with_one_signal_per_row_reads_the_same(slide_log, tmp_path):
     # The hardware bridge logs commands on tx rows and heights and positions on their own
     # rx rows; identification takes each signal from the rows that carry it.

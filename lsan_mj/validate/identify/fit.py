@@ -96,6 +96,11 @@ def identify(scenario: Scenario, log: LogData, *, max_iters: int = 8,
     """
     from absl import logging as absl_logging
 
+    if scenario.twin.surface != "full":
+        # The replay fits the mechanism's actuator lag and contact friction; the kinematic
+        # surface has no MuJoCo actuators to replay (its tips are stepped in numpy).
+        raise UserError(f"identify replays the panel mechanism: scenario {scenario.name!r} "
+                        f'has [twin] surface = "{scenario.twin.surface}"; allowed: "full"')
     sysid = require_sysid()
     absl_logging.set_verbosity(absl_logging.ERROR)  # sysid logs tables and warnings
     with warnings.catch_warnings():
