@@ -1,8 +1,11 @@
 """The numba-compiled body of `lsan_mj.kernel` (imported only where numba is installed):
 `advance`, one `lsan_mj.stepper.Stepper.advance`, object by object, built from one scalar
 function per numpy step of the oracle (`lsan_mj.closed_form`, `lsan_mj.stepper`,
-`lsan_mj.coulomb`), each named after it. Module-level functions, so ``cache=True`` finds
-them again in a fresh process."""
+`lsan_mj.coulomb`), each named after it; `advance_pieces` and `advance_periods` (the
+pieces of a period, and whole periods while the law need not look, with
+`metrics.ArrivalTracker.update`'s bookkeeping, `arrivals_update`); `set_surface` (eq.
+``eom`` and the slopes from numpy's drops and tilt). Module-level functions, so
+``cache=True`` finds them again in a fresh process."""
 
 from __future__ import annotations
 
@@ -448,3 +451,92 @@ def advance_pieces(F, N, C, stale, crossed, opn, valley, P, counts, t0, dt, p0, 
         if advance(F, N, C, stale, crossed, opn, valley, P, counts, ts, t1, t_end, coulomb):
             return p + 1, True
     return pieces, False
+
+
+@_njit
+def arrivals_update(F, counts, inside, last_entry, first_all_inside):
+    # metrics.ArrivalTracker.update(t_entry, inside, entered) in place on its arrays (B, N),
+    # (B,), from the masks of the last `advance` (counts, as lsan_mj.analytic.arrive books
+    # them).
+    K = F.shape[0]
+    bsz, nobj = inside.shape
+    for q in range(K):
+        b, n = q // nobj, q % nobj
+        if counts[2 + q] != 0:
+            last_entry[b, n] = F[q, T_ENTRY]
+        inside[b, n] = counts[2 + K + q] != 0
+    for b in range(bsz):
+        if not math.isnan(first_all_inside[b]):
+            continue
+        every = True
+        for n in range(nobj):
+            every = every and inside[b, n]
+        if every:  # the last object in completes the set: nanmax of the entries
+            best = np.nan
+            for n in range(nobj):
+                e = last_entry[b, n]
+                if not math.isnan(e) and not e <= best:
+                    best = e
+            first_all_inside[b] = best
+
+
+@_jit
+def advance_periods(F, N, C, stale, crossed, opn, valley, P, counts, k0, k1, period, dt,
+                    pieces, time_eps, rec_x, rec_v, record, inside, last_entry,
+                    first_all_inside, coulomb):
+    # Whole control periods k0.. under a held surface, each cut into pieces as
+    # `advance_pieces` cuts them (from k period to (k + 1) period), while the law need not
+    # look: it stops at the first control instant after a period in which some run's
+    # object changed cell (`crossed`), or at instant k1. After each piece in which an
+    # object crossed the reference cell's edge it books the arrivals (`arrivals_update`);
+    # at each instant it passes it records the objects' positions and velocities (rec_x,
+    # rec_v (B, T, N, 2), when record), as analytic._Rollout.control does. Returns the
+    # control instant reached.
+    nobj = rec_x.shape[2]
+    k = k0
+    while True:
+        t0, t_end = k * period, (k + 1) * period
+        for p in range(pieces):
+            ts = t0 + p * dt
+            if ts >= t_end - time_eps:
+                break
+            t1 = t_end if p == pieces - 1 else min(t0 + (p + 1) * dt, t_end)
+            if t1 <= ts:
+                continue
+            if advance(F, N, C, stale, crossed, opn, valley, P, counts, ts, t1, t_end,
+                       coulomb):
+                arrivals_update(F, counts, inside, last_entry, first_all_inside)
+        k += 1
+        if k >= k1:
+            return k
+        for b in range(crossed.shape[0]):
+            if crossed[b]:
+                return k
+        if record:
+            for q in range(F.shape[0]):
+                b, n = q // nobj, q % nobj
+                for a in range(2):
+                    rec_x[b, k, n, a] = F[q, X + a]
+                    rec_v[b, k, n, a] = F[q, V + a]
+
+
+@_jit
+def set_surface(C, dz1, dz2, theta, phi, rows, stale, P, nobj):
+    # Stepper.set_surface after its drops and tilt (numpy's, kinematics.drops and .tilt, so
+    # the angles are numpy's arctan): eq. `eom`'s gravity (kinematics.eom, velocity 0)
+    # and the slopes into the cells of runs rows, and their objects' anchors marked stale.
+    # dz1, dz2, theta, phi (len(rows), n, m).
+    g, w, l_ = P[P_G], P[P_SIZE0], P[P_SIZE0 + 1]
+    n, m = dz1.shape[1], dz1.shape[2]
+    for r in range(len(rows)):
+        run = rows[r]
+        for i in range(n):
+            for j in range(m):
+                th, ph = theta[r, i, j], phi[r, i, j]
+                ct, st, cp, sp = math.cos(th), math.sin(th), math.cos(ph), math.sin(ph)
+                f = g * ct * cp
+                c = run * n * m + i * m + j
+                C[c, ACCEL], C[c, ACCEL + 1] = f * (cp * st), f * -sp
+                C[c, SLOPE], C[c, SLOPE + 1] = dz1[r, i, j] / w, dz2[r, i, j] / l_
+        for q in range(run * nobj, (run + 1) * nobj):
+            stale[q] = True
