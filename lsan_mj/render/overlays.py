@@ -19,6 +19,7 @@ from lsan_mj.render.scene import (
     OBJECT_RGBA,
     PARKED_RGBA,
     REFERENCE_RGBA,
+    SKY_RGB,
     TRAIL_RGBA,
     Scene,
 )
@@ -54,6 +55,13 @@ class Renderer:
             m.vis.quality.numstacks = 8
         self.gl = info
         self._r = mujoco.Renderer(m, config.height, config.width, max_geom=20000)
+        # Fast: a flat sky, one opaque box behind the scene (`_backdrop`), for the skybox,
+        # whose cube-map texturing of the background cost a third of a frame on llvmpipe
+        # (S(5,6), 640x480: 11 of 33 ms; a flat backdrop about 1).
+        self._flat_sky = not high
+        self._sky: tuple | None = None  # the backdrop geom's (size, pos, mat, rgba)
+        if self._flat_sky:
+            self._r.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 0
         self.camera = rig_camera(scene.scenario, config.camera,
                                  aspect=config.width / config.height, fovy=m.vis.global_.fovy,
                                  bounds=scene.bounds())
@@ -94,6 +102,8 @@ class Renderer:
         r = self._r
         r.update_scene(sc.data, camera=self.camera, scene_option=self._option)
         mscene = r.scene
+        if self._flat_sky:
+            self._backdrop(mscene)
         self._reference_patch(mscene)
         xyz = sc.object_positions()
         if self.config.trail > 0:
@@ -119,6 +129,37 @@ class Renderer:
         mscene.ngeom += 1
         return g
 
+    def _backdrop(self, mscene) -> None:
+        """The flat sky: a box across the whole view at half the far plane's distance,
+        facing the camera, drawn opaque (once, behind everything). Lit as any geom: its
+        colour is ``rgba (emission + light)``, ``light`` the scene's lights on its face
+        (fixed-function GL: each light's ambient plus diffuse times the cosine; specular
+        off), so ``rgba = SKY_RGB / (1 + light)`` with emission 1 shows `SKY_RGB`."""
+        if self._sky is None:  # the camera and the lights are fixed for a renderer
+            cam = mscene.camera[0]
+            pos, fwd, up = (np.asarray(v, float) for v in (cam.pos, cam.forward, cam.up))
+            dist = 0.5 * cam.frustum_far
+            half_h = dist * max(abs(cam.frustum_top), abs(cam.frustum_bottom)) / cam.frustum_near
+            half_w = half_h * self.config.width / self.config.height + dist * abs(
+                cam.frustum_center) / cam.frustum_near
+            light = np.zeros(3)
+            for k in range(mscene.nlight):
+                li = mscene.lights[k]
+                # The face's normal is -fwd; a light shines along its dir.
+                light += np.asarray(li.ambient) + np.asarray(li.diffuse) * max(
+                    0.0, float(fwd @ np.asarray(li.dir)))
+            rgba = np.array([*(np.array(SKY_RGB) / (1.0 + light)), 1.0], np.float32)
+            # A right-handed frame whose +z face looks back at the camera.
+            mat = np.column_stack([np.cross(fwd, up), up, -fwd]).ravel()
+            self._sky = (np.array([1.2 * half_w, 1.2 * half_h, 1e-3 * dist]),
+                         pos + dist * fwd, mat, rgba)
+        g = self._add(mscene)
+        if g is None:
+            return
+        mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_BOX, *self._sky)
+        g.emission = 1.0
+        g.specular = 0.0
+
     def _reference_patch(self, mscene) -> None:
         sc = self.scene
         d = sc.data
@@ -136,6 +177,12 @@ class Renderer:
         g.emission = 0.4
 
     def _trails(self, mscene, t: float, xy: np.ndarray) -> None:
+        """Each object's path over the last ``config.trail`` seconds: translucent lines
+        lifted over the surface, `TRAIL_RGBA` at the newest end, clear at the oldest.
+
+        Kept as MuJoCo's translucent lines (drawn over the reference patch): measured on
+        llvmpipe, opaque boxes in colours blended in advance (as the ghosts') drew no
+        faster, and showed under the reference patch's green."""
         sc, cfg = self.scene, self.config
         spacing = max(TRAIL_SPACING * self._size, TRAIL_MIN_SPACING * max(sc.layout.extent))
         width = max(1.5, cfg.height / 240.0)
@@ -150,55 +197,59 @@ class Renderer:
                 pts.append((t, float(p[0]), float(p[1])))
             while pts and (len(pts) > TRAIL_MAX_POINTS or pts[0][0] < t - cfg.trail):
                 pts.pop(0)
-        all_pts = [np.array([(x, y) for _, x, y in pts] + ([tuple(xy[k])] if on[k] else []))
-                   for k, pts in enumerate(self._trail)]
-        all_pts = [a for a in all_pts if len(a) > 1]
-        if not all_pts:
+        # Each path's points (time, x, y), the object's place now last: segments between
+        # consecutive points of one path, faded by their older end's age.
+        paths = [pts + ([(t, float(xy[k][0]), float(xy[k][1]))] if on[k] else [])
+                 for k, pts in enumerate(self._trail)]
+        segments = [(p[i], p[i + 1]) for p in paths for i in range(len(p) - 1)]
+        if not segments:
             return
-        counts = [len(a) for a in all_pts]
-        flat = np.concatenate(all_pts)
+        ends = np.array(segments)  # (S, 2, 3): (time, x, y) of both ends
+        fade = np.maximum(0.0, 1.0 - (t - ends[:, 0, 0]) / cfg.trail)
+        flat = ends[:, :, 1:].reshape(-1, 2)
         z, _, _ = sc.surface_height(flat)
-        flat3 = np.column_stack([flat, z + lift])
-        # Each segment's age (its older end's), for the fade: full colour now, clear at
-        # cfg.trail seconds old.
-        ages = [np.array([t - s for s, _, _ in pts] + ([0.0] if on[k] else []))
-                for k, pts in enumerate(self._trail)]
-        ages = [a for a in ages if len(a) > 1]
+        pts3 = np.column_stack([flat, z + lift]).reshape(-1, 2, 3)
+        rgba = np.zeros((len(ends), 4), np.float32)
+        rgba[:] = TRAIL_RGBA
+        rgba[:, 3] *= fade
+        # A zero-length connector has no frame (NaNs).
+        keep = np.abs(pts3[:, 1, :2] - pts3[:, 0, :2]).sum(1) >= 1e-9
         line = mujoco.mjtGeom.mjGEOM_LINE
         zero3, eye = np.zeros(3), np.eye(3).ravel()
-        start = 0
-        for c, age in zip(counts, ages, strict=True):
-            seg = flat3[start:start + c]
-            start += c
-            for a, b, old in zip(seg[:-1], seg[1:], age[:-1], strict=True):
-                fade = max(0.0, 1.0 - old / cfg.trail)
-                rgba = np.array([*TRAIL_RGBA[:3], TRAIL_RGBA[3] * fade], np.float32)
-                if abs(b[0] - a[0]) + abs(b[1] - a[1]) < 1e-9:
-                    continue  # a zero-length connector has no frame (NaNs)
-                g = self._add(mscene)
-                if g is None:
-                    return
-                # mjv_connector sets type, size, pos and mat only: initialise the rest
-                # (a geom slot left from an earlier frame holds stale material ids).
-                mujoco.mjv_initGeom(g, line, zero3, zero3, eye, rgba)
-                mujoco.mjv_connector(g, line, width, a, b)
+        for (a, b), c in zip(pts3[keep], rgba[keep], strict=True):
+            g = self._add(mscene)
+            if g is None:
+                return
+            # mjv_connector sets type, size, pos and mat only: initialise the rest
+            # (a geom slot left from an earlier frame holds stale material ids).
+            mujoco.mjv_initGeom(g, line, zero3, zero3, eye, c)
+            mujoco.mjv_connector(g, line, width, a, b)
 
     def _ghosts(self, mscene, xy: np.ndarray) -> None:
         """Discs flat on the surface, under the objects: an object on its prediction
-        shows as the object in a blue ring; the object is never hidden."""
+        shows as the object in a blue ring; the object is never hidden.
+
+        `GHOST_RGBA` over the panel, blended in advance: each disc is drawn opaque in
+        the colour that MuJoCo's translucent disc made over its panel (translucent geoms
+        are drawn twice, so alpha a covers 1 - (1 - a)^2; the disc lies flat on the panel,
+        so both are lit alike and blending before or after the lighting is the same).
+        One opaque draw instead of two blended ones: on llvmpipe the 20 translucent
+        discs of S(5,6) cost a sixth of the frame."""
         sc = self.scene
         live = np.isfinite(xy).all(-1)  # delivered through the exit: no ghost
-        pts, rot = sc.surface_frame(np.nan_to_num(xy))
+        pts, rot, shade = sc.surface_frame(np.nan_to_num(xy))
         r = GHOST_SCALE * self._size
         h = 0.02 * self._size
         size = np.array([r, h, 0.0])  # a cylinder's radius, half-height
-        rgba = np.array(GHOST_RGBA, np.float32)
-        for p, rk in zip(pts[live], rot[live], strict=True):
+        cover = 1.0 - (1.0 - GHOST_RGBA[3]) ** 2
+        rgb = cover * np.array(GHOST_RGBA[:3]) + (1.0 - cover) * shade
+        rgba = np.column_stack([rgb, np.ones(len(rgb))]).astype(np.float32)
+        for p, rk, c in zip(pts[live], rot[live], rgba[live], strict=True):
             g = self._add(mscene)
             if g is None:
                 return
             mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_CYLINDER, size,
-                                p + rk[:, 2] * (2 * h), rk.ravel(), rgba)
+                                p + rk[:, 2] * (2 * h), rk.ravel(), c)
 
 
 def _box(draw, xy, *, radius: int, fill) -> None:

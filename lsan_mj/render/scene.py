@@ -23,6 +23,9 @@ TRAIL_RGBA = (0.75, 0.15, 0.55, 0.9)  # magenta polylines (alpha at their newest
 EXIT_RGBA = (1.0, 0.55, 0.0, 1.0)  # the exit chute: orange, apart from the green cell
 PARKED_RGBA = (0.45, 0.35, 0.65, 1.0)  # delivered objects, parked beyond the chute: violet
 PANEL_SHADES = ((0.86, 0.86, 0.82), (0.76, 0.78, 0.80))  # checkerboard of the cells
+# The fast quality's flat sky (RGB, 0..1): the mean of the gradient skybox (`_decorate`)
+# over the background of the three-quarter view's frames (sampled, S(5,6), 640x480).
+SKY_RGB = (0.72, 0.78, 0.855)
 GHOST_SCALE = 1.6  # ghost disc radius / object radius: a blue ring where both coincide
 PARK_SPACING = 2.5  # parked objects' spacing, object sizes
 
@@ -104,8 +107,9 @@ class Scene:
         if chute >= 0:
             m.mat_rgba[chute] = EXIT_RGBA
         self._tray = _tray(scenario, scenario.objects.size * object_scale, self.rest * object_scale)
-        self._panel_of = {tuple(c): b for c, b in zip(lay.cells, adr.panel_bodies,
-                                                      strict=True)}
+        # Each cell's panel body, by (i, j) (-1: no cell there).
+        self._panel_of = np.full((lay.n, lay.m), -1)
+        self._panel_of[lay.cells[:, 0], lay.cells[:, 1]] = adr.panel_bodies
         self._update()
 
     # -- poses ---------------------------------------------------------------------------
@@ -235,14 +239,18 @@ class Scene:
             z[ok] = kinematics.height_at(h, ij[ok], xy[ok], lay.cell_size)
         return z, ij, ok
 
-    def surface_frame(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(points (P, 3), rotations (P, 3, 3))``: the surface point under each of
-        ``xy`` ``(P, 2)`` and its cell's orientation (identity off the cells)."""
+    def surface_frame(self, xy: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(points (P, 3), rotations (P, 3, 3), shades (P, 3))``: the surface point under
+        each of ``xy`` ``(P, 2)``, its cell's orientation and its panel's RGB
+        (`PANEL_SHADES` by ``(i + j) % 2``; identity and the shades' mean off the cells)."""
         z, ij, ok = self.surface_height(xy)
         rot = np.tile(np.eye(3), (len(z), 1, 1))
-        for k in np.flatnonzero(ok):
-            rot[k] = self.data.xmat[self._panel_of[tuple(ij[k])]].reshape(3, 3)
-        return np.column_stack([np.asarray(xy, float), z]), rot
+        shade = np.tile(np.mean(PANEL_SHADES, axis=0), (len(z), 1))
+        i, j = ij[ok, 0], ij[ok, 1]
+        rot[ok] = self.data.xmat[self._panel_of[i, j]].reshape(-1, 3, 3)
+        shade[ok] = np.asarray(PANEL_SHADES)[(i + j) % 2]
+        return np.column_stack([np.asarray(xy, float), z]), rot, shade
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """World box ``(lo (3,), hi (3,))`` around everything but the objects on the
@@ -351,7 +359,7 @@ def _shade_panels(m: mujoco.MjModel, adr: Addresses) -> None:
     mechanism = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, first) >= 0
     shoes = adr.shoe_bodies if mechanism else np.zeros((len(adr.layout.cells), 0), int)
     for (i, j), panel, corners in zip(adr.layout.cells, adr.panel_bodies, shoes, strict=True):
-        shade = (*PANEL_SHADES[(i + j) % 2], 1.0)
+        shade = (*PANEL_SHADES[(i + j) % 2], 1.0)  # as `Scene.surface_frame`
         for b in (panel, *corners):
             for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
                 if m.geom_group[g] == 2:
