@@ -44,8 +44,8 @@ def start(argv: list[str], *, may_fall_back: bool,
                         f": {reason}") from None
     log(f"lsan: rendering with {info.describe()}")
     if info.software:
-        log("lsan: software rendering: shadows and anti-aliasing off for speed unless the "
-            "video's quality is high")
+        log("lsan: software rendering: shadows, anti-aliasing and the gradient sky off for "
+            "speed unless the video's quality is high")
     return None
 
 

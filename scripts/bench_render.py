@@ -8,8 +8,9 @@ Sections:
 1. ``backend``: the GL backend and renderer string (software = Mesa llvmpipe on the CPU).
 2. ``render``: frames per second of `lsan_mj.render.Renderer.render` alone (scene update,
    overlays, GL draw and readback, text) at ``--size``, the paper's S(5,6) mid-run, with
-   the quality the renderer picks (``auto``) and with ``high`` (shadows + 4x MSAA); where
-   a frame's time goes; what the scene holds, by geom group.
+   the quality the renderer picks (``auto``: on llvmpipe the fast one, its flat sky) and
+   with ``high`` (shadows, 4x MSAA, the skybox); where a frame's time goes; what the scene
+   holds, by geom group; the GL time with the skybox instead of the flat sky.
 3. ``encode``: frames per second of the H.264 encoder (imageio-ffmpeg's ffmpeg through
    mediapy) on the rendered frames.
 4. ``pipeline``: wall seconds per video second of filming ``--seconds`` of paper_s56 at
@@ -109,10 +110,15 @@ def _breakdown(r: render.Renderer, h, p, ghosts, n: int, batches: int) -> dict:
     out["groups"] = {int(g): (int(k), bool(shown[g]))
                      for g, k in zip(*np.unique(m.geom_group, return_counts=True),
                                      strict=True)}
-    # Levers measured on this frame: the GL time without each kind of draw.
-    rr.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 0
-    out["gl no sky"] = best(gl)
-    rr.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 1
+    # Levers measured on this frame: the GL time of the old sky (the skybox, as quality
+    # high draws it, instead of the flat backdrop), then without each kind of draw.
+    sky = mujoco.mjtRndFlag.mjRND_SKYBOX
+    r._flat_sky, rr.scene.flags[sky] = False, 1  # noqa: SLF001 (the lever, by hand)
+    r.draw(20.0, ghosts=ghosts)
+    out["gl skybox"] = best(gl)
+    r._flat_sky, rr.scene.flags[sky] = True, 0  # noqa: SLF001
+    r.draw(20.0, ghosts=ghosts)
+    out["gl flat sky"] = best(gl)
     lines = [k for k in range(rr.scene.ngeom)
              if rr.scene.geoms[k].type == mujoco.mjtGeom.mjGEOM_LINE]
     alpha = [rr.scene.geoms[k].rgba[3] for k in lines]
@@ -152,6 +158,18 @@ def _render_only(sc, traj, cfg: render.VideoConfig) -> float:
     return wall
 
 
+def _start_up(sc, cfg: render.VideoConfig) -> float:
+    """Seconds a film spends before its frames: the visual scene built, the renderer
+    (its GL context) and its first frame (llvmpipe compiles its shaders there)."""
+    t0 = time.perf_counter()
+    scene = render.Scene(sc, width=cfg.width, height=cfg.height, object_scale=OBJECT_SCALE)
+    r = render.Renderer(scene, cfg, label="bench")
+    r.render(0.0)
+    wall = time.perf_counter() - t0
+    r.close()
+    return wall
+
+
 def _twin_film(sc, cfg, path: str, *, threads: bool) -> float:
     t0 = time.perf_counter()
     ghosts = analytic.run(sc).trajectory
@@ -179,12 +197,13 @@ def measure(*, width: int = 640, height: int = 480, fps: float = 30.0, seconds: 
     out.update(_frame_costs(sc, traj40, cfg, frames))
     traj = analytic.run(sc).trajectory
     runs: dict[str, list[float]] = {k: [] for k in ("render-only", "twin", "analytic",
-                                                    "twin simulation")}
+                                                    "twin simulation", "start-up")}
     with tempfile.TemporaryDirectory(prefix="render_bench_") as tmp:
         out["encode"] = _encode(out["frame"], cfg, max(frames, 90), tmp)
         mp4 = os.path.join(tmp, "v.mp4")
         for rep in range(repeats):  # interleaved: each repeat measures every figure
             runs["render-only"].append(_render_only(sc, traj, cfg))
+            runs["start-up"].append(_start_up(sc, cfg))
             runs["twin"].append(_twin_film(sc, cfg, mp4, threads=True))
             runs["analytic"].append(_analytic_film(sc, cfg, mp4, threads=True))
             t0 = time.perf_counter()
@@ -208,13 +227,20 @@ def figures_from(m: dict) -> list[Figure]:
     """The figures of a measurement (`measure`)."""
     video_s = m["seconds"]
     how = f"paper_s56, {m['size']}, {m['fps']:g} fps, {video_s:g} s, best of {m['repeats']}"
+    # All the twin film's CPU work (render, simulation, encoder) spread over two cores:
+    # the least its ratio can be on this 2-core machine, however the stages overlap.
+    bound = (m["render-only"] + m["twin simulation"] + m["frames"] * m["encode"]) / (
+        2 * m["render-only"])
     return [
         Figure(f"render at {m['size']} (Renderer.render, llvmpipe)", 1 / m["auto"],
-               "frames/s", 60.0, True, f"{m['auto'] * 1e3:.1f} ms a frame"),
+               "frames/s", 60.0, True,
+               f"{m['auto'] * 1e3:.1f} ms a frame; GL {m['gl flat sky'] * 1e3:.1f} ms with "
+               f"the flat sky, {m['gl skybox'] * 1e3:.1f} with the skybox"),
         Figure("twin film / render-only", m["twin"] / m["render-only"], "x", 1.1, False,
-               how),
+               f"{how}; 2-core bound {bound:.2f}"),
         Figure("analytic film / render-only", m["analytic"] / m["render-only"], "x", 1.1,
-               False, how),
+               False, f"{how}; of it the start-up (scene, renderer, first frame) "
+               f"{m['start-up'] / m['render-only']:.2f}"),
         Figure("twin film", m["twin"] / video_s, "s per video s", 0.5, False,
                f"twin simulation alone {m['twin simulation'] / video_s:.2f}"),
         Figure("analytic film", m["analytic"] / video_s, "s per video s", 0.5, False,
@@ -249,9 +275,9 @@ def main() -> None:
     groups = ", ".join(f"group {g}: {n} ({'shown' if on else 'hidden'})"
                        for g, (n, on) in m["groups"].items())
     print(f"geoms     model {groups}")
-    print(f"levers    GL time without the sky {ms['gl no sky']:.1f} ms; with the "
-          f"{m['trail segments']} trail segments opaque {ms['gl opaque trails']:.1f} ms "
-          f"(as drawn: {ms['gl draw']:.1f})")
+    print(f"levers    GL time with the skybox {ms['gl skybox']:.1f} ms, with the flat sky "
+          f"{ms['gl flat sky']:.1f} ms; with the {m['trail segments']} trail segments opaque "
+          f"{ms['gl opaque trails']:.1f} ms (as drawn: {ms['gl draw']:.1f})")
     print(f"encode    {1 / m['encode']:7.1f} frames/s ({ms['encode']:.1f} ms a frame, H.264, "
           "a separate process)")
     v = m["seconds"]
@@ -260,6 +286,8 @@ def main() -> None:
           f"{m['twin'] / v:.3f} (one thread {m['twin one thread'] / v:.3f}; the twin's "
           f"simulation alone {m['twin simulation'] / v:.3f}); analytic film "
           f"{m['analytic'] / v:.3f} (one thread {m['analytic one thread'] / v:.3f})")
+    print(f"start-up  {m['start-up']:.2f} s a film before its first frame (scene, renderer, "
+          "first frame), not in render-only")
     print(f"ratios    film / render-only: twin {m['twin'] / m['render-only']:.2f}, analytic "
           f"{m['analytic'] / m['render-only']:.2f} (goal <= 1.1); threads against one "
           f"thread: twin {m['twin one thread'] / m['twin']:.2f}x, analytic "

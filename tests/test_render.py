@@ -189,6 +189,53 @@ def test_an_object_on_its_ghost_stays_visible(scenario, config):
         assert is_blue(frame[vr - 1:vr + 2, ur - 1:ur + 2]).any(), "no ring around it"
 
 
+def test_the_fast_sky_is_flat_sky_rgb_and_high_keeps_the_skybox(scenario):
+    """Fast quality: the background is the backdrop's `SKY_RGB`, exactly up to 8-bit
+    rounding (its lighting is undone in its colour); high: the gradient skybox."""
+    from lsan_mj.render.scene import SKY_RGB
+
+    corners = []
+    for quality in ("fast", "high"):
+        for camera in render.CAMERAS:
+            cfg = render.VideoConfig(width=160, height=120, camera=camera, quality=quality)
+            scene = render.Scene(scenario, width=160, height=120)
+            r = render.Renderer(scene, cfg)
+            frame = r.draw(0.0)  # no text: the corners are background
+            r.close()
+            corners.append(frame[[0, 0, -1, -1], [0, -1, 0, -1]].astype(int))
+    sky = np.round(255 * np.array(SKY_RGB))
+    for c in corners[:len(render.CAMERAS)]:
+        assert np.abs(c - sky).max() <= 1, c
+    # The skybox's gradient, seen from the three-quarter camera: lighter at the top.
+    high = corners[len(render.CAMERAS) + render.CAMERAS.index("three-quarter")]
+    top, bottom = high[:2], high[2:]
+    assert (top.sum(1) > bottom.sum(1)).all()
+
+
+def test_a_ghost_shows_its_colour_blended_twice_over_its_panel(scenario):
+    """The ghost disc, drawn opaque, shows what MuJoCo's translucent disc showed: alpha a
+    drawn twice over the panel covers 1 - (1 - a)^2 of it. The disc and the panel lie in
+    one plane, so the lighting scales both alike: ghost / panel = blend / panel shade."""
+    from lsan_mj.render.scene import GHOST_RGBA, PANEL_SHADES
+
+    cfg = render.VideoConfig(width=320, height=240, camera="three-quarter", quality="fast")
+    scene = render.Scene(scenario, width=320, height=240)
+    r = render.Renderer(scene, cfg)
+    scene.set_state(np.zeros((4, 3)), np.array([[0.2, 0.2], [2.8, 0.2], [2.8, 1.8]]))
+    ghost = np.array([[2.5, 1.5]])  # the middle of cell (2, 1), no object there
+    frame = r.draw(0.0, ghosts=np.vstack([ghost, np.full((2, 2), np.nan)]))
+    at = np.array([[2.5, 1.5, 0.0], [2.5, 1.15, 0.0]])  # the disc's centre; bare panel
+    (u, v), (up, vp) = render.project(r.mjv_scene, at, 320, 240).round().astype(int)
+    r.close()
+    disc, panel = frame[v, u].astype(float), frame[vp, up].astype(float)
+    a = GHOST_RGBA[3]
+    cover = 1 - (1 - a) ** 2
+    shade = np.array(PANEL_SHADES[(2 + 1) % 2])
+    expected = panel * (cover * np.array(GHOST_RGBA[:3]) + (1 - cover) * shade) / shade
+    # 8-bit rounding of both pixels and the panel's specular glint (a few levels at most).
+    assert np.abs(disc - np.minimum(expected, 255)).max() <= 4, (disc, expected)
+
+
 EXIT_SCENARIO = SCENARIO.replace("cell = [2, 1]\n", 'cell = [2, 1]\nexit = "south"\n')
 
 
@@ -228,6 +275,7 @@ def test_quality_high_turns_on_shadows_and_msaa_on_any_renderer(scenario):
     high.close()
     fast = render.Renderer(scene, render.VideoConfig(width=64, height=48, quality="fast"))
     assert scene.model.vis.quality.offsamples == 0 and not scene.model.light_castshadow.any()
+    assert scene.model.vis.quality.shadowsize == 0  # no shadow map to allocate
     fast.close()
 
 

@@ -47,7 +47,9 @@ class Renderer:
         high = config.quality == "high" or (config.quality == "auto" and not info.software)
         m.vis.quality.offsamples = 4 if high else 0
         m.light_castshadow[:] = 1 if high else 0
-        m.vis.quality.shadowsize = 4096
+        # Fast: no shadow map at all (a 4096^2 depth texture, unused without shadows, took
+        # 0.15 of the renderer's 0.6 s start on llvmpipe).
+        m.vis.quality.shadowsize = 4096 if high else 0
         if not high:
             # Coarser cylinders and spheres (MuJoCo's default 28 slices x 16 stacks): the
             # 2 (n+1)(m+1) rods under the panels cost half a frame on llvmpipe.
@@ -265,33 +267,54 @@ class _TextLayer:
 
     def __init__(self, width: int, height: int):
         import matplotlib
-        from PIL import ImageFont
+        from PIL import Image, ImageDraw, ImageFont
 
         font_dir = Path(matplotlib.get_data_path()) / "fonts" / "ttf"
         self.scale = s = height / 480.0
         self.big = ImageFont.truetype(str(font_dir / "DejaVuSans-Bold.ttf"), max(9, round(20 * s)))
         self.small = ImageFont.truetype(str(font_dir / _FONT), max(8, round(13 * s)))
         self.width, self.height = width, height
+        self._measure = ImageDraw.Draw(Image.new("RGB", (1, 1)))  # text sizes only
+        self._boxes: dict[int, tuple] = {}  # the time's box, by the text's length
 
     def burn(self, frame: np.ndarray, t: float, renderer: Renderer, ghosts_shown: bool
              ) -> np.ndarray:
+        """A copy of ``frame`` with the text in; only the pieces' rectangles are touched
+        (each drawn on its crop: the same pixels as drawn on the whole frame, without
+        converting the whole frame to an image and back)."""
         from PIL import Image, ImageDraw
 
-        img = Image.fromarray(frame)
+        out = np.array(frame)
         # The label and the legend, drawn once; pasted where they are only (elsewhere the
-        # layer is clear: the frame's pixels unchanged), a tenth of the frame.
-        for piece, corner in self._static(renderer, ghosts_shown):
-            img.paste(piece, corner, piece)
-        draw = ImageDraw.Draw(img, "RGBA")
+        # layer is clear: the frame's pixels unchanged).
+        for piece, (x, y) in self._static(renderer, ghosts_shown):
+            region = out[y:y + piece.height, x:x + piece.width]
+            img = Image.fromarray(region)
+            img.paste(piece, (0, 0), piece)
+            region[:] = np.asarray(img)
         pad = round(8 * self.scale)
         text = f"t = {t:7.2f} s"
         if renderer.config.speed != 1:
             text += f"   (x{renderer.config.speed:g})"
-        box = draw.textbbox((pad, pad), text, font=self.big)
-        _box(draw, (box[0] - pad // 2, box[1] - pad // 2, box[2] + pad // 2,
-                                box[3] + pad // 2), radius=pad // 2, fill=(255, 255, 255, 200))
-        draw.text((pad, pad), text, font=self.big, fill=(20, 20, 30, 255))
-        return np.asarray(img)
+        # The box of the widest text of this length (every digit an 8): one size for the
+        # whole film, measured once (measuring each frame's text cost as much as drawing it).
+        box = self._boxes.get(len(text))
+        if box is None:
+            widest = "".join("8" if c.isdigit() else c for c in text)
+            box = self._boxes[len(text)] = self._measure.textbbox((pad, pad), widest,
+                                                                   font=self.big)
+        x0, y0 = max(0, box[0] - pad // 2), max(0, box[1] - pad // 2)
+        x1, y1 = min(self.width, box[2] + pad // 2 + 1), min(self.height, box[3] + pad // 2 + 1)
+        if x1 <= x0 or y1 <= y0:
+            return out
+        region = out[y0:y1, x0:x1]
+        img = Image.fromarray(region)
+        draw = ImageDraw.Draw(img, "RGBA")
+        _box(draw, (box[0] - pad // 2 - x0, box[1] - pad // 2 - y0, box[2] + pad // 2 - x0,
+                    box[3] + pad // 2 - y0), radius=pad // 2, fill=(255, 255, 255, 200))
+        draw.text((pad - x0, pad - y0), text, font=self.big, fill=(20, 20, 30, 255))
+        region[:] = np.asarray(img)
+        return out
 
     def _static(self, renderer: Renderer, ghosts_shown: bool) -> list:
         """The engine label (top right) and the legend (bottom left): ``[(RGBA image,
