@@ -75,10 +75,15 @@ def _frame_costs(sc, traj, cfg: render.VideoConfig, frames: int) -> dict:
         # Short batches, best of many: on a shared machine the best batch is the one the
         # other jobs left alone.
         n, batches = (10, 2 * frames // 10) if quality == "auto" else (3, frames // 10)
-        out[quality] = min(_timed(lambda r=r: r.render(20.0, ghosts=ghosts), n)
-                           for _ in range(batches))
+        def best(k: int, r=r, n=n) -> float:
+            return min(_timed(lambda: r.render(20.0, ghosts=ghosts), n) for _ in range(k))
+
+        out[quality] = best(batches)
         if quality == "auto":
             out.update(_breakdown(r, h, p, ghosts, n, batches))
+            # As many batches again after the breakdown: the best of them all, spread
+            # over a minute, is less at the mercy of another job's burst.
+            out[quality] = min(out[quality], best(batches))
         r.close()
     return out
 
