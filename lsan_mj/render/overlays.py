@@ -58,8 +58,8 @@ class Renderer:
         self.gl = info
         self._r = mujoco.Renderer(m, config.height, config.width, max_geom=20000)
         # Fast: a flat sky, one opaque box behind the scene (`_backdrop`), for the skybox,
-        # whose cube-map texturing of the background cost a third of a frame on llvmpipe
-        # (S(5,6), 640x480: 11 of 33 ms; a flat backdrop about 1).
+        # whose cube-map texturing of the background cost about a third of the GL draw on
+        # llvmpipe (S(5,6), 640x480, one run: 29.7 ms with it, 20.8 with the backdrop).
         self._flat_sky = not high
         self._sky: tuple | None = None  # the backdrop geom's (size, pos, mat, rgba)
         if self._flat_sky:
@@ -235,8 +235,8 @@ class Renderer:
         the colour that MuJoCo's translucent disc made over its panel (translucent geoms
         are drawn twice, so alpha a covers 1 - (1 - a)^2; the disc lies flat on the panel,
         so both are lit alike and blending before or after the lighting is the same).
-        One opaque draw instead of two blended ones: on llvmpipe the 20 translucent
-        discs of S(5,6) cost a sixth of the frame."""
+        One opaque draw instead of two blended ones (llvmpipe, S(5,6) at 640x480, one
+        process: 25.6 ms a frame against 27.9 with the 20 translucent discs)."""
         sc = self.scene
         live = np.isfinite(xy).all(-1)  # delivered through the exit: no ghost
         pts, rot, shade = sc.surface_frame(np.nan_to_num(xy))
