@@ -330,12 +330,15 @@ def test_staged_frames_equal_the_sequential_ones_bit_for_bit(twin_video, scenari
 
 
 def test_a_simulation_error_midway_leaves_no_file_and_no_thread(tmp_path, scenario, config):
-    path = tmp_path / "broken.mp4"
+    from lsan_mj.render.pipeline import SWITCH_INTERVAL_S
 
+    path = tmp_path / "broken.mp4"
+    before, during = sys.getswitchinterval(), []
     with pytest.raises(RuntimeError, match="diverged here"):
         with render.TwinVideo(scenario, path, config=config) as video:
             def observe(physics, t):
                 video.observe(physics, t)
+                during.append(sys.getswitchinterval())
                 if t >= 0.7:
                     raise RuntimeError("diverged here")
 
@@ -343,6 +346,9 @@ def test_a_simulation_error_midway_leaves_no_file_and_no_thread(tmp_path, scenar
     assert video.frames >= 1  # it failed mid-video, after frames were written
     assert list(tmp_path.iterdir()) == []  # no video, no temporary file
     assert _film_threads() == []
+    # The GIL's switch interval short while the stages ran, the process's own after.
+    assert set(during) == {min(before, SWITCH_INTERVAL_S)}
+    assert sys.getswitchinterval() == before
 
 
 def test_a_render_error_is_raised_in_the_caller_with_no_file_left(tmp_path, scenario, config,

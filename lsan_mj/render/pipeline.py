@@ -10,15 +10,17 @@ stage takes the frames in order, so the frames are the ones the stages would mak
 after another (``threads=False``, the same code on the caller's thread).
 
 Bounded queues between the stages keep a fast producer at most `QUEUE_FRAMES` frames
-ahead. A stage's error stops the others and is raised, the same exception, in the
-caller's thread at its next `put` or at `finish`; `abort` stops every stage. Either way
-every thread has ended when the call returns.
+ahead; while stages run, the GIL changes hands every `SWITCH_INTERVAL_S` at most. A
+stage's error stops the others and is raised, the same exception, in the caller's thread
+at its next `put` or at `finish`; `abort` stops every stage. Either way every thread has
+ended when the call returns (and the switch interval is the process's own again).
 """
 
 from __future__ import annotations
 
 import contextlib
 import queue
+import sys
 import threading
 from collections.abc import Callable
 
@@ -30,8 +32,42 @@ from lsan_mj.render.scene import Pose
 QUEUE_FRAMES = 4
 """Frames a stage may run ahead of the next (each queue; 0.9 MB a 640x480 frame)."""
 
+SWITCH_INTERVAL_S = 0.0005
+"""Python's GIL switch interval while stages run (`sys.setswitchinterval`; the default is
+5 ms). A stage back from a call that released the GIL (a GL draw, a pipe write, mj_step)
+waits for it until the thread holding it is asked to let go, up to the interval, several
+times a frame: measured on this 2-core machine (paper_s56, 3 s films, 4 interleaved
+pairs), every film faster at 0.5 ms than at 5 ms (analytic 6.9-8.4 s against 8.4-13.1,
+twin 10.4-13.7 against 15.0-23.4), the one-thread render-only baseline unchanged."""
+
 _POLL_S = 0.05  # a blocked hand-over looks this often whether the other side has stopped
 _END = object()  # no more items
+
+
+class _SwitchInterval:
+    """`SWITCH_INTERVAL_S` while any pipeline's stages run, the process's own value
+    restored when the last one stops (pipelines may overlap)."""
+
+    def __init__(self):
+        self._lock = threading.Lock()
+        self._users = 0
+        self._saved = 0.0
+
+    def enter(self) -> None:
+        with self._lock:
+            if self._users == 0:
+                self._saved = sys.getswitchinterval()
+                sys.setswitchinterval(min(self._saved, SWITCH_INTERVAL_S))
+            self._users += 1
+
+    def leave(self) -> None:
+        with self._lock:
+            self._users -= 1
+            if self._users == 0:
+                sys.setswitchinterval(self._saved)
+
+
+_SWITCH = _SwitchInterval()
 
 
 class FramePipeline:
@@ -76,6 +112,7 @@ class FramePipeline:
                                           daemon=True),
                          threading.Thread(target=self._encode_stage, name="lsan-encode",
                                           daemon=True)]
+        _SWITCH.enter()
         for w in reversed(self._workers):  # each stage's reader running before it
             w.start()
         return self
@@ -202,6 +239,7 @@ class FramePipeline:
         for w in self._workers:
             w.join()
         self._workers = []
+        _SWITCH.leave()
 
     def _raise_failure(self) -> None:
         if self._failure is not None:
