@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import functools
 
 import numpy as np
 
@@ -64,15 +65,21 @@ class MultiCellLaw:
         positions = np.asarray(positions, float)
         if positions.ndim != 3 or positions.shape[-1] != 2:
             raise ValueError(f"positions must be (B, N, 2), got {positions.shape}")
+        dz1, dz2, heights = self.surface(positions)
+        if self.exit is not None:
+            heights = self.exit_tilt(heights)
+        grid = self._grid
+        if not grid.full:
+            heights = heights * grid.actuators
+        return Command(dz1, dz2, heights)
+
+    def surface(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(dz1, dz2, heights)`` before the exit's tilt and the holes' mask: the law's
+        drops (`break_away` applied) and their heights by the length update."""
         dz1, dz2 = self.drops(positions)
         if self.static_friction is not None:
             dz1, dz2 = self.break_away(positions, dz1, dz2)
-        heights = length_update(dz1, dz2, self.reference)
-        if self.exit is not None:
-            heights = self.exit_tilt(heights)
-        if not self.layout.is_full:
-            heights = heights * self.layout.actuator_mask
-        return Command(dz1, dz2, heights)
+        return dz1, dz2, length_update(dz1, dz2, self.reference)
 
     def exit_tilt(self, heights: np.ndarray) -> np.ndarray:
         """Tilt the reference cell towards the exit by the stroke left unused.
@@ -137,14 +144,34 @@ class MultiCellLaw:
 
     def columns_rows(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Column ``i`` and row ``j`` of every object, two ``(B, N)`` int arrays."""
-        lay = self.layout
+        ij = self.cells(positions)
+        return ij[:, 0], ij[:, 1]
+
+    def cells(self, positions: np.ndarray) -> np.ndarray:
+        """`columns_rows` as one ``(B, 2, N)`` int array (columns, then rows)."""
+        grid = self._grid
         # Objects out of play (positions not finite: delivered through an exit) count as
-        # in the reference cell, whose column and row every law ignores.
-        live = np.isfinite(positions).all(-1)
-        p = np.where(live[..., None], positions, 0.0)
-        i = np.clip((p[..., 0] // lay.width).astype(int), 0, lay.n - 1)
-        j = np.clip((p[..., 1] // lay.length).astype(int), 0, lay.m - 1)
-        return np.where(live, i, self.reference[0]), np.where(live, j, self.reference[1])
+        # in the reference cell, whose column and row every law ignores. Both axes in one
+        # pass of each step (a law is called on 20 objects: numpy's per-call cost rules),
+        # the objects along the last axis (a batch's reductions over them run contiguous).
+        p = np.ascontiguousarray(positions.transpose(0, 2, 1))
+        finite = np.isfinite(p)
+        every = np.count_nonzero(finite) == finite.size  # ndarray.all, 3x cheaper here
+        ij = ((p if every else np.where(finite, p, 0.0)) // grid.size).astype(int)
+        np.minimum(np.maximum(ij, 0, out=ij), grid.top, out=ij)  # np.clip(ij, 0, top)
+        if every:
+            return ij
+        live = finite[:, :1] & finite[:, 1:]
+        return np.where(live, ij, grid.ref)
+
+    @functools.cached_property
+    def _grid(self) -> _Grid:
+        """The layout's constants the laws read at every call, made once."""
+        lay = self.layout
+        return _Grid(size=np.array(lay.cell_size, float)[:, None],
+                     top=np.array([[lay.n - 1], [lay.m - 1]]), k=np.array([[lay.n], [lay.m]]),
+                     ref=np.array(self.reference)[:, None], n=lay.n, m=lay.m,
+                     full=lay.is_full, actuators=lay.actuator_mask)
 
     def occupied(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Columns ``(B, n)`` and rows ``(B, m)`` holding at least one object (the sets
@@ -163,6 +190,20 @@ class MultiCellLaw:
     def strokes(self) -> tuple[float, float]:
         """``(a l, b l)``: the stroke each side may spend along x and along y, metres."""
         return self.a * self.layout.stroke, self.b * self.layout.stroke
+
+
+@dataclasses.dataclass(frozen=True)
+class _Grid:
+    """`MultiCellLaw._grid`: a layout's constants (numpy arrays where the laws compute)."""
+
+    size: np.ndarray  # (2, 1) the cell size (W, L), m
+    top: np.ndarray  # (2, 1) the last column and row (n - 1, m - 1)
+    k: np.ndarray  # (2, 1) the columns and rows (n, m)
+    ref: np.ndarray  # (2, 1) the reference cell (ir, jr)
+    n: int
+    m: int
+    full: bool  # Layout.is_full
+    actuators: np.ndarray  # (n+1, m+1) bool, Layout.actuator_mask
 
 
 def sides(k: int, r: int) -> tuple[np.ndarray, np.ndarray]:

@@ -17,11 +17,15 @@ from lsan_mj import kinematics, packed
 from lsan_mj.closed_form import first_exit, kernels, reflect
 from lsan_mj.exits import Exit
 from lsan_mj.layout import Layout
+from lsan_mj.metrics import ArrivalTracker
 
-__all__ = ["Stepper", "REST_SPEED", "MAX_EVENTS"]
+__all__ = ["Stepper", "REST_SPEED", "MAX_EVENTS", "SURFACES_KEPT"]
 
 REST_SPEED = 1e-4
 """m/s. Below this normal speed a wall hit ends in resting contact (see module doc)."""
+SURFACES_KEPT = 64
+"""Surfaces of one run `Stepper.set_surface` keeps the cells' planes of (a law's surfaces
+repeat: the wave law's 148 changes over the first 60 s of paper_s56 are 20 surfaces)."""
 MAX_EVENTS = 200
 """Events per object and period before the engine gives up locating them (then counted
 in ``event_overflows`` and the object is clamped to its cell for the rest of the period)."""
@@ -90,6 +94,7 @@ class Stepper:
         self.accel = self._c[:, packed.ACCEL:packed.ACCEL + 2]  # m/s^2
         self.slope = self._c[:, packed.SLOPE:packed.SLOPE + 2]  # (DZ1/W, DZ2/L)
         self.stale = np.zeros(k, bool)  # anchor may not match the surface
+        self._surfaces: dict[bytes, np.ndarray] = {}  # one run's heights -> its rows of _c
         self.period = period
         self.exit: Exit | None = None  # the reference cell's exit (`simulate` sets it)
         # The compiled path's events, overflows, entered (K,), inside (K,).
@@ -118,10 +123,33 @@ class Stepper:
     def set_surface(self, heights: np.ndarray, rows: np.ndarray | None = None) -> None:
         """Hold the surface ``heights (B, n+1, m+1)`` (only runs ``rows`` if given)."""
         lay = self.layout
-        if rows is None:
-            rows = np.arange(heights.shape[0])
+        heights = np.asarray(heights, float)
+        rows = np.arange(heights.shape[0]) if rows is None else np.asarray(rows, np.int64)
+        cells = lay.n * lay.m
+        one = None  # one run's surface: the cells' planes of the surfaces seen (they repeat)
+        if len(rows) == 1:
+            r = int(rows[0])
+            one = (slice(r * cells, (r + 1) * cells), heights[r].tobytes())
+            seen = self._surfaces.get(one[1])
+            if seen is not None:
+                self._c[one[0]] = seen
+                self.stale[r * self.nobj:(r + 1) * self.nobj] = True
+                return
         dz1, dz2 = kinematics.drops(heights[rows])
         theta, phi = kinematics.tilt(dz1, dz2, lay.cell_size)
+        if self.compiled:  # the rest (eq. eom, the slopes, stale) in one call
+            _kernel.set_surface(self._c, dz1, dz2, theta, phi, rows, self.stale,
+                                self._constants(), self.nobj)
+        else:
+            self._planes(dz1, dz2, theta, phi, rows)
+        if one is not None:
+            if len(self._surfaces) >= SURFACES_KEPT:
+                del self._surfaces[next(iter(self._surfaces))]  # the oldest
+            self._surfaces[one[1]] = self._c[one[0]].copy()
+
+    def _planes(self, dz1, dz2, theta, phi, rows):
+        """`set_surface`'s numpy path from the drops and tilt ``(len(rows), n, m)``."""
+        lay = self.layout
         cells = lay.n * lay.m
         per_run = self._c.reshape(-1, cells, packed.NC)  # a view: the runs' cells
         per_run[rows, :, packed.ACCEL:packed.ACCEL + 2] = kinematics.eom(
@@ -239,6 +267,12 @@ class Stepper:
         p[packed.P_MAX_EVENTS] = MAX_EVENTS
         return p
 
+    def _constants(self) -> np.ndarray:
+        """`_params`, made once per exit setting."""
+        if self._p is None or self._p_exit is not self.exit:
+            self._p, self._p_exit = self._params(), self.exit
+        return self._p
+
     def _advance_compiled(self, t0, t1, t_end):
         """`advance` by `lsan_mj.kernel` (the same arithmetic, one object at a time)."""
         crossed = self._call(_kernel.advance, float(t0), float(t1), float(t_end))
@@ -255,14 +289,29 @@ class Stepper:
                                 float(t_stop), float(t_end), time_eps)
         return (p, *self._masks()) if crossed else (p, None, None)
 
+    def advance_periods(self, k0: int, k1: int, period: float, dt: float, pieces: int,
+                        time_eps: float, arrivals: ArrivalTracker,
+                        rec_x: np.ndarray | None, rec_v: np.ndarray | None) -> int:
+        """The compiled path only: `advance_pieces` over whole control periods ``k0..`` in
+        one call, up to the first control instant after a period in which some run's
+        object changed cell (``crossed``: the law looks again), or instant ``k1``
+        (`lsan_mj.kernel.advance_periods`); returns the instant reached. Entries into the
+        reference cell are booked in ``arrivals`` (as `lsan_mj.analytic` books those of
+        `advance`), positions and velocities at the instants passed go to ``rec_x``,
+        ``rec_v (B, T, N, 2)`` unless None."""
+        record = rec_x is not None
+        if not record:
+            rec_x = rec_v = _NO_RECORD
+        return self._call(_kernel.advance_periods, k0, k1, float(period), float(dt), pieces,
+                          time_eps, rec_x, rec_v, record, arrivals.inside,
+                          arrivals.last_entry, arrivals.first_all_inside)
+
     def _call(self, fn, *times):
         """``fn`` (`lsan_mj.kernel`) on the packed state; counts its events."""
         counts = self._counts
         counts[:2] = 0
-        if self._p is None or self._p_exit is not self.exit:
-            self._p, self._p_exit = self._params(), self.exit
         out = fn(self._f, self._i, self._c, self.stale, self.crossed, self.open,
-                 self.valley, self._p, counts, *times, self._coulomb)
+                 self.valley, self._constants(), counts, *times, self._coulomb)
         self.events += int(counts[0])
         self.overflows += int(counts[1])
         return out
@@ -359,4 +408,5 @@ class Stepper:
 
 
 _NO_VALLEY = np.zeros((1, 2, 2), bool)  # the viscous model has no footprint bands
+_NO_RECORD = np.zeros((1, 1, 1, 2))  # `advance_periods` without a record
 _any = np.logical_or.reduce  # ndarray.any without its Python-level wrapper (hot loop)

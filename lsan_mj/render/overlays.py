@@ -19,6 +19,7 @@ from lsan_mj.render.scene import (
     OBJECT_RGBA,
     PARKED_RGBA,
     REFERENCE_RGBA,
+    SKY_RGB,
     TRAIL_RGBA,
     Scene,
 )
@@ -46,7 +47,9 @@ class Renderer:
         high = config.quality == "high" or (config.quality == "auto" and not info.software)
         m.vis.quality.offsamples = 4 if high else 0
         m.light_castshadow[:] = 1 if high else 0
-        m.vis.quality.shadowsize = 4096
+        # Fast: no shadow map at all (a 4096^2 depth texture, unused without shadows, took
+        # 0.15 of the renderer's 0.6 s start on llvmpipe).
+        m.vis.quality.shadowsize = 4096 if high else 0
         if not high:
             # Coarser cylinders and spheres (MuJoCo's default 28 slices x 16 stacks): the
             # 2 (n+1)(m+1) rods under the panels cost half a frame on llvmpipe.
@@ -54,6 +57,13 @@ class Renderer:
             m.vis.quality.numstacks = 8
         self.gl = info
         self._r = mujoco.Renderer(m, config.height, config.width, max_geom=20000)
+        # Fast: a flat sky, one opaque box behind the scene (`_backdrop`), for the skybox,
+        # whose cube-map texturing of the background cost about a third of the GL draw on
+        # llvmpipe (S(5,6), 640x480, one run: 29.7 ms with it, 20.8 with the backdrop).
+        self._flat_sky = not high
+        self._sky: tuple | None = None  # the backdrop geom's (size, pos, mat, rgba)
+        if self._flat_sky:
+            self._r.scene.flags[mujoco.mjtRndFlag.mjRND_SKYBOX] = 0
         self.camera = rig_camera(scene.scenario, config.camera,
                                  aspect=config.width / config.height, fovy=m.vis.global_.fovy,
                                  bounds=scene.bounds())
@@ -94,6 +104,8 @@ class Renderer:
         r = self._r
         r.update_scene(sc.data, camera=self.camera, scene_option=self._option)
         mscene = r.scene
+        if self._flat_sky:
+            self._backdrop(mscene)
         self._reference_patch(mscene)
         xyz = sc.object_positions()
         if self.config.trail > 0:
@@ -119,6 +131,37 @@ class Renderer:
         mscene.ngeom += 1
         return g
 
+    def _backdrop(self, mscene) -> None:
+        """The flat sky: a box across the whole view at half the far plane's distance,
+        facing the camera, drawn opaque (once, behind everything). Lit as any geom: its
+        colour is ``rgba (emission + light)``, ``light`` the scene's lights on its face
+        (fixed-function GL: each light's ambient plus diffuse times the cosine; specular
+        off), so ``rgba = SKY_RGB / (1 + light)`` with emission 1 shows `SKY_RGB`."""
+        if self._sky is None:  # the camera and the lights are fixed for a renderer
+            cam = mscene.camera[0]
+            pos, fwd, up = (np.asarray(v, float) for v in (cam.pos, cam.forward, cam.up))
+            dist = 0.5 * cam.frustum_far
+            half_h = dist * max(abs(cam.frustum_top), abs(cam.frustum_bottom)) / cam.frustum_near
+            half_w = half_h * self.config.width / self.config.height + dist * abs(
+                cam.frustum_center) / cam.frustum_near
+            light = np.zeros(3)
+            for k in range(mscene.nlight):
+                li = mscene.lights[k]
+                # The face's normal is -fwd; a light shines along its dir.
+                light += np.asarray(li.ambient) + np.asarray(li.diffuse) * max(
+                    0.0, float(fwd @ np.asarray(li.dir)))
+            rgba = np.array([*(np.array(SKY_RGB) / (1.0 + light)), 1.0], np.float32)
+            # A right-handed frame whose +z face looks back at the camera.
+            mat = np.column_stack([np.cross(fwd, up), up, -fwd]).ravel()
+            self._sky = (np.array([1.2 * half_w, 1.2 * half_h, 1e-3 * dist]),
+                         pos + dist * fwd, mat, rgba)
+        g = self._add(mscene)
+        if g is None:
+            return
+        mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_BOX, *self._sky)
+        g.emission = 1.0
+        g.specular = 0.0
+
     def _reference_patch(self, mscene) -> None:
         sc = self.scene
         d = sc.data
@@ -136,6 +179,12 @@ class Renderer:
         g.emission = 0.4
 
     def _trails(self, mscene, t: float, xy: np.ndarray) -> None:
+        """Each object's path over the last ``config.trail`` seconds: translucent lines
+        lifted over the surface, `TRAIL_RGBA` at the newest end, clear at the oldest.
+
+        Kept as MuJoCo's translucent lines (drawn over the reference patch): measured on
+        llvmpipe, opaque boxes in colours blended in advance (as the ghosts') drew no
+        faster, and showed under the reference patch's green."""
         sc, cfg = self.scene, self.config
         spacing = max(TRAIL_SPACING * self._size, TRAIL_MIN_SPACING * max(sc.layout.extent))
         width = max(1.5, cfg.height / 240.0)
@@ -150,55 +199,59 @@ class Renderer:
                 pts.append((t, float(p[0]), float(p[1])))
             while pts and (len(pts) > TRAIL_MAX_POINTS or pts[0][0] < t - cfg.trail):
                 pts.pop(0)
-        all_pts = [np.array([(x, y) for _, x, y in pts] + ([tuple(xy[k])] if on[k] else []))
-                   for k, pts in enumerate(self._trail)]
-        all_pts = [a for a in all_pts if len(a) > 1]
-        if not all_pts:
+        # Each path's points (time, x, y), the object's place now last: segments between
+        # consecutive points of one path, faded by their older end's age.
+        paths = [pts + ([(t, float(xy[k][0]), float(xy[k][1]))] if on[k] else [])
+                 for k, pts in enumerate(self._trail)]
+        segments = [(p[i], p[i + 1]) for p in paths for i in range(len(p) - 1)]
+        if not segments:
             return
-        counts = [len(a) for a in all_pts]
-        flat = np.concatenate(all_pts)
+        ends = np.array(segments)  # (S, 2, 3): (time, x, y) of both ends
+        fade = np.maximum(0.0, 1.0 - (t - ends[:, 0, 0]) / cfg.trail)
+        flat = ends[:, :, 1:].reshape(-1, 2)
         z, _, _ = sc.surface_height(flat)
-        flat3 = np.column_stack([flat, z + lift])
-        # Each segment's age (its older end's), for the fade: full colour now, clear at
-        # cfg.trail seconds old.
-        ages = [np.array([t - s for s, _, _ in pts] + ([0.0] if on[k] else []))
-                for k, pts in enumerate(self._trail)]
-        ages = [a for a in ages if len(a) > 1]
+        pts3 = np.column_stack([flat, z + lift]).reshape(-1, 2, 3)
+        rgba = np.zeros((len(ends), 4), np.float32)
+        rgba[:] = TRAIL_RGBA
+        rgba[:, 3] *= fade
+        # A zero-length connector has no frame (NaNs).
+        keep = np.abs(pts3[:, 1, :2] - pts3[:, 0, :2]).sum(1) >= 1e-9
         line = mujoco.mjtGeom.mjGEOM_LINE
         zero3, eye = np.zeros(3), np.eye(3).ravel()
-        start = 0
-        for c, age in zip(counts, ages, strict=True):
-            seg = flat3[start:start + c]
-            start += c
-            for a, b, old in zip(seg[:-1], seg[1:], age[:-1], strict=True):
-                fade = max(0.0, 1.0 - old / cfg.trail)
-                rgba = np.array([*TRAIL_RGBA[:3], TRAIL_RGBA[3] * fade], np.float32)
-                if abs(b[0] - a[0]) + abs(b[1] - a[1]) < 1e-9:
-                    continue  # a zero-length connector has no frame (NaNs)
-                g = self._add(mscene)
-                if g is None:
-                    return
-                # mjv_connector sets type, size, pos and mat only: initialise the rest
-                # (a geom slot left from an earlier frame holds stale material ids).
-                mujoco.mjv_initGeom(g, line, zero3, zero3, eye, rgba)
-                mujoco.mjv_connector(g, line, width, a, b)
+        for (a, b), c in zip(pts3[keep], rgba[keep], strict=True):
+            g = self._add(mscene)
+            if g is None:
+                return
+            # mjv_connector sets type, size, pos and mat only: initialise the rest
+            # (a geom slot left from an earlier frame holds stale material ids).
+            mujoco.mjv_initGeom(g, line, zero3, zero3, eye, c)
+            mujoco.mjv_connector(g, line, width, a, b)
 
     def _ghosts(self, mscene, xy: np.ndarray) -> None:
         """Discs flat on the surface, under the objects: an object on its prediction
-        shows as the object in a blue ring; the object is never hidden."""
+        shows as the object in a blue ring; the object is never hidden.
+
+        `GHOST_RGBA` over the panel, blended in advance: each disc is drawn opaque in
+        the colour that MuJoCo's translucent disc made over its panel (translucent geoms
+        are drawn twice, so alpha a covers 1 - (1 - a)^2; the disc lies flat on the panel,
+        so both are lit alike and blending before or after the lighting is the same).
+        One opaque draw instead of two blended ones (llvmpipe, S(5,6) at 640x480, one
+        process: 25.6 ms a frame against 27.9 with the 20 translucent discs)."""
         sc = self.scene
         live = np.isfinite(xy).all(-1)  # delivered through the exit: no ghost
-        pts, rot = sc.surface_frame(np.nan_to_num(xy))
+        pts, rot, shade = sc.surface_frame(np.nan_to_num(xy))
         r = GHOST_SCALE * self._size
         h = 0.02 * self._size
         size = np.array([r, h, 0.0])  # a cylinder's radius, half-height
-        rgba = np.array(GHOST_RGBA, np.float32)
-        for p, rk in zip(pts[live], rot[live], strict=True):
+        cover = 1.0 - (1.0 - GHOST_RGBA[3]) ** 2
+        rgb = cover * np.array(GHOST_RGBA[:3]) + (1.0 - cover) * shade
+        rgba = np.column_stack([rgb, np.ones(len(rgb))]).astype(np.float32)
+        for p, rk, c in zip(pts[live], rot[live], rgba[live], strict=True):
             g = self._add(mscene)
             if g is None:
                 return
             mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_CYLINDER, size,
-                                p + rk[:, 2] * (2 * h), rk.ravel(), rgba)
+                                p + rk[:, 2] * (2 * h), rk.ravel(), c)
 
 
 def _box(draw, xy, *, radius: int, fill) -> None:
@@ -214,33 +267,54 @@ class _TextLayer:
 
     def __init__(self, width: int, height: int):
         import matplotlib
-        from PIL import ImageFont
+        from PIL import Image, ImageDraw, ImageFont
 
         font_dir = Path(matplotlib.get_data_path()) / "fonts" / "ttf"
         self.scale = s = height / 480.0
         self.big = ImageFont.truetype(str(font_dir / "DejaVuSans-Bold.ttf"), max(9, round(20 * s)))
         self.small = ImageFont.truetype(str(font_dir / _FONT), max(8, round(13 * s)))
         self.width, self.height = width, height
+        self._measure = ImageDraw.Draw(Image.new("RGB", (1, 1)))  # text sizes only
+        self._boxes: dict[int, tuple] = {}  # the time's box, by the text's length
 
     def burn(self, frame: np.ndarray, t: float, renderer: Renderer, ghosts_shown: bool
              ) -> np.ndarray:
+        """A copy of ``frame`` with the text in; only the pieces' rectangles are touched
+        (each drawn on its crop: the same pixels as drawn on the whole frame, without
+        converting the whole frame to an image and back)."""
         from PIL import Image, ImageDraw
 
-        img = Image.fromarray(frame)
+        out = np.array(frame)
         # The label and the legend, drawn once; pasted where they are only (elsewhere the
-        # layer is clear: the frame's pixels unchanged), a tenth of the frame.
-        for piece, corner in self._static(renderer, ghosts_shown):
-            img.paste(piece, corner, piece)
-        draw = ImageDraw.Draw(img, "RGBA")
+        # layer is clear: the frame's pixels unchanged).
+        for piece, (x, y) in self._static(renderer, ghosts_shown):
+            region = out[y:y + piece.height, x:x + piece.width]
+            img = Image.fromarray(region)
+            img.paste(piece, (0, 0), piece)
+            region[:] = np.asarray(img)
         pad = round(8 * self.scale)
         text = f"t = {t:7.2f} s"
         if renderer.config.speed != 1:
             text += f"   (x{renderer.config.speed:g})"
-        box = draw.textbbox((pad, pad), text, font=self.big)
-        _box(draw, (box[0] - pad // 2, box[1] - pad // 2, box[2] + pad // 2,
-                                box[3] + pad // 2), radius=pad // 2, fill=(255, 255, 255, 200))
-        draw.text((pad, pad), text, font=self.big, fill=(20, 20, 30, 255))
-        return np.asarray(img)
+        # The box of the widest text of this length (every digit an 8): one size for the
+        # whole film, measured once (measuring each frame's text cost as much as drawing it).
+        box = self._boxes.get(len(text))
+        if box is None:
+            widest = "".join("8" if c.isdigit() else c for c in text)
+            box = self._boxes[len(text)] = self._measure.textbbox((pad, pad), widest,
+                                                                   font=self.big)
+        x0, y0 = max(0, box[0] - pad // 2), max(0, box[1] - pad // 2)
+        x1, y1 = min(self.width, box[2] + pad // 2 + 1), min(self.height, box[3] + pad // 2 + 1)
+        if x1 <= x0 or y1 <= y0:
+            return out
+        region = out[y0:y1, x0:x1]
+        img = Image.fromarray(region)
+        draw = ImageDraw.Draw(img, "RGBA")
+        _box(draw, (box[0] - pad // 2 - x0, box[1] - pad // 2 - y0, box[2] + pad // 2 - x0,
+                    box[3] + pad // 2 - y0), radius=pad // 2, fill=(255, 255, 255, 200))
+        draw.text((pad - x0, pad - y0), text, font=self.big, fill=(20, 20, 30, 255))
+        region[:] = np.asarray(img)
+        return out
 
     def _static(self, renderer: Renderer, ghosts_shown: bool) -> list:
         """The engine label (top right) and the legend (bottom left): ``[(RGBA image,

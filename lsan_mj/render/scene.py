@@ -23,6 +23,9 @@ TRAIL_RGBA = (0.75, 0.15, 0.55, 0.9)  # magenta polylines (alpha at their newest
 EXIT_RGBA = (1.0, 0.55, 0.0, 1.0)  # the exit chute: orange, apart from the green cell
 PARKED_RGBA = (0.45, 0.35, 0.65, 1.0)  # delivered objects, parked beyond the chute: violet
 PANEL_SHADES = ((0.86, 0.86, 0.82), (0.76, 0.78, 0.80))  # checkerboard of the cells
+# The fast quality's flat sky (RGB, 0..1): the mean of the gradient skybox (`_decorate`)
+# over the background of the three-quarter view's frames (sampled, S(5,6), 640x480).
+SKY_RGB = (0.72, 0.78, 0.855)
 GHOST_SCALE = 1.6  # ghost disc radius / object radius: a blue ring where both coincide
 PARK_SPACING = 2.5  # parked objects' spacing, object sizes
 
@@ -34,6 +37,9 @@ class Pose(NamedTuple):
     """The visual copy's ``(nq,)`` joint positions (objects lifted and parked)."""
     parked: np.ndarray
     """``(N,)`` bool: object delivered, shown parked beyond the exit chute."""
+    heights: np.ndarray | None = None
+    """``(A,)`` tip heights, m, of a kinematic surface (its qpos holds no tips); None: in
+    ``qpos``."""
 
 
 class Scene:
@@ -76,12 +82,14 @@ class Scene:
         self.addresses = adr = Addresses(m, lay, n)
         self._acts = lay.actuators
         self._cells = lay.cells
-        self._tip_q, self._tip_body = adr.slide_qpos, adr.tip_bodies
-        # The kinematic surface's panels are mocap bodies posed from the tips
-        # (`lsan_mj.twin.model.KinematicSurface`); the mechanism's sit on hinges and shoes.
-        self._surface = (model_builder.KinematicSurface(m, lay)
+        self._tip_body = adr.tip_bodies
+        # The kinematic surface's tips and panels are mocap bodies posed from the tips'
+        # heights (`lsan_mj.twin.model.KinematicSurface`); the mechanism's tips sit on
+        # slides, its panels on hinges and shoes.
+        self._surface = (model_builder.KinematicSurface(m, scenario)
                          if model_builder.is_kinematic(scenario) else None)
         if self._surface is None:
+            self._tip_q = adr.slide_qpos
             self._pitch_q, self._roll_q = adr.pitch_qpos, adr.roll_qpos
             self._shoe_q = adr.shoe_qpos
         self._obj_q, self._spin_q = adr.object_qpos, adr.object_spin_qpos
@@ -104,8 +112,9 @@ class Scene:
         if chute >= 0:
             m.mat_rgba[chute] = EXIT_RGBA
         self._tray = _tray(scenario, scenario.objects.size * object_scale, self.rest * object_scale)
-        self._panel_of = {tuple(c): b for c, b in zip(lay.cells, adr.panel_bodies,
-                                                      strict=True)}
+        # Each cell's panel body, by (i, j) (-1: no cell there).
+        self._panel_of = np.full((lay.n, lay.m), -1)
+        self._panel_of[lay.cells[:, 0], lay.cells[:, 1]] = adr.panel_bodies
         self._update()
 
     # -- poses ---------------------------------------------------------------------------
@@ -117,17 +126,20 @@ class Scene:
             raise ValueError("the twin's model and the visual copy have different joints "
                              f"(nq {model.nq} vs {self.model.nq}); cannot copy its state")
 
-    def set_qpos(self, qpos: np.ndarray) -> None:
-        """Pose the scene from the twin's ``qpos`` (same model joints; `check_compatible`)."""
-        self.show(self.pose_from_qpos(qpos))
+    def set_qpos(self, qpos: np.ndarray, heights: np.ndarray | None = None) -> None:
+        """Pose the scene from the twin's ``qpos`` (same model joints; `check_compatible`)
+        and, for a kinematic surface, its tips' ``heights`` (`pose_from_qpos`)."""
+        self.show(self.pose_from_qpos(qpos, heights))
 
     def set_state(self, heights: np.ndarray, positions: np.ndarray) -> None:
         """Pose the scene from the paper's kinematics (`pose_from_state`)."""
         self.show(self.pose_from_state(heights, positions))
 
-    def pose_from_qpos(self, qpos: np.ndarray) -> Pose:
+    def pose_from_qpos(self, qpos: np.ndarray, heights: np.ndarray | None = None) -> Pose:
         """The pose of the twin's ``qpos``: objects lifted by the display scale, the parked
         ones (the twin parks them under the surface) in their places beyond the chute.
+        ``heights``: ``(A,)`` the tips' heights (m) of a kinematic surface, whose qpos
+        holds none (`lsan_mj.twin.environment.TwinPhysics.surface`); unused otherwise.
 
         Reads nothing the scene shows (only what is fixed at construction), so another
         thread may compute poses while frames are drawn (`lsan_mj.render.pipeline`).
@@ -137,7 +149,11 @@ class Scene:
             q[self._obj_q + 2] += self._lift
         parked = q[self._obj_q + 2] < -1.5 * self.layout.stroke
         self._park(q, parked)
-        return Pose(q, parked)
+        if self._surface is None:
+            return Pose(q, parked)
+        if heights is None:
+            raise ValueError("a kinematic surface's qpos holds no tips: pass their heights")
+        return Pose(q, parked, np.array(heights, float))
 
     def pose_from_state(self, heights: np.ndarray, positions: np.ndarray) -> Pose:
         """The pose of the paper's kinematics (thread-safe as `pose_from_qpos`).
@@ -151,7 +167,9 @@ class Scene:
         q = self._home.copy()
         w, l_ = self.cell_size
         h = np.asarray(heights, float)
-        q[self._tip_q] = h[self._acts[:, 0], self._acts[:, 1]]
+        tips = h[self._acts[:, 0], self._acts[:, 1]]
+        if self._surface is None:
+            q[self._tip_q] = tips
         ci, cj = self._cells[:, 0], self._cells[:, 1]
         theta, phi = (a[ci, cj] for a in kinematics.cell_angles(h, self.cell_size))
         rot = kinematics.rotation(theta, phi)  # (C, 3, 3) cell -> world
@@ -186,14 +204,15 @@ class Scene:
             q[adr[:, None] + np.arange(3, 7)] = quat
             q[self._spin_q[:, None] + np.arange(4)] = [1.0, 0.0, 0.0, 0.0]
             self._park(q, gone)
-        return Pose(q, gone)
+        return Pose(q, gone, None if self._surface is None else tips)
 
     def show(self, pose: Pose) -> None:
         """Pose the scene: its ``qpos``, the parked objects coloured `PARKED_RGBA`, the
         others `OBJECT_RGBA`."""
         m = self.model
         self.data.qpos[:] = pose.qpos
-        if self._surface is not None:  # mocap panels from the tips (kinematic surface)
+        if self._surface is not None:  # mocap tips and panels (kinematic surface)
+            self.data.userdata[self._surface.height_adr] = pose.heights
             self._surface.pose(self.data)
         m.geom_rgba[self._obj_geoms] = OBJECT_RGBA
         if self._tray is not None and pose.parked.any():
@@ -235,14 +254,18 @@ class Scene:
             z[ok] = kinematics.height_at(h, ij[ok], xy[ok], lay.cell_size)
         return z, ij, ok
 
-    def surface_frame(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(points (P, 3), rotations (P, 3, 3))``: the surface point under each of
-        ``xy`` ``(P, 2)`` and its cell's orientation (identity off the cells)."""
+    def surface_frame(self, xy: np.ndarray
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``(points (P, 3), rotations (P, 3, 3), shades (P, 3))``: the surface point under
+        each of ``xy`` ``(P, 2)``, its cell's orientation and its panel's RGB
+        (`PANEL_SHADES` by ``(i + j) % 2``; identity and the shades' mean off the cells)."""
         z, ij, ok = self.surface_height(xy)
         rot = np.tile(np.eye(3), (len(z), 1, 1))
-        for k in np.flatnonzero(ok):
-            rot[k] = self.data.xmat[self._panel_of[tuple(ij[k])]].reshape(3, 3)
-        return np.column_stack([np.asarray(xy, float), z]), rot
+        shade = np.tile(np.mean(PANEL_SHADES, axis=0), (len(z), 1))
+        i, j = ij[ok, 0], ij[ok, 1]
+        rot[ok] = self.data.xmat[self._panel_of[i, j]].reshape(-1, 3, 3)
+        shade[ok] = np.asarray(PANEL_SHADES)[(i + j) % 2]
+        return np.column_stack([np.asarray(xy, float), z]), rot, shade
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """World box ``(lo (3,), hi (3,))`` around everything but the objects on the
@@ -351,7 +374,7 @@ def _shade_panels(m: mujoco.MjModel, adr: Addresses) -> None:
     mechanism = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, first) >= 0
     shoes = adr.shoe_bodies if mechanism else np.zeros((len(adr.layout.cells), 0), int)
     for (i, j), panel, corners in zip(adr.layout.cells, adr.panel_bodies, shoes, strict=True):
-        shade = (*PANEL_SHADES[(i + j) % 2], 1.0)
+        shade = (*PANEL_SHADES[(i + j) % 2], 1.0)  # as `Scene.surface_frame`
         for b in (panel, *corners):
             for g in range(m.body_geomadr[b], m.body_geomadr[b] + m.body_geomnum[b]):
                 if m.geom_group[g] == 2:

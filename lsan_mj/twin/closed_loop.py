@@ -73,6 +73,7 @@ class _Monitor:
             warned = self._warnings if log.warned == good else np.zeros(0)
             raise _Diverged(step_fault(warned, log.xy[good], self.t_ok + self.dt))
 
+
 def step_fault(warnings: np.ndarray, xy: np.ndarray, t_end: float) -> str | None:
     """Why a physics step ending at ``t_end`` (s) diverged, or None: any MuJoCo warning
     (``warnings``: the counts by `mujoco.mjtWarning`) or a non-finite object position
