@@ -9,7 +9,8 @@ ArrivalTracker`, updated as ``lsan run`` updates it), ``delivered`` and ``lost``
 bool), and ``qpos`` / ``grid`` for the renderer.
 
 * `TwinEngine`: the MuJoCo twin's `dm_env` environment (`lsan_mj.twin.make_environment`),
-  arrivals tracked at every physics step as `lsan_mj.twin.run` tracks them;
+  arrivals tracked at every physics step as `lsan_mj.twin.run` tracks them (from the
+  control step's `lsan_mj.twin.environment.StepLog`);
 * `AnalyticEngine`: the paper's model integrated exactly (`lsan_mj.hw.plant.AnalyticPlant`),
   the actuators' first-order lag or rate limit in closed form, the tracker's frames taken
   at its sample instants (as `lsan_mj.analytic.simulate` takes them).
@@ -51,14 +52,15 @@ class TwinEngine:
     def reset(self, seed: int | None, start: np.ndarray | None = None) -> None:
         task, s = self.task, self.scenario
         task.tracker = Tracker(_seeded(s.tracker, seed), period=s.controller.period)
-        task.on_substep = None
+        task.on_steps = None
         self._ts = self._env.reset()
         if start is not None:
             self._place(start)
         self.arrivals = ArrivalTracker(s.layout, s.reference, (1, s.n_objects))
         self.arrivals.observe(self.time, task.object_xyz(self.physics)[None, :, :2])
-        # Every physics step, as `lsan_mj.twin.run` does: same arrival times.
-        task.on_substep = lambda t, xy: self.arrivals.observe(t, xy[None])
+        # Every physics step, as `lsan_mj.twin.run` does (a control step's as one block,
+        # `lsan_mj.twin.environment.StepLog`): same arrival times.
+        task.on_steps = lambda log: self.arrivals.observe_steps(log.time, log.xy[:, None])
 
     def _place(self, start: np.ndarray) -> None:
         """Move the objects to ``start`` ``(N, 2)`` m on the reset model (no rebuild).

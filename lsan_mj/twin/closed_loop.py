@@ -3,7 +3,8 @@
 `run` drives the same controller code as the analytic engine (`lsan_mj.laws.prepare`)
 closed loop (a batch of one) and
 returns the foundation's result schema plus the twin's own figures. Arrival times are
-tracked at every physics step, so their resolution is the physics timestep; the
+tracked at every physics step (sampled per control step as one block,
+`lsan_mj.twin.environment.StepLog`), so their resolution is the physics timestep; the
 `Trajectory` is sampled at control instants. A divergence (a non-finite state or any
 MuJoCo warning) raises `TwinDivergence`, which carries the partial trajectory and summary.
 """
@@ -39,7 +40,7 @@ the panels no longer sit on their tips: the timestep is too long for the mechani
 
 
 class _Monitor:
-    """Per-physics-step bookkeeping of `run`: arrivals, peaks, divergence."""
+    """The bookkeeping of `run` at physics-step resolution: arrivals, peaks, divergence."""
 
     def __init__(self, scenario: Scenario, task: ConveyorTask, physics: TwinPhysics):
         from lsan_mj.metrics import ArrivalTracker
@@ -55,9 +56,8 @@ class _Monitor:
         """Time of the last physics step that passed the checks, s."""
 
     def steps(self, log) -> None:
-        """The checks and samples of one control step's physics steps (`StepLog`), as
-        `__call__` at each of them: the steps before a divergence are recorded, then it
-        raises."""
+        """The checks and samples of a block of physics steps (`StepLog`), as if taken
+        after each of them: the steps before a divergence are recorded, then it raises."""
         t, xy = log.time, log.xy
         bad = ~np.isfinite(xy).all(axis=(1, 2))
         good = int(bad.argmax()) if bad.any() else log.k  # steps that pass the checks
@@ -69,27 +69,9 @@ class _Monitor:
                                   float(np.abs(log.force[:good]).max(initial=0.0)))
             self.peak_residual = max(self.peak_residual, float(log.residual[:good].max()))
             self.t_ok = float(t[good - 1])
-        if good < log.k:  # a warning at that step comes first, as in `__call__`
+        if good < log.k:  # a warning at that step comes first
             warned = self._warnings if log.warned == good else np.zeros(0)
             raise _Diverged(step_fault(warned, log.xy[good], self.t_ok + self.dt))
-
-    def __call__(self, t: float, xy: np.ndarray) -> None:
-        d = self.physics.data
-        fault = step_fault(self._warnings, xy, self.t_ok + self.dt)
-        if fault is not None:
-            raise _Diverged(fault)
-        self.t_ok = float(t)
-        self.arrivals.observe(t, xy[None])
-        f = np.abs(self.task.actuator_force(self.physics)).max(initial=0.0)
-        if f > self.peak_force:
-            self.peak_force = float(f)
-        # Equality constraints come first among the efc rows, d.ne of them (MuJoCo docs,
-        # "Constraint model"); efc_pos of a connect constraint is its violation in metres.
-        ne = d.ne
-        if ne:
-            r = np.abs(d.efc_pos[:ne]).max()
-            if r > self.peak_residual:
-                self.peak_residual = float(r)
 
 
 def step_fault(warnings: np.ndarray, xy: np.ndarray, t_end: float) -> str | None:
@@ -268,6 +250,33 @@ class _ClosedLoop:
         self.airborne = _Airborne(scenario.n_objects)
         self.rec: dict[str, list[np.ndarray]] = {k: [] for k in _RECORDED}
         self.grid = np.zeros((scenario.layout.n + 1, scenario.layout.m + 1))
+        # dm_control's step count and limit (`control.Environment`: time_limit over the
+        # control timestep), kept here: `step` takes a control step without its wrapper.
+        self.n_sub = n_sub_steps(scenario)
+        self.step_count = 0
+        self.step_limit = ((self.physics.end_time - scenario.twin.timestep / 2)
+                           / self.env.control_timestep())
+
+    def step(self, action: np.ndarray) -> dm_env.TimeStep:
+        """One control step, as `control.Environment.step` takes it but for the reward
+        (the fraction inside, which no result reads): the action, the physics steps
+        (one `ConveyorTask._steps` block), then `instant`."""
+        self.task.before_step(action, self.physics)
+        self.physics.step(self.n_sub)
+        return self.instant()
+
+    def instant(self) -> dm_env.TimeStep:
+        """The control instant after a control step's physics steps: losses, the
+        observation, the end (the duration, or every object lost) as `dm_env` marks it
+        (`lsan_mj.twin.batch_loop` steps the physics itself and calls this)."""
+        task, physics = self.task, self.physics
+        task.after_step(physics)
+        obs = task.get_observation(physics)
+        self.step_count += 1
+        over = (self.step_count >= self.step_limit
+                or task.get_termination(physics) is not None)
+        return dm_env.TimeStep(dm_env.StepType.LAST if over else dm_env.StepType.MID,
+                               None, None, obs)
 
     def record(self, ts: dm_env.TimeStep) -> np.ndarray:
         """The law at one control instant, and the samples: the action to step with."""
@@ -282,16 +291,16 @@ class _ClosedLoop:
         obs = ts.observation["positions"]
         h = self.grid.copy()
         h[layout.actuator_mask] = ts.observation["heights"]
-        rec["time"].append(physics.data.time)
-        rec["positions"].append(np.where((task.delivered | ~task.spawned)[:, None], np.nan,
-                                         task.object_xyz(physics)[:, :2]))
-        rec["velocities"].append(task.object_velocity(physics).copy())
+        t = float(physics.data.time)
+        out = task.delivered | ~task.spawned  # out of play: NaN; not yet fed: no fault
+        xy = task.object_xyz(physics)[:, :2]  # a copy (fancy indexing)
+        rec["time"].append(t)
+        rec["positions"].append(np.where(out[:, None], np.nan, xy) if out.any() else xy)
+        rec["velocities"].append(task.object_velocity(physics))  # a copy too
         rec["observed"].append(obs)
         rec["commands"].append(cmd)
         rec["heights"].append(h)
-        self.airborne.update(float(physics.data.time), task.on_surface(physics),
-                             task.lost_ever,
-                             task.delivered | ~task.spawned)  # not yet fed: no fault either
+        self.airborne.update(t, task.on_surface(physics), task.lost_ever, out)
         return cmd[layout.actuator_mask]
 
     def results(self, error: str | None, *, creep: bool = True):
@@ -362,23 +371,16 @@ class _ClosedLoop:
         ts = env.reset()
         monitor = self.monitor = _Monitor(scenario, task, physics)
         monitor.arrivals.observe(physics.data.time, task.object_xyz(physics)[None, :, :2])
-        task.on_substep = monitor  # where exits or the feed need every physics step
-        task.on_steps = monitor.steps  # elsewhere, once per control step
+        task.on_steps = monitor.steps
         if observer is not None:
-            task.on_steps = None
             observer(physics, float(physics.data.time))
-
-            def on_substep(t: float, xy: np.ndarray) -> None:
-                monitor(t, xy)
-                observer(physics, float(t))
-
-            task.on_substep = on_substep
+            task.observer = observer
         steps_per_report = max(1, round(1.0 / scenario.controller.period))
         step = 0
         try:
             action = self.record(ts)
             while True:
-                ts = env.step(action)
+                ts = self.step(action)
                 step += 1
                 if ts.last():
                     self.record(ts)
@@ -405,7 +407,7 @@ class _ClosedLoop:
             raise Interrupted(message, time=float(rec["time"][-1]), trajectory=traj,
                               summary=summary) from None
         finally:
-            task.on_substep = task.on_steps = None
+            task.on_steps = task.observer = None
         if progress is not None:
             progress(float(physics.data.time))
         traj, summary = self.results(None)
