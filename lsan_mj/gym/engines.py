@@ -10,7 +10,7 @@ bool), and ``qpos`` / ``grid`` for the renderer.
 
 * `TwinEngine`: the MuJoCo twin's `dm_env` environment (`lsan_mj.twin.make_environment`),
   arrivals tracked at every physics step as `lsan_mj.twin.run` tracks them (from the
-  control step's `lsan_mj.twin.environment.StepLog`);
+  control step's `lsan_mj.twin.steplog.StepLog`);
 * `AnalyticEngine`: the paper's model integrated exactly (`lsan_mj.hw.plant.AnalyticPlant`),
   the actuators' first-order lag or rate limit in closed form, the tracker's frames taken
   at its sample instants (as `lsan_mj.analytic.simulate` takes them).
@@ -59,7 +59,7 @@ class TwinEngine:
         self.arrivals = ArrivalTracker(s.layout, s.reference, (1, s.n_objects))
         self.arrivals.observe(self.time, task.object_xyz(self.physics)[None, :, :2])
         # Every physics step, as `lsan_mj.twin.run` does (a control step's as one block,
-        # `lsan_mj.twin.environment.StepLog`): same arrival times.
+        # `lsan_mj.twin.steplog.StepLog`): same arrival times.
         task.on_steps = lambda log: self.arrivals.observe_steps(log.time, log.xy[:, None])
 
     def _place(self, start: np.ndarray) -> None:

@@ -4,7 +4,7 @@
 closed loop (a batch of one) and
 returns the foundation's result schema plus the twin's own figures. Arrival times are
 tracked at every physics step (sampled per control step as one block,
-`lsan_mj.twin.environment.StepLog`), so their resolution is the physics timestep; the
+`lsan_mj.twin.steplog.StepLog`), so their resolution is the physics timestep; the
 `Trajectory` is sampled at control instants. A divergence (a non-finite state or any
 MuJoCo warning) raises `TwinDivergence`, which carries the partial trajectory and summary.
 """
