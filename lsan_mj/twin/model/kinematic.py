@@ -83,12 +83,19 @@ def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, 
         _plates(panel, pp, w, l_, i, j, vis, col, all_corners=True)
 
 
-def tilt_quaternion(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+def tilt_quaternion(theta: np.ndarray, phi: np.ndarray, out: np.ndarray | None = None
+                    ) -> np.ndarray:
     """``(..., 4)`` unit quaternion (w, x, y, z) of ``R = Ry(theta) Rx(phi)``
-    (`kinematics.rotation`): the product of the half-angle quaternions about y and x."""
+    (`kinematics.rotation`): the product of the half-angle quaternions about y and x
+    (into ``out`` where given)."""
     ct, st = np.cos(0.5 * theta), np.sin(0.5 * theta)
     cp, sp = np.cos(0.5 * phi), np.sin(0.5 * phi)
-    return np.stack([ct * cp, ct * sp, st * cp, -st * sp], -1)
+    q = np.empty(np.shape(theta) + (4,)) if out is None else out
+    np.multiply(ct, cp, out=q[..., 0])
+    np.multiply(ct, sp, out=q[..., 1])
+    np.multiply(st, cp, out=q[..., 2])
+    np.multiply(-st, sp, out=q[..., 3])
+    return q
 
 
 _NEXT, _PREV = np.array([1, 2, 0]), np.array([2, 0, 1])  # cyclic axes of a cross product
@@ -181,13 +188,14 @@ class KinematicSurface:
         # acceleration (rad/s^2), world frame.
         c = len(body)
         self._origin = np.zeros((c, k, 3))
-        self._vz = np.zeros((c, k))
-        self._az = np.zeros((c, k))
-        self._w = np.zeros((c, 3))
-        self._alpha = np.zeros((c, 3))
+        self._wa = np.zeros((2, c, 3))
+        self._w, self._alpha = self._wa  # views
+        self._vaz = np.zeros((2, c * k))
+        self._vz, self._az = self._vaz.reshape(2, c, k)  # views
         # Which cells to pose (`near`): the cell index of every (i, j), -1 off the mask;
         # the objects' free joints (their x, y).
-        self._shape = (layout.n, layout.m)
+        self._bounds = np.array([[layout.n + 1], [layout.m + 1]])  # (2, 1): i, j
+        self._cell_wl = np.array(layout.cell_size)[:, None]  # (2, 1): W, L, m
         self._cell_index = np.full((layout.n + 2, layout.m + 2), -1)
         self._cell_index[self._ci + 1, self._cj + 1] = np.arange(c)
         free = np.flatnonzero(m.jnt_type == mujoco.mjtJoint.mjJNT_FREE)
@@ -196,6 +204,7 @@ class KinematicSurface:
         obj_geoms = np.isin(m.geom_bodyid, m.jnt_bodyid[free]) | np.isin(
             m.body_parentid[m.geom_bodyid], m.jnt_bodyid[free])
         self._size = float(m.geom_rbound[obj_geoms].max(initial=0.0))
+        self._reach = NEAR_REACH * self._size * np.array([-1.0, 1.0])  # m
         # Each cell's P1, P2, P4 tips (indices into layout.actuators), and the plate
         # corners on their plane: P1, P2, P3 = P2 + P4 - P1 (eq. ``four-actuators``), P4.
         tip_index = np.full(layout.actuator_mask.shape, -1)
@@ -217,14 +226,13 @@ class KinematicSurface:
         those under its bounding square, `NEAR_REACH` object sizes around its centre
         (plates do not reach past their cell's edges, docs/seams.md, and an object moves
         far less than its size in a step)."""
-        w, l_ = self.layout.cell_size
-        xy = data.qpos[self._obj_xy]
-        reach = NEAR_REACH * self._size
-        n, m = self._shape
-        i = np.clip(np.floor((xy[:, :1] + [-reach, reach]) / w).astype(int) + 1, 0, n + 1)
-        j = np.clip(np.floor((xy[:, 1:] + [-reach, reach]) / l_).astype(int) + 1, 0, m + 1)
+        # (N, 2, 2): each object's lowest and highest i, then j, in _cell_index.
+        ij = np.floor((data.qpos[self._obj_xy][..., None] + self._reach) / self._cell_wl
+                      ).astype(int)
+        ij += 1
+        np.minimum(np.maximum(ij, 0, out=ij), self._bounds, out=ij)
         mark = np.zeros(len(self._ci) + 1, bool)  # the last: off the mask (index -1)
-        mark[self._cell_index[i[:, [0, 0, 1, 1]], j[:, [0, 1, 0, 1]]]] = True
+        mark[self._cell_index[ij[:, 0, [0, 0, 1, 1]], ij[:, 1, [0, 1, 0, 1]]]] = True
         return np.flatnonzero(mark[:-1])
 
     def pose(self, data: mujoco.MjData, cells: np.ndarray | None = None,
@@ -245,18 +253,25 @@ class KinematicSurface:
             data.mocap_pos[self._tip_mocap, 2] = h
         # Heights, velocities, accelerations of each cell's P1, P2, P4 (3, a, 3).
         tips = self._corner_tips[a]
-        zva = np.zeros((3,) + tips.shape)
-        zva[0], zva[1] = h[tips], u[self._vel_adr][tips]
+        # One buffer (5, a, 3): heights, velocities, accelerations of the tips; then the
+        # tips' heights after dt at v and after a further dt at v + dt acc.
+        buf = np.zeros((5,) + tips.shape)
+        zva = buf[:3]
+        np.take(h, tips, out=buf[0])
+        np.take(u[self._vel_adr], tips, out=buf[1])
         if acc is not None:
-            zva[2] = acc[tips]
-        # The cells' tilt now, after dt at v, and after a further dt at v + dt acc
-        # (`kinematics.tilt`): their angular velocity and its change.
-        z1 = zva[0] + dt * zva[1]
-        zs = np.stack([zva[0], z1, z1 + dt * (zva[1] + dt * zva[2])])
+            np.take(acc, tips, out=buf[2])
+        z1 = np.add(buf[0], dt * buf[1], out=buf[3])
+        np.add(z1, dt * (buf[1] + dt * buf[2]), out=buf[4])
+        zs = buf[[0, 3, 4]]
+        # The cells' tilt now, after dt, after 2 dt (`kinematics.tilt`): their angular
+        # velocity and its change.
         theta, phi = kinematics.tilt(zs[..., 0] - zs[..., 1], zs[..., 0] - zs[..., 2],
                                      self.layout.cell_size)  # (3, a) each
         z = zva @ self._plane  # (3, a, K): the plate corners' heights, velocities, accelerations
-        corners = np.concatenate([self._xy[a], z[0, ..., None]], -1)
+        corners = self._origin[a]  # (a, K, 3), a copy, stored back below
+        corners[..., :2] = self._xy[a]
+        corners[..., 2] = z[0]
         mocap = self._mocap[a]
         data.mocap_pos[mocap] = corners[:, 0]
         data.mocap_quat[mocap] = tilt_quaternion(theta[0], phi[0])
@@ -267,7 +282,10 @@ class KinematicSurface:
         # Angular velocity over this step and the next, theta' y + phi' x' (x' = Ry(theta)
         # x, the roll axis of R = Ry(theta) Rx(phi)); its change, the acceleration.
         td, pd = (theta[1:] - theta[:2]) / dt, (phi[1:] - phi[:2]) / dt
-        omega = np.stack([pd * np.cos(theta[:2]), td, -pd * np.sin(theta[:2])], -1)
+        omega = np.empty(td.shape + (3,))  # (2, a, 3)
+        np.multiply(pd, np.cos(theta[:2]), out=omega[..., 0])
+        omega[..., 1] = td
+        np.multiply(-pd, np.sin(theta[:2]), out=omega[..., 2])
         self._w[a] = omega[0]
         self._alpha[a] = (omega[1] - omega[0]) / dt
         self._origin[a] = corners
@@ -295,11 +313,10 @@ class KinematicSurface:
         # The plate's own motion enters a row with -1 as geom1, +1 as geom2.
         sign = np.where(slot[idx, 0] >= 0, -1.0, 1.0)[:, None]
         r = con.pos[idx] - self._origin.reshape(-1, 3)[s]
-        w = self._w[cell]
-        wr, ar = _cross(np.stack([w, self._alpha[cell]]), r)
-        motion = np.stack([wr, ar + _cross(w, wr)])  # (2, n, 3): velocity, acceleration
-        motion[0, :, 2] += self._vz.ravel()[s]
-        motion[1, :, 2] += self._az.ravel()[s]
+        wa = self._wa[:, cell]  # (2, n, 3): the cells' angular velocity, acceleration
+        motion = _cross(wa, r)  # (2, n, 3): velocity, acceleration
+        motion[1] += _cross(wa[0], motion[0])
+        motion[..., 2] += self._vaz[:, s]
         frame = con.frame[idx].reshape(-1, 3, 3)  # rows: normal, tangent 1, tangent 2
         dv, da = np.matmul(frame, motion[..., None])[..., 0] * sign  # (n, 3) each
         dim, first = con.dim[idx][:, None], con.efc_address[idx][:, None]
