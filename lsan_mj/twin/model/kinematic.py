@@ -107,6 +107,17 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return a[..., _NEXT] * b[..., _PREV] - a[..., _PREV] * b[..., _NEXT]
 
 
+def _rotation(theta: np.ndarray, phi: np.ndarray) -> np.ndarray:
+    """`kinematics.rotation` of ``(a,)`` angles, filled in place of its nested
+    ``np.stack`` (the same products, bit-identical; a tenth of `pose`'s numpy calls)."""
+    ct, st, cp, sp = np.cos(theta), np.sin(theta), np.cos(phi), np.sin(phi)
+    rot = np.empty(theta.shape + (3, 3))
+    rot[:, 0, 0], rot[:, 0, 1], rot[:, 0, 2] = ct, st * sp, cp * st
+    rot[:, 1, 0], rot[:, 1, 1], rot[:, 1, 2] = 0.0, cp, -sp
+    rot[:, 2, 0], rot[:, 2, 1], rot[:, 2, 2] = -st, ct * sp, ct * cp
+    return rot
+
+
 _ELLIPTIC = np.arange(3)  # an elliptic contact's rows: normal, tangent 1, tangent 2
 _PYRAMID_T = np.array([0, 0, 1, 1])  # a pyramidal contact's rows: tangent of each edge
 _PYRAMID_SIGN = np.array([1.0, -1.0, 1.0, -1.0])  # and its sign
@@ -276,7 +287,7 @@ class KinematicSurface:
         data.mocap_pos[mocap] = corners[:, 0]
         data.mocap_quat[mocap] = tilt_quaternion(theta[0], phi[0])
         if self._k > 1:
-            rot = kinematics.rotation(theta[0], phi[0])  # (a, 3, 3) cell -> world
+            rot = _rotation(theta[0], phi[0])  # (a, 3, 3) cell -> world
             local = np.matmul(corners - corners[:, :1], rot)  # R^T d, as rows
             self.model.geom_pos[self._geoms[a]] = self._offset[a] + local[:, self._corner_of]
         # Angular velocity over this step and the next, theta' y + phi' x' (x' = Ry(theta)

@@ -128,13 +128,14 @@ def step(p: TipServoParams, dt: float, q: np.ndarray, v: np.ndarray, act: np.nda
       (N, MuJoCo's ``actuator_force``) and the tips' acceleration (m/s^2, ``v' = v + dt
       acc``).
     """
-    u = np.clip(ctrl, 0.0, p.stroke)
+    # np.clip's Python wrapper costs more than the two ufuncs on (A,) arrays.
+    u = np.minimum(np.maximum(ctrl, 0.0), p.stroke)
     if p.filter_time > 0:
         tau = p.filter_time
         act1 = act + (u - act) / tau * tau * (1.0 - math.exp(-dt / tau))
     else:
         act1 = u
-    force = np.clip(p.kp * act1 - p.kp * q, -p.force_limit, p.force_limit)
+    force = np.minimum(np.maximum(p.kp * act1 - p.kp * q, -p.force_limit), p.force_limit)
     smooth = force - p.damping * v
     inertia = p.mass + p.armature
     if q.min() < 0.0 or q.max() > p.stroke:  # a tip past an end of the stroke
