@@ -11,8 +11,9 @@ against the full mechanism and measures how far it moves the results:
    (context), and the kinematic / full speed-up on the paper's S(5,6) with 20 objects.
    Best of N interleaved repeats (kinematic, full, kinematic, ...), so both modes see the
    same machine load. Then where one kinematic S(32,32) step goes (``breakdown``: the
-   step, and apart ``mj_step1`` + ``mj_step2``, `pose` of the cells near the objects,
-   `carry`, the servos; best of 5 x 100 steps on the loop's state).
+   step's parts, ``mj_step1``, ``mj_step2``, `pose` of the cells near the objects,
+   `carry`, the servos, timed in one loop in the step's order; best of 5 x 100 steps on
+   the loop's state).
 2. ``deviation``: kinematic against full on the closed-form cases (a box and a rolling
    sphere set on a fixed tilt, against g (sin - mu cos) t^2 / 2 and (5/7) g sin t^2 / 2;
    a box on a rising panel) and the cross-engine cases (arrival times on track10 with
@@ -92,46 +93,56 @@ def real_time_factors(s: scenario_mod.Scenario, steps: dict[str, int], repeats: 
     return {mode: steps[mode] * period / best[mode] for mode in steps}, loops
 
 
-def _best_us(fn, steps: int = 100, repeats: int = 5) -> float:
-    best = np.inf
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        for _ in range(steps):
-            fn()
-        best = min(best, time.perf_counter() - t0)
-    return 1e6 * best / steps
-
-
-def breakdown(loop: Loop) -> list[benchlib.Figure]:
-    """Where one physics step of a kinematic loop goes, microseconds (its state held)."""
+def breakdown(loop: Loop, steps: int = 100, repeats: int = 5) -> list[benchlib.Figure]:
+    """Where one physics step of a kinematic loop goes, microseconds: `KinematicSurface.step`'s
+    parts timed in the step's own order, in one loop, best of ``repeats`` x ``steps`` steps
+    (timed apart, each part repeated on one state, they ran 2-3x faster than inside the
+    step, from warm caches: a third of the step went unaccounted)."""
     physics = loop.env.physics
     m, d, surf = physics.model.ptr, physics.data.ptr, physics.surface
-    u = d.userdata
-    acc = tip_servos.step(surf.servos, m.opt.timestep, u[surf.height_adr],
-                          u[surf._vel_adr], u[surf._act_adr], u[surf.ctrl_adr])[-1]
-    cells = surf.near(d)
-    total = _best_us(lambda: surf.step(m, d))
-
-    def mujoco_only():
-        mujoco.mj_step1(m, d)
-        mujoco.mj_step2(m, d)
-
-    parts = {"mj_step1 + mj_step2": _best_us(mujoco_only),
-             f"pose ({len(cells)} cells near the objects)": _best_us(
-                 lambda: surf.pose(d, cells, acc)),
-             "near": _best_us(lambda: surf.near(d)),
-             "the tips' servos (numpy)": _best_us(lambda: tip_servos.step(
-                 surf.servos, m.opt.timestep, u[surf.height_adr], u[surf._vel_adr],
-                 u[surf._act_adr], u[surf.ctrl_adr]))}
-    mujoco.mj_step1(m, d)
-    parts[f"carry ({d.ncon} contacts)"] = _best_us(lambda: surf.carry(d))
-    mujoco.mj_step2(m, d)
-    note = "best of 5 x 100 steps on the loop's state, timed apart"
-    out = [benchlib.Figure("S(32,32), 100 objects, kinematic: one physics step", total, "us",
-                           None, False, f"real-time factor of the step alone "
-                           f"{1e6 * m.opt.timestep / total:.2f}; {note}")]
-    out += [benchlib.Figure(f"  of which {what}", t, "us", None, False,
-                            f"{100 * t / total:.0f} % of the step") for what, t in parts.items()]
+    u, clock = d.userdata, time.perf_counter
+    affinity = m.body_conaffinity
+    names = ["the tips' servos (numpy)", "near", "pose", "conaffinity", "mj_step1", "carry",
+             "mj_step2", "the tips' state stored"]
+    best, total, cells = np.full(len(names), np.inf), np.inf, 0
+    for _ in range(repeats):
+        t = np.zeros(len(names) + 1)
+        for _ in range(steps):
+            # KinematicSurface.step, a clock reading after each of its parts.
+            t0 = clock()
+            q1, v1, act1, force, acc = tip_servos.step(
+                surf.servos, m.opt.timestep, u[surf.height_adr], u[surf._vel_adr],
+                u[surf._act_adr], u[surf.ctrl_adr])
+            t1 = clock()
+            near = surf.near(d)
+            t2 = clock()
+            surf.pose(d, near, acc)
+            t3 = clock()
+            affinity[surf._panel_bodies] = 0
+            affinity[surf._panel_bodies[near]] = surf._affinity[near]
+            t4 = clock()
+            mujoco.mj_step1(m, d)
+            t5 = clock()
+            surf.carry(d)
+            t6 = clock()
+            mujoco.mj_step2(m, d)
+            t7 = clock()
+            u[surf.height_adr], u[surf._vel_adr], u[surf._act_adr] = q1, v1, act1
+            u[surf.force_adr] = force
+            t8 = clock()
+            t += np.diff([t0, t1, t2, t3, t4, t5, t6, t7, t8], prepend=t0)
+        total = min(total, t.sum() / steps)
+        best = np.minimum(best, t[1:] / steps)
+        cells = len(near)
+    names[2] = f"pose ({cells} cells near the objects)"
+    names[5] = f"carry ({d.ncon} contacts)"
+    note = f"best of {repeats} x {steps} steps on the loop's state, the parts timed in one loop"
+    out = [benchlib.Figure("S(32,32), 100 objects, kinematic: one physics step", 1e6 * total,
+                           "us", None, False, f"real-time factor of the step alone "
+                           f"{m.opt.timestep / total:.2f}; {note}")]
+    out += [benchlib.Figure(f"  of which {what}", 1e6 * t, "us", None, False,
+                            f"{100 * t / total:.0f} % of the step")
+            for what, t in zip(names, best, strict=True)]
     return out
 
 
