@@ -96,8 +96,8 @@ def real_time_factors(s: scenario_mod.Scenario, steps: dict[str, int], repeats: 
 def breakdown(loop: Loop, steps: int = 100, repeats: int = 5) -> list[benchlib.Figure]:
     """Where one physics step of a kinematic loop goes, microseconds: `KinematicSurface.step`'s
     parts timed in the step's own order, in one loop, best of ``repeats`` x ``steps`` steps
-    (timed apart, each part repeated on one state, they ran 2-3x faster than inside the
-    step, from warm caches: a third of the step went unaccounted)."""
+    (timed apart, each part repeated on one state, `pose`, `carry` and `near` ran 1.4-1.7x
+    faster than inside the step, from warm caches, and the parts fell short of the step)."""
     physics = loop.env.physics
     m, d, surf = physics.model.ptr, physics.data.ptr, physics.surface
     u, clock = d.userdata, time.perf_counter
