@@ -258,6 +258,38 @@ size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
 
 
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
+def test_compiled_carry_gives_the_numpy_rows(cone):
+    # A box on a cell tilting as it rises (angular velocity and acceleration nonzero):
+    # the numba carry (kernel_jit's pick) changes efc_aref as the numpy oracle does.
+    s, m, d, _, _ = _one_cell("kinematic", cell=1.0, stroke=0.5, objects="""
+positions = [[0.5, 0.5]]
+shape = "box"
+size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
+    ref = mdl.KinematicSurface(m, s, kernel="numpy")
+    jit = mdl.KinematicSurface(m, s, kernel="numba")
+    oracle, diff, moved = ref.carry, [], []
+
+    def both(data):
+        jit._origin[:], jit._wa[:], jit._vaz[:] = ref._origin, ref._wa, ref._vaz
+        before = data.efc_aref.copy()
+        jit.carry(data)
+        got = data.efc_aref.copy()
+        data.efc_aref[:] = before
+        oracle(data)
+        diff.append(np.abs(got - data.efc_aref).max(initial=0.0))
+        moved.append(np.abs(data.efc_aref - before).max(initial=0.0))
+
+    ref.carry = both
+    for _ in range(100):  # settle
+        ref.step(m, d)
+    d.userdata[ref.ctrl_adr] = [0.4, 0.1, 0.3, 0.2]
+    for _ in range(100):
+        ref.step(m, d)
+    assert max(diff) <= 1e-12, max(diff)
+    assert max(moved) > 1e-3, max(moved)  # the rows did change: the check can fail
+
+
+@pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
 def test_rising_panel_lifts_its_object(cone):
     # Measured (docs/twin.md "Kinematic surface"): the box sinks 0.85 mm (elliptic) and
     # 1.13 mm (pyramidal) below its resting height as the panel sets off, the full

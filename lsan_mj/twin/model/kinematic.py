@@ -37,6 +37,7 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from lsan_mj import kernel as _kernel
 from lsan_mj import kinematics
 from lsan_mj.layout import CORNERS
 from lsan_mj.scenario import Scenario
@@ -144,10 +145,18 @@ class KinematicSurface:
         ``[twin] surface = "kinematic"`` (or dm_control's wrapper around one); its
         ``geom_pos`` is changed by `pose`.
       scenario: the scenario it was built for (its layout and actuators).
+      kernel: `carry` compiled (`lsan_mj.twin.model.kinematic_jit`) or numpy, as
+        `lsan_mj.kernel.compiles` picks (one of `lsan_mj.kernel.ENGINES`; ``"auto"``:
+        numba where it imports, unless env ``LSAN_KERNEL=numpy``).
     """
 
-    def __init__(self, model: mujoco.MjModel, scenario: Scenario):
+    def __init__(self, model: mujoco.MjModel, scenario: Scenario, kernel: str = "auto"):
         m = self.model = getattr(model, "ptr", model)
+        self._jit = None
+        if _kernel.compiles(kernel):
+            from lsan_mj.twin.model import kinematic_jit
+
+            self._jit = kinematic_jit.carry
         self.layout = layout = scenario.layout
         self.servos = tip_servos.tip_servo_params(scenario)
         adr = Addresses(m, layout)
@@ -313,6 +322,12 @@ class KinematicSurface:
         if not ncon:
             return
         con = data.contact
+        if self._jit is not None:
+            self._jit(con.geom, con.efc_address, con.pos, con.frame, con.dim, con.friction,
+                      self._slot_of_geom, self._origin.reshape(-1, 3), self._wa, self._vaz,
+                      self._k, self.model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC,
+                      data.efc_KBIP, data.efc_aref)
+            return
         slot = self._slot_of_geom[con.geom]  # (ncon, 2); objects never touch two plates
         s = slot.max(1)
         # Contacts in the solver only (efc_address -1: no rows).
