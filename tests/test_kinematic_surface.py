@@ -258,9 +258,10 @@ size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
 
 
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
-def test_compiled_carry_gives_the_numpy_rows(cone):
+def test_compiled_pose_and_carry_give_the_numpy_numbers(cone):
     # A box on a cell tilting as it rises (angular velocity and acceleration nonzero):
-    # the numba carry (kernel_jit's pick) changes efc_aref as the numpy oracle does.
+    # the numba carry (kernel=, as lsan_mj.kernel picks) changes efc_aref as the numpy
+    # oracle does, and the numba pose sets what the numpy one does.
     s, m, d, _, _ = _one_cell("kinematic", cell=1.0, stroke=0.5, objects="""
 positions = [[0.5, 0.5]]
 shape = "box"
@@ -287,6 +288,21 @@ size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
         ref.step(m, d)
     assert max(diff) <= 1e-12, max(diff)
     assert max(moved) > 1e-3, max(moved)  # the rows did change: the check can fail
+    # pose, mid-tilt, every cell: the mocap poses, the plates and their motion.
+    acc = tip_servos.step(ref.servos, m.opt.timestep, d.userdata[ref.height_adr],
+                          d.userdata[ref._vel_adr], d.userdata[ref._act_adr],
+                          d.userdata[ref.ctrl_adr])[-1]
+    out = []
+    for surf in (ref, jit):
+        surf.pose(d, None, acc)
+        out.append([d.mocap_pos.copy(), d.mocap_quat.copy(), m.geom_pos.copy(),
+                    surf._origin.copy(), surf._w.copy(), surf._vaz.copy(), surf._alpha.copy()])
+    # 1e-12 on each, the angular acceleration's over dt: it is the change of the angular
+    # velocity over one step (numba's arctan and numpy's differ in the last bit).
+    tols = [1e-12] * 6 + [1e-12 / m.opt.timestep]
+    for a, b, tol in zip(*out, tols, strict=True):
+        np.testing.assert_allclose(b, a, rtol=0, atol=tol)
+    assert np.abs(ref._wa).max() > 1e-3  # the cell turns: the check can fail
 
 
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])

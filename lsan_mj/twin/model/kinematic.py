@@ -145,18 +145,18 @@ class KinematicSurface:
         ``[twin] surface = "kinematic"`` (or dm_control's wrapper around one); its
         ``geom_pos`` is changed by `pose`.
       scenario: the scenario it was built for (its layout and actuators).
-      kernel: `carry` compiled (`lsan_mj.twin.model.kinematic_jit`) or numpy, as
+      kernel: `pose` and `carry` compiled (`lsan_mj.twin.model.kinematic_jit`) or numpy, as
         `lsan_mj.kernel.compiles` picks (one of `lsan_mj.kernel.ENGINES`; ``"auto"``:
         numba where it imports, unless env ``LSAN_KERNEL=numpy``).
     """
 
     def __init__(self, model: mujoco.MjModel, scenario: Scenario, kernel: str = "auto"):
         m = self.model = getattr(model, "ptr", model)
-        self._jit = None
+        self._jit = None  # the compiled pose and carry (kinematic_jit), where picked
         if _kernel.compiles(kernel):
             from lsan_mj.twin.model import kinematic_jit
 
-            self._jit = kinematic_jit.carry
+            self._jit = kinematic_jit
         self.layout = layout = scenario.layout
         self.servos = tip_servos.tip_servo_params(scenario)
         adr = Addresses(m, layout)
@@ -168,6 +168,7 @@ class KinematicSurface:
         (self.ctrl_adr, self.height_adr, self._vel_adr, self._act_adr,
          self.force_adr) = np.arange(len(TIP_STATE) * n_act).reshape(len(TIP_STATE), n_act)
         self._grid = np.zeros(layout.actuator_mask.shape)
+        self._no_acc = np.zeros(n_act)  # `pose` without accelerations, compiled
         self._ia, self._ja = layout.actuators[:, 0], layout.actuators[:, 1]
         self._ci, self._cj = layout.cells[:, 0], layout.cells[:, 1]
         body = adr.panel_bodies
@@ -271,6 +272,13 @@ class KinematicSurface:
         h = u[self.height_adr]
         if self._tip_mocap is not None:
             data.mocap_pos[self._tip_mocap, 2] = h
+        if self._jit is not None:
+            self._jit.pose(a, h, u[self._vel_adr], self._no_acc if acc is None else acc,
+                           self._corner_tips, self._xy, self._plane, self._offset, self._geoms,
+                           self._corner_of, self._mocap, dt, *self.layout.cell_size,
+                           data.mocap_pos, data.mocap_quat, self.model.geom_pos, self._origin,
+                           self._wa, self._vz, self._az)
+            return
         # Heights, velocities, accelerations of each cell's P1, P2, P4 (3, a, 3).
         tips = self._corner_tips[a]
         # One buffer (5, a, 3): heights, velocities, accelerations of the tips; then the
@@ -323,7 +331,7 @@ class KinematicSurface:
             return
         con = data.contact
         if self._jit is not None:
-            self._jit(con.geom, con.efc_address, con.pos, con.frame, con.dim, con.friction,
+            self._jit.carry(con.geom, con.efc_address, con.pos, con.frame, con.dim, con.friction,
                       self._slot_of_geom, self._origin.reshape(-1, 3), self._wa, self._vaz,
                       self._k, self.model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC,
                       data.efc_KBIP, data.efc_aref)

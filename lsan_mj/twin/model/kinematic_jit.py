@@ -1,11 +1,13 @@
-"""The numba-compiled `KinematicSurface.carry` (imported only where numba is installed;
-picked as `lsan_mj.kernel` picks its kernel, ``kernel=`` and env ``LSAN_KERNEL``): the
-same rows, contact by contact, in one loop instead of some forty numpy calls; the numpy
-``carry`` is the oracle (tests/test_kinematic_surface.py: equal to 1e-12)."""
+"""The numba-compiled `KinematicSurface.pose` and ``carry`` (imported only where numba is
+installed; picked as `lsan_mj.kernel` picks its kernel, ``kernel=`` and env
+``LSAN_KERNEL``): the same numbers, cell by cell and contact by contact, in one loop
+instead of some forty numpy calls each; the numpy ones are the oracle
+(tests/test_kinematic_surface.py: equal to 1e-12)."""
 
 from __future__ import annotations
 
 import numba
+import numpy as np
 
 
 @numba.njit(cache=True, nogil=True)
@@ -54,3 +56,69 @@ def carry(geom, efc_address, pos, frame, dim, friction, slot_of_geom, origin, wa
                 row = first + e
                 aref[row] -= kbip[row, 1] * (dv[0] + sgn * mu * dv[1 + t]) + (
                     da[0] + sgn * mu * da[1 + t])
+
+
+@numba.njit(cache=True, nogil=True)
+def pose(cells, h, vel, acc, corner_tips, xy, plane, offset, geoms, corner_of, mocap, dt, w,
+         l_, mocap_pos, mocap_quat, geom_pos, origin, wa, vz, az):
+    """`KinematicSurface.pose` of ``cells`` (``acc``: the tips' accelerations, zeros for
+    none): the mocap poses, the plates' ``geom_pos`` and the plates' motion, in place."""
+    k = plane.shape[1]
+    zva = np.empty((3, 3))
+    theta = np.empty(3)
+    phi = np.empty(3)
+    for c in cells:
+        for j in range(3):
+            t = corner_tips[c, j]
+            zva[0, j], zva[1, j], zva[2, j] = h[t], vel[t], acc[t]
+        # The tilt now, after dt at v, after a further dt at v + dt acc (`kinematics.tilt`).
+        for lvl in range(3):
+            z = np.empty(3)
+            for j in range(3):
+                z1 = zva[0, j] + dt * zva[1, j]
+                z[j] = zva[0, j] if lvl == 0 else (z1 if lvl == 1 else
+                                                   z1 + dt * (zva[1, j] + dt * zva[2, j]))
+            theta[lvl] = np.arctan((z[0] - z[1]) / w)
+            phi[lvl] = np.arctan(-((z[0] - z[2]) / l_) * np.cos(theta[lvl]))
+        for kk in range(k):
+            for q in range(3):
+                s = 0.0
+                for j in range(3):
+                    s += zva[q, j] * plane[j, kk]
+                if q == 0:
+                    origin[c, kk, 0], origin[c, kk, 1], origin[c, kk, 2] = (
+                        xy[c, kk, 0], xy[c, kk, 1], s)
+                elif q == 1:
+                    vz[c, kk] = s
+                else:
+                    az[c, kk] = s
+        mocap_pos[mocap[c], 0] = origin[c, 0, 0]
+        mocap_pos[mocap[c], 1] = origin[c, 0, 1]
+        mocap_pos[mocap[c], 2] = origin[c, 0, 2]
+        ct, st = np.cos(0.5 * theta[0]), np.sin(0.5 * theta[0])
+        cp, sp = np.cos(0.5 * phi[0]), np.sin(0.5 * phi[0])
+        mocap_quat[mocap[c], 0] = ct * cp
+        mocap_quat[mocap[c], 1] = ct * sp
+        mocap_quat[mocap[c], 2] = st * cp
+        mocap_quat[mocap[c], 3] = -st * sp
+        if k > 1:  # R = Ry(theta) Rx(phi), `kinematics.rotation`; local = R^T d
+            ct, st, cp, sp = np.cos(theta[0]), np.sin(theta[0]), np.cos(phi[0]), np.sin(phi[0])
+            rot = np.array([[ct, st * sp, cp * st], [0.0, cp, -sp], [-st, ct * sp, ct * cp]])
+            for g in range(geoms.shape[1]):
+                kk = corner_of[g]
+                for col in range(3):
+                    s = 0.0
+                    for row in range(3):
+                        s += (origin[c, kk, row] - origin[c, 0, row]) * rot[row, col]
+                    geom_pos[geoms[c, g], col] = offset[c, g, col] + s
+        # Angular velocity over this step and the next; its change, the acceleration.
+        for lvl in range(2):
+            td = (theta[lvl + 1] - theta[lvl]) / dt
+            pd = (phi[lvl + 1] - phi[lvl]) / dt
+            wx, wy, wz = pd * np.cos(theta[lvl]), td, -pd * np.sin(theta[lvl])
+            if lvl == 0:
+                wa[0, c, 0], wa[0, c, 1], wa[0, c, 2] = wx, wy, wz
+            else:
+                wa[1, c, 0] = (wx - wa[0, c, 0]) / dt
+                wa[1, c, 1] = (wy - wa[0, c, 1]) / dt
+                wa[1, c, 2] = (wz - wa[0, c, 2]) / dt
