@@ -63,6 +63,25 @@ timestep = 0.0025
     return s, m, d, surf, step
 
 
+def _kinematic(columns: int, rows: int, cell: tuple[float, float], sections: str = "",
+               twin: str = "") -> sc.Scenario:
+    """A kinematic S(columns, rows) of a 0.5 m stroke, reference C[1,1]; ``sections``: more
+    TOML sections (objects, actuators), ``twin``: more ``[twin]`` keys."""
+    return sc.parse(f"""
+[surface]
+columns = {columns}
+rows = {rows}
+cell = [{cell[0]}, {cell[1]}]
+stroke = 0.5
+[reference]
+cell = [1, 1]
+{sections}
+[twin]
+surface = "kinematic"
+{twin}
+""")
+
+
 _TWO = "[surface]\ncolumns = 2\nrows = 2\n[reference]\ncell = [1, 1]\n"
 
 
@@ -129,22 +148,8 @@ def test_numpy_tips_follow_mujocos_tips(actuators):
     # servos, 2000 steps. Measured: equal to 1e-16 m while no tip is past an end of the
     # stroke (the same floating-point steps); past one, the joint-limit force is MuJoCo's
     # CG solution (tolerance 1e-8) against the exact one: 5e-10 m.
-    s = sc.parse(f"""
-[surface]
-columns = 3
-rows = 2
-cell = [1.0, 1.0]
-stroke = 0.5
-[reference]
-cell = [1, 1]
-[objects]
-count = 1
-[actuators]
-{actuators}
-[twin]
-surface = "kinematic"
-timestep = 0.0025
-""")
+    s = _kinematic(3, 2, (1.0, 1.0), f"[objects]\ncount = 1\n[actuators]\n{actuators}",
+                   "timestep = 0.0025")
     m = _servo_oracle(s)
     d = mujoco.MjData(m)
     p = tip_servos.tip_servo_params(s)
@@ -190,17 +195,7 @@ def test_a_reset_data_is_the_level_surface_at_rest():
 
 def test_plates_lie_on_the_plane_through_the_tips():
     # S(2,2) with a random planar command: every plate's corner on its cell's plane.
-    s = sc.parse("""
-[surface]
-columns = 2
-rows = 2
-cell = [1.0, 1.5]
-stroke = 0.5
-[reference]
-cell = [1, 1]
-[twin]
-surface = "kinematic"
-""")
+    s = _kinematic(2, 2, (1.0, 1.5))
     m = mdl.build_model(s)
     d = mujoco.MjData(m)
     surf = mdl.KinematicSurface(m, s)
@@ -369,19 +364,7 @@ def test_twin_run_and_environment_step_the_kinematic_surface():
 def test_video_scene_poses_the_kinematic_panels_from_the_tips():
     from lsan_mj.render.scene import Scene
 
-    s = sc.parse("""
-[surface]
-columns = 2
-rows = 2
-cell = [1.0, 1.0]
-stroke = 0.5
-[reference]
-cell = [1, 1]
-[objects]
-positions = [[0.5, 0.5]]
-[twin]
-surface = "kinematic"
-""")
+    s = _kinematic(2, 2, (1.0, 1.0), "[objects]\npositions = [[0.5, 0.5]]")
     scene = Scene(s, width=32, height=24)
     h = kinematics.length_update([0.2, -0.1], [0.15, 0.05], (0, 0)) + 0.2
     theta, phi = kinematics.cell_angles(h, s.layout.cell_size)
