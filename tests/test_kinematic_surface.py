@@ -353,7 +353,7 @@ def test_twin_run_and_environment_step_the_kinematic_surface():
     s = sc.load("track10").replace(duration=0.5)
     s = s.replace(twin=dataclasses.replace(s.twin, surface="kinematic"))
     physics = make_physics(s)
-    assert physics.advance.__self__.__class__ is mdl.KinematicSurface
+    assert isinstance(physics.surface, mdl.KinematicSurface)
     res = twin.run(s)
     assert res.summary["max_constraint_residual"] == 0.0  # no equalities to violate
     assert res.summary["warnings"] == {}

@@ -98,12 +98,10 @@ class TwinPhysics(dm_mujoco.Physics):
     """
 
     stepper: Callable[[int], None] | None = None
-    advance: Callable[[mujoco.MjModel, mujoco.MjData], None] | None = None
-    """One physics step in place of ``mj_step`` (the kinematic surface's,
-    `lsan_mj.twin.model.KinematicSurface.step`); None: ``mj_step``."""
     surface = None
-    """The kinematic surface (`lsan_mj.twin.model.KinematicSurface`) whose ``step`` is
-    ``advance``, its tips' state in ``data.userdata``; None: the mechanism's MuJoCo tips."""
+    """The kinematic surface (`lsan_mj.twin.model.KinematicSurface`), whose ``step(model,
+    data)`` is each physics step in place of ``mj_step``, its tips' state in
+    ``data.userdata``; None: the mechanism's MuJoCo tips and ``mj_step``."""
     end_time: float = np.inf
     """No step goes past this time, s (a run's last control step may be shorter)."""
 
@@ -115,9 +113,9 @@ class TwinPhysics(dm_mujoco.Physics):
         with self.check_invalid_state():
             if self.stepper is not None:
                 self.stepper(nstep)
-            elif self.advance is not None:
+            elif self.surface is not None:
                 for _ in range(nstep):
-                    self.advance(m, d)
+                    self.surface.step(m, d)
             elif nstep:
                 mujoco.mj_step(m, d, nstep)
 
@@ -345,7 +343,7 @@ class ConveyorTask(control.Task):
             return
         physics = self._physics
         m, d = physics.model.ptr, physics.data.ptr
-        step = physics.advance or mujoco.mj_step
+        step = mujoco.mj_step if physics.surface is None else physics.surface.step
         # Per step only copies (the state, forces, the equality rows); the indexing and
         # reductions run once per block (`StepLog`). d.ne stays the same within (no
         # equality is switched during a run).
@@ -513,7 +511,6 @@ def make_physics(scenario: Scenario) -> TwinPhysics:
     physics = TwinPhysics.from_model(wrapper.MjModel(m))
     if model_builder.is_kinematic(scenario):
         physics.surface = model_builder.KinematicSurface(physics.model.ptr, scenario)
-        physics.advance = physics.surface.step
     return physics
 
 
