@@ -168,6 +168,16 @@ class TwinConfig:
     """How the panels are simulated, one of `SURFACES`: "full" (the mechanism) or
     "kinematic" (posed from the actuator tips, only the objects solved; for large
     surfaces, docs/twin.md "Kinematic surface")."""
+    sleep: bool = False
+    """MuJoCo's sleeping islands (docs/twin.md "Sleeping islands"): trees still within
+    MuJoCo's ``sleep_tolerance`` (1 mm/s) for 10 steps are not solved, the surface's
+    actuated ones included; the twin wakes a tree whose command changes and skips the
+    physics steps while every tree sleeps. The "full" surface only."""
+    rolling_friction: float = 0.0
+    """Torsional and rolling resistance of the objects' contacts, dimensionless: MuJoCo's
+    ``condim`` 6 with ``friction[1] = friction[2]`` = this x ``[objects] size`` (m); 0:
+    ``condim`` 3, sliding friction only (spheres then never stop rolling on a cell the
+    servos' sag tilts, nor spinning: docs/twin.md "Sleeping islands")."""
 
 
 @dataclasses.dataclass(frozen=True, kw_only=True)

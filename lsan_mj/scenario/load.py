@@ -176,7 +176,7 @@ def parse(text: str, *, source: str = "<string>", name: str | None = None) -> Sc
     scenario = Scenario(
         layout=layout, reference=ref0, controller=controller, exit=exit_point,
         objects=objects, feed=feed, actuators=ActuatorConfig(**cfg["actuators"]),
-        twin=_twin(cfg["twin"]),
+        twin=_twin(cfg["twin"], fail),
         tracker=TrackerConfig(**cfg["tracker"]),
         analytic=_analytic(cfg["analytic"], cfg["objects"], fail),
         gravity=cfg["physics"]["gravity"], duration=duration, max_step=cfg["run"]["max_step"],
@@ -201,8 +201,12 @@ def _analytic(values: dict[str, Any], objects: dict[str, Any], fail) -> Analytic
     return cfg
 
 
-def _twin(values: dict[str, Any]) -> TwinConfig:
+def _twin(values: dict[str, Any], fail) -> TwinConfig:
     """`TwinConfig` from validated ``[twin]`` values: the contact preset, then explicit keys."""
+    if values["sleep"] and values["surface"] != "full":
+        # Objects touching the kinematic surface's mocap panels are always woken (MuJoCo).
+        raise fail("[twin] sleep", True, f"false with surface = {values['surface']!r} "
+                   "(its mocap panels wake every object they touch; sleep needs \"full\")")
     preset = CONTACT_MODES[values["contact"]]
     return TwinConfig(**{k: preset[k] if v is None and k in preset else v
                          for k, v in values.items()})

@@ -58,6 +58,13 @@ def _choice(options):
     return check
 
 
+def _flag(v):
+    """A checker of a TOML boolean (true or false, not a number)."""
+    if not isinstance(v, bool):
+        raise _Bad("true or false")
+    return v
+
+
 def _pair(item, second=None):
     """Two values, each through ``item`` (the second through ``second`` when given)."""
     def check(v):
@@ -200,6 +207,11 @@ SCHEMA: dict[str, dict[str, tuple[Any, Any]]] = {
         "wall_height": (_default(TwinConfig, "wall_height"),
                         _num(1e-4, 1e3, unit="m", or_zero=True)),
         "surface": (_default(TwinConfig, "surface"), _choice(SURFACES)),
+        "sleep": (_default(TwinConfig, "sleep"), _flag),
+        # Rolling resistance coefficients: 0.001-0.0015 hardened steel balls on steel,
+        # 0.01-0.015 car tyres on concrete (Wikipedia, "Rolling resistance", table of
+        # coefficients); 0.1 holds a ball on a 6 degree slope: the bound.
+        "rolling_friction": (_default(TwinConfig, "rolling_friction"), _num(0.0, 0.1)),
     },
     "analytic": {
         "friction_model": (_default(AnalyticConfig, "friction_model"), _choice(FRICTION_MODELS)),

@@ -205,6 +205,13 @@ class ConveyorTask(control.Task):
         self._lost_box = np.array([-scenario.objects.size, *layout.extent])
         self._lost_box[1:] += scenario.objects.size
         self._lost_drop = max(scenario.objects.size, LOST_DROP)
+        self._ne = _equality_rows(m)
+        # [twin] sleep (`lsan_mj.twin.model.build._allow_sleep`): the slide DOF of each
+        # actuator, where a new command wakes its sleeping tree (`before_step`).
+        self._sleep = bool(m.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
+        self._wake_dof = (m.jnt_dofadr[m.actuator_trnid[adr.actuators, 0]]
+                          if self._sleep and surf is None and m.nu else np.zeros(0, int))
+        self._waking = False
         self.bind(physics)
         physics.stepper = self._steps
 
@@ -213,6 +220,10 @@ class ConveyorTask(control.Task):
         each run a view of its batch rows)."""
         self._physics = physics
         self._d = _raw(physics.data)
+        if self._sleep and not isinstance(self._d, mujoco.MjData):
+            # A batch row has no sleep state to wake (`before_step`).
+            raise ScenarioError("[twin] sleep = true: such runs step one by one, not in a "
+                                "mujoco.batch")
 
     def set_feed(self, spawn_time: np.ndarray, spawn_xy: np.ndarray) -> None:
         """Feed object ``k`` at ``spawn_xy[k]`` (m) at ``spawn_time[k]`` (s); objects with a
@@ -322,7 +333,21 @@ class ConveyorTask(control.Task):
                              f"{self._action_spec.shape} (one height per layout.actuators) or "
                              f"the grid {self.layout.actuator_mask.shape}")
         field, index = self._ctrl
-        getattr(physics.data, field)[index] = action
+        data = getattr(physics.data, field)
+        if self._sleep:
+            self._wake(data[index] != action)
+        data[index] = action
+
+    def _wake(self, changed: np.ndarray) -> None:
+        """Wake the sleeping trees whose command changed (``(A,)`` bool). MuJoCo wakes a
+        tree with a non-zero velocity or applied force, not on a new ctrl (MuJoCo docs,
+        "Sleeping islands"); -0.0 N on its slide is a force whose bytes are not zero (the
+        test MuJoCo makes) and adds nothing, so the woken step is the physics of a tree
+        that never slept. `_steps` clears it after the first step."""
+        d = self._d
+        if d.ntree_awake < self._physics.model.ptr.ntree and changed.any():
+            d.qfrc_applied[self._wake_dof[changed]] = -0.0
+            self._waking = True
 
     def after_step(self, physics) -> None:
         lost = self.lost(physics)
@@ -345,9 +370,9 @@ class ConveyorTask(control.Task):
         m, d = physics.model.ptr, physics.data.ptr
         step = mujoco.mj_step if physics.surface is None else physics.surface.step
         # Per step only copies (the state, forces, the equality rows); the indexing and
-        # reductions run once per block (`StepLog`). d.ne stays the same within (no
-        # equality is switched during a run).
-        log, ne = self._log, d.ne
+        # reductions run once per block (`StepLog`). d.ne is every equality's rows (no
+        # equality is switched during a run) but while trees sleep (`_equality_rows`).
+        log, ne = self._log, self._ne
         edits = self.exit is not None or self._feeding
         log.start(nstep, ne)
         if edits:
@@ -355,19 +380,36 @@ class ConveyorTask(control.Task):
         t, qbuf, fbuf, ebuf = log._time, log._qpos, log._force, log._efc
         qpos, force = d.qpos, getattr(d, self._force[0])
         warned = physics.data.warning.number
+        if self._sleep and not edits and not self._waking and not d.ntree_awake:
+            # Every tree asleep and nothing to wake one: a step would only advance the
+            # time, one timestep at a time as mj_step does (tests/test_sleep.py).
+            t[:nstep] = np.add.accumulate(np.r_[d.time, np.full(nstep, m.opt.timestep)])[1:]
+            d.time = t[nstep - 1]
+            qbuf[:nstep], fbuf[:nstep], ebuf[:nstep] = qpos, force, 0.0
+            log.k = nstep
+            nstep = 0
+        waking = self._waking
         for i in range(nstep):
             step(m, d)
+            if waking:  # the wake's -0.0 N (`_wake`) has done its work
+                d.qfrc_applied[self._wake_dof] = 0.0
+                waking = self._waking = False
             if edits:
                 self._edit(i)
             t[i] = d.time
             qbuf[i] = qpos
             fbuf[i] = force
-            ebuf[i] = d.efc_pos[:ne]  # the arena moves with ncon: read it at each step
+            if d.ne == ne:  # the arena moves with ncon: read it at each step
+                ebuf[i] = d.efc_pos[:ne]
+            else:  # [twin] sleep: a sleeping tree's equalities make no rows
+                ebuf[i] = 0.0
+                ebuf[i, :d.ne] = d.efc_pos[:d.ne]
             if np.count_nonzero(warned):  # C-level (ndarray.any() goes through Python)
                 log.k, log.warned = i + 1, i
                 break
         else:
-            log.k = nstep
+            if nstep:
+                log.k = nstep
         self.tracker.capture_steps(log.time, log.seen)
         if self.on_steps is not None:
             self.on_steps(log)
@@ -491,6 +533,18 @@ class ConveyorTask(control.Task):
 
     def get_termination(self, physics) -> float | None:
         return 0.0 if self.lost_ever.all() else None
+
+
+_EQ_ROWS = {mujoco.mjtEq.mjEQ_CONNECT: 3, mujoco.mjtEq.mjEQ_WELD: 6,
+            mujoco.mjtEq.mjEQ_JOINT: 1, mujoco.mjtEq.mjEQ_TENDON: 1}
+
+
+def _equality_rows(m) -> int:
+    """The equality rows (``d.ne``) of ``m`` with every tree awake: fewer while trees
+    sleep (``[twin] sleep``), whose equalities MuJoCo leaves out of the solve."""
+    m = getattr(m, "ptr", m)
+    return sum(_EQ_ROWS.get(mujoco.mjtEq(t), 0)
+               for t, on in zip(m.eq_type, m.eq_active0, strict=True) if on)
 
 
 def _raw(data):

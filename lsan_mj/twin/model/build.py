@@ -112,6 +112,10 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     if corners not in CORNER_DESIGNS:
         raise ValueError(f"corners must be one of {CORNER_DESIGNS}, got {corners!r}")
     layout, twin, objects = scenario.layout, scenario.twin, scenario.objects
+    if twin.sleep and corners == "rod":
+        # MuJoCo's sleep does not support tendon equalities (engine_sleep.c).
+        raise ValueError("corners='rod' cannot sleep ([twin] sleep = true): its corners "
+                         "are tendon equalities; use corners='shoe'")
     w, l_ = layout.cell_size
     stroke = layout.stroke
     dt = twin.timestep
@@ -159,6 +163,8 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     else:
         _actuated_panels(spec, scenario, pp, corners=corners)
     _walls(spec, scenario)
+    if twin.sleep:
+        _allow_sleep(spec, scenario, mechanism=not open_chain and not is_kinematic(scenario))
     # Where the objects start, computed once per model (the home key below holds it, and
     # `lsan_mj.twin.run` reads the shift off that key).
     start = start_positions(scenario)[0] if with_objects else np.zeros((0, 2))
@@ -176,6 +182,19 @@ def build_spec(scenario: Scenario, *, open_chain: bool = False, seam: str = DEFA
     key.ctrl = [0.0] * model.nu
     key.act = [0.0] * model.na
     return spec
+
+
+def _allow_sleep(spec: mujoco.MjSpec, scenario: Scenario, *, mechanism: bool) -> None:
+    """MuJoCo's sleeping islands on (``[twin] sleep``): a tree still within
+    ``sleep_tolerance`` (MuJoCo's default 1e-3: 1 mm/s, 1 mrad/s per unit length) for 10
+    steps sleeps with its island (MuJoCo docs, "Sleeping islands"). Actuated trees never
+    sleep on their own (`mjSLEEP_AUTO_NEVER`: a new ctrl does not wake them); the
+    mechanism's tips, each the root of its slide, panel and shoes, are allowed to, and
+    the twin wakes them when their command changes (`lsan_mj.twin.environment`)."""
+    spec.option.enableflags |= mujoco.mjtEnableBit.mjENBL_SLEEP
+    if mechanism:
+        for ia, ja in scenario.layout.actuators:
+            spec.body(_name("tip", ia, ja)).sleep = mujoco.mjtSleepPolicy.mjSLEEP_ALLOWED
 
 
 

@@ -37,6 +37,12 @@ def _objects(spec: mujoco.MjSpec, scenario: Scenario, start: np.ndarray) -> None
     rest, inertia_per_mass = object_geometry(shape, r)
     obj_def = spec.find_default("object")
     mu = objects.friction
+    # [twin] rolling_friction c: torque c r N against spin about the normal and against
+    # rolling (MuJoCo condim 6; friction[1], friction[2] are lengths, m). A sphere on a
+    # cell then stops on slopes below c (a viscous b_f alone never stops it) and its spin
+    # about the vertical, which sliding friction cannot reach, dies out.
+    c = scenario.twin.rolling_friction
+    friction, condim = ([mu, c * r, c * r], 6) if c > 0 else ([mu, 0.0, 0.0], 3)
     if shape == "half-sphere":
         mesh = spec.add_mesh(name="half_sphere", uservert=_half_sphere_vertices(r))
         del mesh
@@ -59,7 +65,7 @@ def _objects(spec: mujoco.MjSpec, scenario: Scenario, start: np.ndarray) -> None
         shell.inertia = [m * inertia_per_mass] * 3
         shell.add_joint(name=_name("obj", k, "spin"), type=mujoco.mjtJoint.mjJNT_BALL)
         geom_kw = dict(name=_name("obj", k), default=obj_def, material="object",
-                       friction=[mu, 0.0, 0.0], solref=list(scenario.twin.solref),
+                       friction=friction, condim=condim, solref=list(scenario.twin.solref),
                        # MuJoCo's midpoint 0.5 and power 2 (docs, "Solver parameters").
                        solimp=[*scenario.twin.solimp, 0.5, 2.0])
         if shape == "sphere":
