@@ -195,6 +195,34 @@ def measure_rtf(base, duration: float, repeats: int) -> dict:
     return best
 
 
+# [twin] rolling_friction of the at-rest run (`measure_rest`): the hard-ball end of the
+# rolling resistance coefficients (0.001-0.0015, hardened steel balls on steel; Wikipedia,
+# "Rolling resistance"); it holds the spheres on the slope the servos' sag leaves on a
+# level cell (docs/twin.md "Sleeping islands").
+REST_ROLLING_FRICTION = 0.001
+
+
+def measure_rest(base, duration: float) -> dict:
+    """`twin.run` of ``base`` for ``duration`` s with ``[twin] sleep`` and
+    `REST_ROLLING_FRICTION`: ``rest``, the first control instant from which every object
+    is exactly still (a sleeping tree's velocity is zero; None if never), and the
+    real-time factors ``(wall, CPU)`` from it (``asleep``) and from converged_at + 5 s
+    (``in``) to the end."""
+    sc = base.replace(duration=duration, twin=dataclasses.replace(
+        base.twin, sleep=True, rolling_friction=REST_ROLLING_FRICTION))
+    res, t, clocks = _closed_loop(sc)
+    tr, conv = res.trajectory, res.summary["converged_at"]
+    moving = np.flatnonzero(np.linalg.norm(tr.velocities, axis=-1).max(1) > 0)
+    rest = None if moving[-1] == len(tr.time) - 1 else float(tr.time[moving[-1] + 1])
+    out = {"rest": rest, "converged_at": conv, "asleep": np.zeros(2), "in": np.zeros(2),
+           "summary": res.summary}
+    if rest is not None and rest + 1.0 < t[-1]:
+        out["asleep"] = _rtf(t, clocks, np.ceil(rest), t[-1])
+    if conv is not None and conv + 5.0 < t[-1] - 1.0:
+        out["in"] = _rtf(t, clocks, conv + 5.0, t[-1])
+    return out
+
+
 def halving(laws, duration: float | None = None) -> dict:
     """Largest relative change of arrival times when the twin's step is halved, on the
     closed-loop track of tests/test_twin.py (its criterion: under 2 %), per law, %."""
@@ -227,6 +255,9 @@ def figures(quick: bool = False) -> list:
     # 40 s: the wave law has every object in by about 22 s (converged_at); two repeats
     # keep the whole measurement near 2 minutes of CPU on this machine.
     r = measure_rtf(base, 30.0 if quick else 40.0, 1 if quick else 2)
+    # 60 s: with sleep the wave law has every object in at 25 s and still at 37 s (measured).
+    rest_s = 45.0 if quick else 60.0
+    z = measure_rest(base, rest_s)
     h = halving(["wave"] if quick else ["funnel", "distributed", "wave"])
     reps = "1 run" if quick else "best of 2 interleaved runs"
     ratio = r["closed"] / r["bare"]
@@ -235,11 +266,18 @@ def figures(quick: bool = False) -> list:
                "1 thread, objects moving", float(r["moving"][1]), "x", 10.0, True,
                f"CPU clock (wall {r['moving'][0]:.2f}), 1 s to converged_at "
                f"{r['converged_at'] or np.nan:.2f} s of paper_s56_twin, {reps}"),
-        Figure("the same, every object in the reference cell (goal: at rest)",
-               float(r["in"][1]), "x", 20.0, True,
+        Figure("the same, every object in the reference cell",
+               float(r["in"][1]), "x", None, True,
                f"CPU clock (wall {r['in'][0]:.2f}), converged_at + 5 s to the "
-               "end; the objects still roll at about 1 cm/s there, so no island sleeps "
+               "end; the objects still roll at about 1 cm/s there, so nothing sleeps "
                "(docs/twin.md#speed)"),
+        Figure("the same with [twin] sleep = true, rolling_friction = "
+               f"{REST_ROLLING_FRICTION:g}, every object at rest",
+               float(z["asleep"][1]), "x", 20.0, True,
+               f"CPU clock (wall {z['asleep'][0]:.2f}), from the first second with every "
+               f"object still ({z['rest'] or np.nan:.2f} s; converged_at "
+               f"{z['converged_at'] or np.nan:.2f} s) to {rest_s:g} s; "
+               f"converged_at + 5 s to the end {z['in'][1]:.2f}, 1 run"),
         Figure("closed loop / bare mj_step loop, same commands", float(ratio[1]), "x",
                1.10, False, f"CPU clock (wall {ratio[0]:.3f}), {r['span']:g} s simulated "
                "each; bare = the recorded commands replayed, final state identical: "

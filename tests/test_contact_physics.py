@@ -124,6 +124,33 @@ def test_sphere_rolls_without_slipping_at_five_sevenths_g_sin(tan_theta, contact
     np.testing.assert_allclose(s[-1], expected[-1], rtol=0.02)
 
 
+@pytest.mark.parametrize("contact,c", [("friction", 0.01), ("default", 0.001)])
+@pytest.mark.parametrize("tan_theta", [0.1, 0.5])
+def test_rolling_friction_slows_the_sphere_to_its_closed_form(tan_theta, contact, c):
+    # [twin] rolling_friction c: a torque c r N against rolling, so m a = m g sin - F and
+    # I a / r = F r - c r m g cos with I = 2/5 m r^2: a = (5/7) g (sin - c cos).
+    # Measured: the friction mode within 0.5 % up to c = 0.01; the default contact's soft
+    # rolling constraint gives part of the torque way (+1.2 % at c = 0.001, tan 0.1;
+    # +3.4 % at c = 0.01), docs/twin.md "Sleeping islands".
+    m, d, downhill, start, theta = _incline("sphere", 0.5, tan_theta, contact=contact,
+                                            twin=f"rolling_friction = {c}")
+    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    t0 = d.time
+    t, s = _run(m, d, 0.8, start, downhill, adr)
+    a = (5.0 / 7.0) * G * (np.sin(theta) - c * np.cos(theta))
+    np.testing.assert_allclose(s[-1], a * (t[-1] - t0) ** 2 / 2, rtol=0.02)
+
+
+def test_rolling_friction_holds_the_sphere_below_its_slope():
+    # tan 0.005 < c = 0.01 in the friction mode: held (measured 6 um in 2 s; without it the
+    # sphere rolls (5/7) g sin t^2 / 2 = 7 cm).
+    m, d, downhill, start, theta = _incline("sphere", 0.5, 0.005, contact="friction",
+                                            twin="rolling_friction = 0.01")
+    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    t, s = _run(m, d, 2.0, start, downhill, adr)
+    assert abs(s[-1]) < 1e-4
+
+
 def _lift(time_constant: float, speed: float, force: float, gravity: float, step: float):
     s = sc.parse(f"""
 [surface]

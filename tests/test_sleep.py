@@ -114,9 +114,9 @@ def test_a_new_command_wakes_the_surface_and_continues_the_same_physics():
         runs[sleep] = start, env.task.object_xyz(env.physics)[:, :2].copy()
     (start_s, end_s), (start_a, end_a) = runs[True], runs[False]
     assert (np.linalg.norm(end_a - start_a, axis=1) > 0.1).all()  # they rolled
-    # Sleep zeroes velocities under MuJoCo's sleep_tolerance (1 mm/s): at the switch the
-    # awake run's spheres and tips still creep at that scale, so the two part by the
-    # creep's distance, not by the 0.1-0.6 m each sphere rolls (measured: under 0.5 mm).
+    # Sleep zeroes velocities under MuJoCo's sleep_tolerance (1 mm/s): during the level
+    # hold the awake run's spheres creep on, so the two part by the creep's distance
+    # (measured 0.71 mm at the switch), and no more as they roll 0.17 m (0.85 mm after).
     np.testing.assert_allclose(start_s, start_a, atol=1e-3)
     np.testing.assert_allclose(end_s, end_a, atol=1e-3)
 
