@@ -175,8 +175,9 @@ class TwinConfig:
     physics steps while every tree sleeps. The "full" surface only."""
     rolling_friction: float = 0.0
     """Torsional and rolling resistance of the objects' contacts, dimensionless: MuJoCo's
-    ``condim`` 6 with ``friction[1] = friction[2]`` = this x ``[objects] size`` (m); 0:
-    ``condim`` 3, sliding friction only (spheres then never stop rolling on a cell the
+    ``condim`` 6 with ``friction[1] = friction[2]`` = this x ``[objects] size`` (m), where
+    ``[objects] friction`` > 0 (a frictionless contact has none); 0: ``condim`` 3, sliding
+    friction only (spheres then never stop rolling on a cell the
     servos' sag tilts, nor spinning: docs/twin.md "Sleeping islands")."""
 
 

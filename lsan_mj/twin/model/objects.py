@@ -40,8 +40,10 @@ def _objects(spec: mujoco.MjSpec, scenario: Scenario, start: np.ndarray) -> None
     # [twin] rolling_friction c: torque c r N against spin about the normal and against
     # rolling (MuJoCo condim 6; friction[1], friction[2] are lengths, m). A sphere on a
     # cell then stops on slopes below c (a viscous b_f alone never stops it) and its spin
-    # about the vertical, which sliding friction cannot reach, dies out.
-    c = scenario.twin.rolling_friction
+    # about the vertical, which sliding friction cannot reach, dies out. A frictionless
+    # contact transmits no torque either (measured: c = 0.001 on tests/test_twin.py's
+    # frictionless boxes moved the halving check to 2.21 %).
+    c = scenario.twin.rolling_friction if mu > 0 else 0.0
     friction, condim = ([mu, c * r, c * r], 6) if c > 0 else ([mu, 0.0, 0.0], 3)
     if shape == "half-sphere":
         mesh = spec.add_mesh(name="half_sphere", uservert=_half_sphere_vertices(r))
