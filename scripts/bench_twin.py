@@ -21,8 +21,9 @@ Sections (all on one thread; MuJoCo steps single-threaded unless a thread pool i
    best of interleaved runs.
 
 `figures` (for scripts/bench.py) gives issue 15 item 1's figures from one run: the
-closed-loop real-time factors, moving and with every object in, closed loop / bare, and
-the halving check at the scenario's step.
+closed-loop real-time factors, moving and with every object in, and at rest with
+``[twin] sleep`` (`measure_rest`), closed loop / bare, and the halving check at the
+scenario's step.
 
 The base scenario is the built-in ``paper_s56_twin`` (the paper's S(5,6) with a 0.5 s
 actuator lag and a 2.5 ms timestep; its comments give the reasons). The last line

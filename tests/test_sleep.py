@@ -153,7 +153,8 @@ def test_the_stall_detector_finds_the_same_stalls_with_and_without_sleep():
 
 
 def test_sleep_on_the_kinematic_surface_is_one_clear_line():
-    with pytest.raises(ScenarioError, match=r"\[twin\] sleep .*kinematic"):
+    with pytest.raises(ScenarioError, match=r"\[twin\] sleep = true: false with surface = "
+                       "'kinematic'"):
         parse(TRACK.format(sleep="true", duration=1.0).replace(
             "[twin]", "[twin]\nsurface = \"kinematic\""))
     with pytest.raises(ScenarioError, match=r"\[twin\] sleep = 1: must be true or false"):
@@ -173,3 +174,6 @@ def test_rolling_friction_sets_condim_6_and_the_lengths():
     np.testing.assert_allclose(g.friction, [0.1, 0.01 * 0.05, 0.01 * 0.05])
     off = sc.replace(twin=dataclasses.replace(sc.twin, rolling_friction=0.0))
     assert mdl.build_model(off).geom("obj_0").condim[0] == 3
+    # A frictionless contact transmits no torque: no rolling friction either.
+    smooth = sc.replace(objects=dataclasses.replace(sc.objects, friction=0.0))
+    assert mdl.build_model(smooth).geom("obj_0").condim[0] == 3

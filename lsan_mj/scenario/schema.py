@@ -266,7 +266,8 @@ def _validate(raw: dict, source: str) -> dict[str, dict[str, Any]]:
 def _show(v) -> str:
     """A value as the error line shows it: one line, at most about 60 characters."""
     try:
-        text = repr(v) if isinstance(v, str) else str(v)
+        text = (repr(v) if isinstance(v, str) else str(v).lower() if isinstance(v, bool)
+                else str(v))
     except RecursionError:
         text = "[[[..."
     text = text.replace("\n", "\\n")

@@ -380,7 +380,7 @@ class ConveyorTask(control.Task):
         t, qbuf, fbuf, ebuf = log._time, log._qpos, log._force, log._efc
         qpos, force = d.qpos, getattr(d, self._force[0])
         warned = physics.data.warning.number
-        if self._sleep and not edits and not self._waking and not d.ntree_awake:
+        if nstep and self._sleep and not edits and not self._waking and not d.ntree_awake:
             # Every tree asleep and nothing to wake one: a step would only advance the
             # time, one timestep at a time as mj_step does (tests/test_sleep.py).
             t[:nstep] = np.add.accumulate(np.r_[d.time, np.full(nstep, m.opt.timestep)])[1:]
