@@ -177,3 +177,22 @@ def test_rolling_friction_sets_condim_6_and_the_lengths():
     # A frictionless contact transmits no torque: no rolling friction either.
     smooth = sc.replace(objects=dataclasses.replace(sc.objects, friction=0.0))
     assert mdl.build_model(smooth).geom("obj_0").condim[0] == 3
+
+
+def test_a_fed_object_wakes_the_sleeping_surface():
+    # One sphere fed at 0 s and one at 8 s: the first is in at 3.3 s and the model asleep
+    # before the second lands; its contact wakes the panel it lands on, the new command
+    # the rest, and it arrives as on a twin that never slept.
+    text = TRACK.replace("positions = [[1.5, 0.5], [2.4, 0.3], [2.6, 0.7]]", "count = 0")
+    text = text.replace("[actuators]", "[feed]\nrate = 0.125\ninlets = [[2.5, 0.5]]\n"
+                        "until = 9.0\n[actuators]")
+    a, b = (twin.run(parse(text.format(sleep=str(s).lower(), duration=16.0)))
+            for s in (True, False))
+    tr = a.trajectory
+    v = np.linalg.norm(tr.velocities[:, 0], axis=-1)
+    assert (v[(tr.time > 7.5) & (tr.time < 8.0)] == 0).all()  # asleep before the feed
+    assert a.summary["spawn_times"] == b.summary["spawn_times"]
+    # Measured: the same arrival times; one control period for the creep the awake run
+    # keeps below 1 mm/s.
+    np.testing.assert_allclose(a.summary["arrival_times"], b.summary["arrival_times"],
+                               atol=0.05)
