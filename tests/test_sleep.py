@@ -124,6 +124,9 @@ def test_a_new_command_wakes_the_surface_and_continues_the_same_physics():
 def test_the_closed_loop_and_the_stall_detector_agree_with_and_without_sleep():
     a, b = (twin.run(_track(s, 12.0)) for s in (True, False))
     assert a.summary["arrival_times"] == b.summary["arrival_times"]  # all in before rest
+    # A sleeping object's contacts are not made: it still counts on the surface.
+    assert a.summary["airborne"] == b.summary["airborne"] == []
+    assert a.summary["alerts"] == b.summary["alerts"]
     assert a.summary["converged_at"] == b.summary["converged_at"] is not None
     # With sleep every object is exactly still once the model sleeps (7.2 s, measured).
     t = a.trajectory.time

@@ -212,6 +212,8 @@ class ConveyorTask(control.Task):
         self._wake_dof = (m.jnt_dofadr[m.actuator_trnid[adr.actuators, 0]]
                           if self._sleep and surf is None and m.nu else np.zeros(0, int))
         self._waking = False
+        self._object_trees = m.body_treeid[m.geom_bodyid[self._object_geoms]]
+        self._touching = np.zeros(scenario.n_objects, bool)  # `on_surface` while asleep
         self.bind(physics)
         physics.stepper = self._steps
 
@@ -285,13 +287,18 @@ class ConveyorTask(control.Task):
         """``(N,)`` bool, objects touching a panel's plate now (MuJoCo's contact list)."""
         d = _raw(physics.data)
         touching = np.zeros(self.scenario.n_objects, bool)
-        if not d.ncon:
-            return touching
-        pairs = d.contact.geom  # (ncon, 2) geom ids
-        plate, obj = self._is_plate[pairs], self._object_of_geom[pairs]
-        # An object geom on one side, a plate on the other (-1: no object).
-        hit = np.concatenate([obj[plate[:, 1], 0], obj[plate[:, 0], 1]])
-        touching[hit[hit >= 0]] = True
+        if d.ncon:
+            pairs = d.contact.geom  # (ncon, 2) geom ids
+            plate, obj = self._is_plate[pairs], self._object_of_geom[pairs]
+            # An object geom on one side, a plate on the other (-1: no object).
+            hit = np.concatenate([obj[plate[:, 1], 0], obj[plate[:, 0], 1]])
+            touching[hit[hit >= 0]] = True
+        if self._sleep:
+            # A sleeping tree's contacts are not made: it touches what it touched when it
+            # fell asleep (it has not moved since).
+            asleep = ~d.tree_awake[self._object_trees].astype(bool)
+            touching[asleep] = self._touching[asleep]
+            self._touching = touching
         return touching
 
     def inside_reference(self, xy: np.ndarray) -> np.ndarray:
@@ -322,6 +329,7 @@ class ConveyorTask(control.Task):
             pending[:, None], np.nan, self.object_xyz(physics)[:, :2]))
         self.lost_ever = np.zeros(self.scenario.n_objects, bool)
         self.lost_at = {}
+        self._touching[:] = False
         self._held()
 
     def before_step(self, action, physics) -> None:
