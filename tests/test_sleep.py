@@ -199,3 +199,10 @@ def test_a_fed_object_wakes_the_sleeping_surface():
     # keeps below 1 mm/s.
     np.testing.assert_allclose(a.summary["arrival_times"], b.summary["arrival_times"],
                                atol=0.05)
+
+
+def test_a_sleeping_run_in_a_batch_is_one_clear_error():
+    from lsan_mj.twin.batch_loop import run_batch
+
+    with pytest.raises(ScenarioError, match=r"\[twin\] sleep = true .*batched closed loop"):
+        run_batch([_track(True, 1.0), _track(True, 1.0)])

@@ -22,7 +22,7 @@ import numpy as np
 from dm_control.rl import control
 
 from lsan_mj.errors import Interrupted, TwinDivergence
-from lsan_mj.scenario import Scenario
+from lsan_mj.scenario import Scenario, ScenarioError
 from lsan_mj.stall import DEFAULT_REST_SPEED
 from lsan_mj.twin.environment import ConveyorTask, TwinPhysics, make_environment, n_sub_steps
 
@@ -233,6 +233,10 @@ class _ClosedLoop:
             scenario = scenario.replace(objects=dataclasses.replace(scenario.objects,
                                                                     positions=start), feed=None)
         self.scenario = scenario
+        if physics is not None and scenario.twin.sleep:
+            # mujoco.batch keeps no sleep state between its steps (it refuses the flag).
+            raise ScenarioError(f"[twin] sleep = true ({scenario.name}): a sleeping twin "
+                                "runs on its own, not in a batched closed loop")
         self.env = make_environment(scenario, physics=None if physics is None
                                     else physics(scenario))
         self.physics, self.task = self.env.physics, self.env.task

@@ -222,10 +222,6 @@ class ConveyorTask(control.Task):
         each run a view of its batch rows)."""
         self._physics = physics
         self._d = _raw(physics.data)
-        if self._sleep and not isinstance(self._d, mujoco.MjData):
-            # A batch row has no sleep state to wake (`before_step`).
-            raise ScenarioError("[twin] sleep = true: such runs step one by one, not in a "
-                                "mujoco.batch")
 
     def set_feed(self, spawn_time: np.ndarray, spawn_xy: np.ndarray) -> None:
         """Feed object ``k`` at ``spawn_xy[k]`` (m) at ``spawn_time[k]`` (s); objects with a
