@@ -412,7 +412,7 @@ class ConveyorTask(control.Task):
                 log.k, log.warned = i + 1, i
                 break
         else:
-            if nstep:
+            if nstep:  # (a skipped block set its own)
                 log.k = nstep
         self.tracker.capture_steps(log.time, log.seen)
         if self.on_steps is not None:
