@@ -36,6 +36,7 @@ from __future__ import annotations
 import time as _time
 from collections.abc import Sequence
 
+import dm_env
 import mujoco
 import mujoco.batch
 import numpy as np
@@ -49,6 +50,8 @@ RESIDUAL_TOL = 1e-12
 """m: ``max_constraint_residual`` of a batched run against the single loop's (round-off of
 the pose products; the residuals themselves are 1e-6 to 1e-3 m)."""
 _NUMBER = 1  # column of `Batch.warning` holding mjWarningStat.number (lastinfo is 0)
+_RECORD = (mujoco.mjtState.mjSTATE_TIME, "qpos", "actuator_force", "xpos", "xmat")
+"""What `_BatchLoop.block` keeps of each physics step (`Batch.rollout`'s records)."""
 
 
 class _SimData:
@@ -85,10 +88,18 @@ class _Warnings:
 
 class _SimPhysics:
     """What `ConveyorTask` and `_ClosedLoop` read of a physics: its model (the run's own
-    compiled `MjModel`, which the batch steps it on) and its data (`_SimData`)."""
+    compiled `MjModel` under dm_control's wrapper, which the batch steps it on), its data
+    (`_SimData`) and ``reset``."""
 
-    def __init__(self, model: mujoco.MjModel, data: _SimData):
+    def __init__(self, model, data: _SimData):
         self.model, self.data = model, data
+
+    def reset(self, keyframe_id: int) -> None:
+        """The run's row to the keyframe, as dm_control's ``Physics.reset`` (but for the
+        derived fields, which the rows' next step computes and nothing reads before)."""
+        d = self.data
+        d._loop.batch.reset(ids=[d._i], keyframe=keyframe_id,
+                            stage=mujoco.mjtStage.mjSTAGE_NONE)
 
 
 def _sizes(m: mujoco.MjModel) -> tuple[int, ...]:
@@ -152,29 +163,52 @@ class _Models:
     copies of it for the others with the fields those set (`patch`)."""
 
     def __init__(self):
-        self._built: dict[str, mujoco.MjModel] = {}
+        self._built: dict[str, tuple[mujoco.MjModel, mujoco.MjData]] = {}
 
-    def physics(self, scenario):
-        """The `TwinPhysics` `lsan_mj.twin.environment.make_physics` would make."""
+    def physics(self, scenario) -> _RunPhysics:
+        """What `lsan_mj.twin.environment.make_physics` would make, as a `_RunPhysics`:
+        the same compiled model (its own copy), no dm_control `Physics`."""
         import copy
         import dataclasses
 
-        from dm_control.mujoco import wrapper
-
-        from lsan_mj.twin.environment import TwinPhysics
         from lsan_mj.twin.model import build_model
 
         o = scenario.objects
         key = scenario.replace(objects=dataclasses.replace(
             o, positions=np.zeros_like(o.positions), friction=0.0)).to_toml()
-        base = self._built.get(key)
-        if base is None:
+        built = self._built.get(key)
+        if built is None:
             m = build_model(scenario)
-            self._built[key] = copy.copy(m)  # pristine: a run's task edits its own
+            # pristine: a run's task edits its own; the scratch holds the model's sizes
+            built = self._built[key] = (copy.copy(m), mujoco.MjData(m))
         else:
-            m = patch(copy.copy(base), scenario)
+            m = patch(copy.copy(built[0]), scenario)
         m.opt.timestep = scenario.twin.timestep  # as make_physics
-        return TwinPhysics.from_model(wrapper.MjModel(m))
+        return _RunPhysics(m, built[1])
+
+
+class _RunPhysics:
+    """A run's physics until its batch binds it to its rows (`_BatchLoop`): what
+    `make_environment`, `ConveyorTask` and `_ClosedLoop` read or set of a `TwinPhysics`
+    before the first reset. ``model`` is the run's compiled model under dm_control's
+    wrapper (its API: ``name2id``, ``ptr``); ``data`` a scratch `MjData` of the model's
+    sizes shared by the runs of one compilation (`ConveyorTask` reads only its sizes, and
+    the batch poses the runs' contacts in it). No dm_control `Physics` per run: its named
+    indexers, own `MjData` (an arena of 17 MB on prototype_t) and reset cost 14 ms a run,
+    three times the rest of a run's set-up (measured), and the batch reads none of them."""
+
+    surface = None  # the kinematic surface's runs go one by one (`run_batch`)
+    stepper = None
+    end_time = np.inf
+    legacy_step = False
+
+    def __init__(self, model: mujoco.MjModel, data: mujoco.MjData):
+        from dm_control.mujoco import wrapper
+
+        self.model, self.data = wrapper.MjModel(model), data
+
+    def timestep(self) -> float:
+        return self.model.opt.timestep
 
 
 def patch(model: mujoco.MjModel, scenario) -> mujoco.MjModel:
@@ -212,22 +246,30 @@ class _BatchLoop:
 
         self.loops = loops
         first = loops[0]
-        models = [cl.physics.model.ptr for cl in loops]
+        self._models = models = [cl.physics.model.ptr for cl in loops]
+        self._scratch = first.physics.data  # the contacts' (`_RunPhysics`: of its sizes)
         n = len(loops)
         b = self.batch = mujoco.batch.Batch(models[0], nsim=n, nthread=nthread)
         b.set_models(models)
         self.time = b.bind("time")
         self._qpos, self._force = b.bind("qpos"), b.bind("actuator_force")
         self._xpos, self._xmat = b.bind("xpos"), b.bind("xmat")
-        self.timesteps = [env.reset() for env in (cl.env for cl in loops)]
-        for k, cl in enumerate(loops):  # the reset state (mj_forward'ed) into row k
-            mujoco.mj_getState(models[k], cl.physics.data.ptr, b.state[k],
-                               mujoco.mjtState.mjSTATE_INTEGRATION)
         from lsan_mj.twin.environment import n_sub_steps
 
         sc = first.scenario
         self.dt, self.k = sc.twin.timestep, n_sub_steps(sc)
         self.end_time = first.physics.end_time
+        # Each run's task and loop read the batch from here on, and each run starts as
+        # `control.Environment.reset` starts it: the state reset (`mj_resetData`), the
+        # task's episode (its home key, `_SimPhysics.reset`), the first observation.
+        b.reset(stage=mujoco.mjtStage.mjSTAGE_NONE)
+        self.timesteps = []
+        for i, cl in enumerate(loops):
+            view = _SimPhysics(cl.physics.model, _SimData(self, i))
+            cl.task.bind(view)
+            cl.physics = view
+            cl.task.initialize_episode(view)
+            self.timesteps.append(dm_env.restart(cl.task.get_observation(view)))
         xy0 = np.stack([cl.task.object_xyz(cl.physics)[:, :2] for cl in loops])
         self.arrivals = ArrivalTracker(sc.layout, sc.reference, xy0.shape[:2])
         self.arrivals.observe(float(self.time[0]), xy0)
@@ -245,35 +287,55 @@ class _BatchLoop:
         self._eq = (m.eq_obj1id.copy(), m.eq_obj2id.copy(), m.eq_data[:, 0:3].copy(),
                     m.eq_data[:, 3:6].copy())
         self._start_qpos = self._qpos.copy()  # each row's state before its last step
-        self._scratch = mujoco.MjData(m)
-        self._steps = 0  # physics steps so far
-        self._posed = (-1, -1)  # (run, step count) the scratch is posed at
-        # Each run's task and loop read the batch from here on.
-        for i, cl in enumerate(loops):
-            view = _SimPhysics(models[i], _SimData(self, i))
-            cl.task.bind(view)
-            cl.physics = view
+        self._blocks = 0  # blocks stepped so far
+        self._posed = (-1, -1)  # (run, block count) the scratch is posed at
         self.results: list = [None] * n
 
     def contacts(self, i: int) -> mujoco.MjData:
         """A scratch `MjData` holding run ``i``'s contacts of its last step: posed at the
         state that step started from (`mujoco.mj_fwdPosition` on the run's model)."""
-        if self._posed != (i, self._steps):
+        if self._posed != (i, self._blocks):
             d = self._scratch
             d.qpos[:] = self._start_qpos[i]
-            mujoco.mj_fwdPosition(self.loops[i].physics.model, d)
-            self._posed = (i, self._steps)
+            mujoco.mj_fwdPosition(self._models[i], d)
+            self._posed = (i, self._blocks)
         return self._scratch
 
-    def _residuals(self, ids: np.ndarray) -> np.ndarray:
-        """``(len(ids),)`` largest component of the connect constraints' gaps, m."""
+    def _residuals(self, xpos: np.ndarray, xmat: np.ndarray) -> np.ndarray:
+        """``(...)`` largest component of the connect constraints' gaps, m, from the bodies'
+        poses ``xpos`` ``(..., nbody, 3)`` and ``xmat`` ``(..., nbody, 9)``."""
         b1, b2, a1, a2 = self._eq
         if not len(b1):
-            return np.zeros(len(ids))
-        xpos, xmat = self._xpos[ids], self._xmat[ids].reshape(len(ids), -1, 3, 3)
-        p1 = xpos[:, b1] + _mul(xmat[:, b1], a1[:, None])
-        p2 = xpos[:, b2] + _mul(xmat[:, b2], a2[:, None])
-        return np.abs(p1 - p2).max(axis=(1, 2))
+            return np.zeros(xpos.shape[:-2])
+        xmat = xmat.reshape(*xmat.shape[:-1], 3, 3)
+        p1 = xpos[..., b1, :] + _mul(xmat[..., b1, :, :], a1[:, None])
+        p2 = xpos[..., b2, :] + _mul(xmat[..., b2, :, :], a2[:, None])
+        return np.abs(p1 - p2).max(axis=(-2, -1))
+
+    def _rollout(self, ids: np.ndarray, rows: np.ndarray, nstep: int, times: np.ndarray,
+                 qpos: np.ndarray, force: np.ndarray, residual: np.ndarray) -> np.ndarray:
+        """Runs ``ids[rows]`` through ``nstep`` physics steps in one `Batch.rollout` (on the
+        batch's threads), its records (the rows after each step) into `block`'s arrays;
+        the mask over ``ids`` of the runs done. None is done if MuJoCo warned or raised in
+        any: their rows (state and warning counts) are put back as they were, for `block`
+        to step one by one and find the step, as the single loop does."""
+        b, sub = self.batch, ids[rows]
+        state, warning, start = b.state[sub], b.warning[sub], self._qpos[sub]  # copies
+        try:
+            rec = b.rollout(nstep, record=_RECORD, ids=sub)
+            failed = bool(b.warning[sub, :, _NUMBER].any())
+        except mujoco.batch.SimulationError:
+            failed = True
+        if failed:
+            b.state[sub], b.warning[sub] = state, warning
+            return np.zeros(len(ids), bool)
+        q = rec["qpos"]
+        times[:] = rec[mujoco.mjtState.mjSTATE_TIME][0, :, 0]
+        qpos[:, rows] = q.swapaxes(0, 1)
+        force[:, rows] = rec["actuator_force"][:, :, self.acts].swapaxes(0, 1)
+        residual[:, rows] = self._residuals(rec["xpos"], rec["xmat"]).T
+        self._start_qpos[sub] = q[:, -2] if nstep > 1 else start
+        return rows.copy()
 
     def block(self, ids: np.ndarray, nstep: int) -> None:
         """``nstep`` physics steps of runs ``ids`` as the single loop's
@@ -287,13 +349,18 @@ class _BatchLoop:
         edits = np.array([t.exit is not None or t._feeding for t in tasks])
         for r in np.flatnonzero(edits):
             tasks[r]._log.track(tasks[r].delivered, tasks[r].spawned)
-        times, qpos = np.empty(nstep), np.empty((nstep, b, self._qpos.shape[1]))
+        times, qpos = np.full(nstep, np.nan), np.empty((nstep, b, self._qpos.shape[1]))
         force = np.empty((nstep, b, len(self.acts)))
         residual = np.empty((nstep, b))
         k = np.full(b, nstep)  # steps each run took (a warning stops it after that step)
         warned = np.full(b, -1)
-        going = np.ones(b, bool)
-        for j in range(nstep):
+        # The runs without exits or feeds in one call; the others (and all, if one of
+        # those warned) one step at a time, with the edits after each step.
+        going = edits.copy()
+        if not edits.all():
+            going |= ~self._rollout(ids, ~edits, nstep, times, qpos, force, residual)
+        stepped = going.copy()
+        for j in range(nstep if going.any() else 0):
             sub = ids[going]
             self._start_qpos[sub] = self._qpos[sub]
             try:
@@ -303,17 +370,19 @@ class _BatchLoop:
                     self._end(int(i), RuntimeError(f"MuJoCo error: {self.batch.error(int(i))}"))
                 going &= self.live[ids]
                 k[~self.live[ids]] = 0
-            self._steps += 1
             for r in np.flatnonzero(edits & going):
                 tasks[r]._edit(j)
-            times[j] = self.time[ids[going][0]] if going.any() else np.nan
-            qpos[j], force[j] = self._qpos[ids], self._force[ids][:, self.acts]
-            residual[j] = self._residuals(ids)
+            if going.any():
+                times[j] = self.time[ids[going][0]]
+            rows = ids[stepped]
+            qpos[j, stepped], force[j, stepped] = self._qpos[rows], self._force[rows][:, self.acts]
+            residual[j, stepped] = self._residuals(self._xpos[rows], self._xmat[rows])
             w = going & self.batch.warning[ids, :, _NUMBER].any(1)
             warned[w], k[w] = j, j + 1
             going &= ~w
             if not going.any():
                 break
+        self._blocks += 1
         xy = qpos[..., q_xy]  # (steps, runs, N, 2)
         seen = np.repeat(self.xy[None], nstep, 0)  # the arrivals' view: frozen but these
         for r, i in enumerate(ids):
