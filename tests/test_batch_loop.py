@@ -50,8 +50,9 @@ def _assert_equal(single, batched):
 
 
 def test_a_patched_model_is_the_model_built_for_its_scenario():
-    # One compilation serves the runs that differ in start positions and friction
-    # (batch_loop.patch): field for field the model build_model compiles for each.
+    # One compilation serves the runs that differ in start positions, friction and the
+    # control law (batch_loop.patch): field for field the model build_model compiles for
+    # each.
     import copy
 
     from lsan_mj.twin.batch_loop import patch
@@ -60,8 +61,11 @@ def test_a_patched_model_is_the_model_built_for_its_scenario():
     s0 = sc.load("prototype_t").with_contact("friction")
     first = matrix._point_scenario(s0, {"engine": "mujoco", "law": "wave", "mu": 0.1, "seed": 0})
     base = build_model(first)
-    for p in ({"law": "funnel", "mu": 0.3, "seed": 3}, {"law": "wave", "mu": 0.1, "seed": 1}):
-        s = matrix._point_scenario(s0, {"engine": "mujoco", **p})
+    for p in ({"law": "funnel", "mu": 0.3, "seed": 3}, {"law": "wave", "mu": 0.1, "seed": 1},
+              {"law": "wave", "mu": 0.3, "seed": 2, "period": 0.18, "a": 0.3, "b": 0.7}):
+        s = matrix._point_scenario(s0, {"engine": "mujoco", "law": p["law"], "mu": p["mu"],
+                                        "seed": p["seed"]})
+        s = s.with_controller(**{k: p[k] for k in ("period", "a", "b") if k in p})
         built, patched = build_model(s), patch(copy.copy(base), s)
         assert not np.array_equal(built.key_qpos, base.key_qpos)  # a change to patch
         for f in dir(built):

@@ -159,8 +159,9 @@ def run_batch(runs: Sequence, *, controllers: Sequence | None = None, nthread: i
 
 class _Models:
     """The runs' compiled models, one compilation per model apart from the objects' start
-    positions and friction: `lsan_mj.twin.model.build_model` for the first run of each,
-    copies of it for the others with the fields those set (`patch`)."""
+    positions and friction and the control law (which the model does not read):
+    `lsan_mj.twin.model.build_model` for the first run of each, copies of it for the
+    others with the fields those set (`patch`)."""
 
     def __init__(self):
         self._built: dict[str, tuple[mujoco.MjModel, mujoco.MjData]] = {}
@@ -173,8 +174,10 @@ class _Models:
 
         from lsan_mj.twin.model import build_model
 
+        from lsan_mj.scenario import ControllerConfig
+
         o = scenario.objects
-        key = scenario.replace(objects=dataclasses.replace(
+        key = scenario.replace(controller=ControllerConfig(), objects=dataclasses.replace(
             o, positions=np.zeros_like(o.positions), friction=0.0)).to_toml()
         built = self._built.get(key)
         if built is None:
@@ -213,7 +216,8 @@ class _RunPhysics:
 
 def patch(model: mujoco.MjModel, scenario) -> mujoco.MjModel:
     """``model``, compiled for a scenario that differs from ``scenario`` at most in the
-    objects' start positions and friction, made what `build_model(scenario)` compiles:
+    objects' start positions and friction and the control law, made what
+    `build_model(scenario)` compiles:
     the objects' body positions, ``qpos0``, ``qpos_spring`` and home key (where
     `start_positions` puts them) and their geoms' friction. ``light_poscom0`` (the
     light's offset from the world's centre of mass, for rendering) keeps the first
