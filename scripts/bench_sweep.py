@@ -155,11 +155,43 @@ def batch_loop_speedup(nsim: int = 64, duration: float = 0.5, repeats: int = 2) 
             walls[nthread] = min(walls[nthread], time.perf_counter() - t0)
             for a, b in zip(single, batched, strict=True):  # the same results
                 assert a.summary["final_positions"] == b.summary["final_positions"]
+    total, parallel = _physics_share(lambda: run_batch(runs, nthread=1))
+    serial = total - parallel
     out = {"nsim": nsim, "duration": duration, "repeats": repeats, "walls": walls,
            "speedup": walls["per-run"] / walls[1], "threads": walls[1] / walls[2],
            "bound": walls["per-run"] / walls["physics"],
+           "serial": serial / total, "threads_bound": total / (serial + parallel / 2),
            "load": f"{load0} before, {benchlib.load()} after", "cores": os.cpu_count()}
     return out
+
+
+def _physics_share(f) -> tuple[float, float]:
+    """``(wall of f(), wall inside its Batch.step and Batch.rollout calls)``, s: a
+    batched loop's physics, the part its threads share (the rest runs on one)."""
+    import mujoco.batch
+
+    spent = [0.0]
+
+    def timed(fn):
+        def call(*args, **kwargs):
+            t0 = time.perf_counter()
+            try:
+                return fn(*args, **kwargs)
+            finally:
+                spent[0] += time.perf_counter() - t0
+        return call
+
+    originals = {name: getattr(mujoco.batch.Batch, name) for name in ("step", "rollout")}
+    try:
+        for name, fn in originals.items():
+            setattr(mujoco.batch.Batch, name, timed(fn))
+        t0 = time.perf_counter()
+        f()
+        total = time.perf_counter() - t0
+    finally:
+        for name, fn in originals.items():
+            setattr(mujoco.batch.Batch, name, fn)
+    return total, spent[0]
 
 
 def _loop_report(r: dict) -> None:
@@ -172,6 +204,9 @@ def _loop_report(r: dict) -> None:
           f"(goal >= 1.8 when a second core is free)")
     print(f"  the physics alone (bare Batch.step, 1 thread) {w['physics']:.2f} s: no loop "
           f"with these results beats the per-run loop by more than {r['bound']:.2f} x")
+    print(f"  outside the batch's physics calls (one thread whatever --threads): "
+          f"{r['serial']:.1%} of a 1-thread batch -> 2 threads give at most "
+          f"{r['threads_bound']:.2f} x")
 
 
 def figures(quick: bool = False) -> list:
@@ -191,6 +226,9 @@ def figures(quick: bool = False) -> list:
                "load is under 1"),
         Figure("bound on the 1-thread speed-up: per-run loop / bare Batch.step", r["bound"],
                "x", note=f"{w['per-run']:.1f} s against {w['physics']:.1f} s of physics alone"),
+        Figure("bound on the 2-thread speed-up: 1-thread batch / (serial + physics / 2)",
+               r["threads_bound"], "x", note=f"{r['serial']:.1%} of the 1-thread batch outside "
+               "Batch.step and Batch.rollout"),
     ]
 
 

@@ -113,7 +113,9 @@ def test_a_feed_with_an_exit_in_one_batch_equals_the_per_run_loop():
 def test_a_divergence_ends_its_run_only(monkeypatch):
     # The twin's own scenarios do not diverge, so one is made to: from t = 0.2 s the task
     # writes NaN into an object's qvel with each action in the runs at mu 0.25 (the same
-    # code in both loops); MuJoCo warns at the next step and resets that run's state.
+    # code in both loops); MuJoCo warns at the next step and resets that run's state. The
+    # batch's block in which it warns is one `Batch.rollout`, put back and stepped again
+    # one step at a time (batch_loop._BatchLoop._rollout) to find that step.
     from lsan_mj.twin.environment import ConveyorTask
 
     before_step = ConveyorTask.before_step

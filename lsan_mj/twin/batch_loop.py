@@ -6,7 +6,8 @@ together, the law evaluated for the whole batch between `Batch.step` calls.
 any other exception) its run raised. Runs whose compiled models have the same sizes share
 one batch; each simulation steps on its own compiled model (`Batch.set_models`: the model
 `twin.run` would build, with its own start positions, friction and, for a feed, its own
-parking edits), so nothing of a run's model is approximated.
+parking edits), so nothing of a run's model is approximated. A run has no dm_control
+`Physics` of its own (`_RunPhysics` until the batch exists); it is reset on its row.
 
 The per-step bookkeeping is the single loop's (`lsan_mj.twin.closed_loop`), not a copy of
 it: each run keeps its `_ClosedLoop` (reset, samples, summary) and its `ConveyorTask`
@@ -16,8 +17,11 @@ batch does at once, over the runs still going: the physics step, the arrival tra
 (one `ArrivalTracker` of shape ``(B, N)``), the peak actuator force, the corner
 constraints' residual, and the registry's laws (one call per law and control settings:
 they are vectorized over a leading batch axis). As in the single loop, every run is
-checked once per control step (`_BatchLoop.block`: per physics step only the task's exit
-and feed edits, ``ConveyorTask._edit``, and a copy of the rows). A run ends
+checked once per control step (`_BatchLoop.block`). A control step's physics steps are
+one `Batch.rollout` for the runs without an exit or a feed (on the batch's threads, its
+records the rows after each step; if MuJoCo warns in any, they are put back and stepped
+one step at a time), one `Batch.step` a step for the others, with the task's exit and
+feed edits (``ConveyorTask._edit``) and a copy of the rows after each. A run ends
 where its single loop would (its duration, every object lost, a divergence) and stops
 stepping then.
 
@@ -172,9 +176,8 @@ class _Models:
         import copy
         import dataclasses
 
-        from lsan_mj.twin.model import build_model
-
         from lsan_mj.scenario import ControllerConfig
+        from lsan_mj.twin.model import build_model
 
         o = scenario.objects
         key = scenario.replace(controller=ControllerConfig(), objects=dataclasses.replace(
