@@ -200,8 +200,9 @@ class _RunPhysics:
     wrapper (its API: ``name2id``, ``ptr``); ``data`` a scratch `MjData` of the model's
     sizes shared by the runs of one compilation (`ConveyorTask` reads only its sizes, and
     the batch poses the runs' contacts in it). No dm_control `Physics` per run: its named
-    indexers, own `MjData` (an arena of 17 MB on prototype_t) and reset cost 14 ms a run,
-    three times the rest of a run's set-up (measured), and the batch reads none of them."""
+    indexers, own `MjData` (an arena of 17 MB on prototype_t) and reset cost 11-13 ms of
+    CPU a run, twice the rest of a run's set-up (64 validate runs of prototype_t: 1.1-1.3
+    s with them, 0.4 s without), and the batch reads none of them."""
 
     surface = None  # the kinematic surface's runs go one by one (`run_batch`)
     stepper = None
