@@ -66,11 +66,13 @@ def _frame_costs(sc, traj, cfg: render.VideoConfig, frames: int) -> dict:
                                quality=quality, object_scale=OBJECT_SCALE)
         scene = render.Scene(sc, width=c.width, height=c.height, object_scale=OBJECT_SCALE)
         r = render.Renderer(scene, c, label="bench")
-        for k in range(10):  # warm up; fill the trails along the run
-            tk = 2.0 * k
+        # Warm up, the trails filled as a film fills them: every frame of the trails' last
+        # seconds before t = 20 s (10 frames 2 s apart, as before, left 73 segments where
+        # a film has 551: a frame far cheaper than a film's).
+        for tk in np.arange(20.0 - c.trail, 20.0, 1.0 / c.fps):
             scene.set_state(render.interpolate_heights(traj, tk),
                             render.interpolate_positions(traj, tk))
-            r.render(tk, ghosts=ghosts)
+            r.draw(float(tk), ghosts=ghosts)
         scene.set_state(h, p)
         # Short batches, best of many: on a shared machine the best batch is the one the
         # other jobs left alone.
@@ -175,18 +177,28 @@ def _start_up(sc, cfg: render.VideoConfig) -> float:
     return wall
 
 
-def _twin_film(sc, cfg, path: str, *, threads: bool) -> float:
+def _twin_film(sc, cfg, path: str, *, threads: bool, stages: list | None = None) -> float:
+    """Wall seconds of a twin film; ``stages``: (wall, `StageTimes`, the caller's CPU in
+    the run) appended."""
     t0 = time.perf_counter()
     ghosts = analytic.run(sc).trajectory
     with render.TwinVideo(sc, path, config=cfg, ghosts=ghosts, threads=threads) as video:
+        t1, c1 = time.perf_counter(), time.thread_time()
         twin.run(sc, observer=video.observe)
+        caller = time.thread_time() - c1
+    if stages is not None:
+        stages.append((time.perf_counter() - t1, video.stage_times, caller))
     return time.perf_counter() - t0
 
 
-def _analytic_film(sc, cfg, path: str, *, threads: bool) -> float:
+def _analytic_film(sc, cfg, path: str, *, threads: bool, stages: list | None = None
+                   ) -> float:
     t0 = time.perf_counter()
     res = analytic.run(sc)
-    render.render_trajectory(sc, res.trajectory, path, config=cfg, threads=threads)
+    t1, c1 = time.perf_counter(), time.thread_time()
+    out = render.render_trajectory(sc, res.trajectory, path, config=cfg, threads=threads)
+    if stages is not None:
+        stages.append((time.perf_counter() - t1, out["stages"], time.thread_time() - c1))
     return time.perf_counter() - t0
 
 
@@ -203,14 +215,16 @@ def measure(*, width: int = 640, height: int = 480, fps: float = 30.0, seconds: 
     traj = analytic.run(sc).trajectory
     runs: dict[str, list[float]] = {k: [] for k in ("render-only", "twin", "analytic",
                                                     "twin simulation", "start-up")}
+    stages: dict[str, list] = {"twin": [], "analytic": []}
     with tempfile.TemporaryDirectory(prefix="render_bench_") as tmp:
         out["encode"] = _encode(out["frame"], cfg, max(frames, 90), tmp)
         mp4 = os.path.join(tmp, "v.mp4")
         for rep in range(repeats):  # interleaved: each repeat measures every figure
             runs["render-only"].append(_render_only(sc, traj, cfg))
             runs["start-up"].append(_start_up(sc, cfg))
-            runs["twin"].append(_twin_film(sc, cfg, mp4, threads=True))
-            runs["analytic"].append(_analytic_film(sc, cfg, mp4, threads=True))
+            runs["twin"].append(_twin_film(sc, cfg, mp4, threads=True, stages=stages["twin"]))
+            runs["analytic"].append(_analytic_film(sc, cfg, mp4, threads=True,
+                                                   stages=stages["analytic"]))
             t0 = time.perf_counter()
             twin.run(sc)
             runs["twin simulation"].append(time.perf_counter() - t0)
@@ -219,6 +233,8 @@ def measure(*, width: int = 640, height: int = 480, fps: float = 30.0, seconds: 
                 out["analytic one thread"] = _analytic_film(sc, cfg, mp4, threads=False)
         out["frames"] = len(render.frame_times(seconds, cfg))
     out.update({k: min(v) for k, v in runs.items()})
+    # The stage times of each kind's fastest film (`pipeline.StageTimes`).
+    out["stages"] = {k: min(v, key=lambda s: s[0]) for k, v in stages.items()}
     out["load"] = load()
     return out
 
@@ -291,6 +307,12 @@ def main() -> None:
           f"{m['twin'] / v:.3f} (one thread {m['twin one thread'] / v:.3f}; the twin's "
           f"simulation alone {m['twin simulation'] / v:.3f}); analytic film "
           f"{m['analytic'] / v:.3f} (one thread {m['analytic one thread'] / v:.3f})")
+    for kind, (wall, st, caller) in m["stages"].items():
+        print(f"stages    {kind} film (its fastest, {wall:.2f} s from the first pose): CPU "
+              f"caller {caller:.2f} s ({'simulation and ' if kind == 'twin' else ''}poses), "
+              + ", ".join(f"{k} {v:.2f}" for k, v in st.cpu.items())
+              + " (Mesa's rasterizer threads and ffmpeg not in them); waiting "
+              + ", ".join(f"{k} {v:.2f}" for k, v in st.waiting.items()))
     print(f"start-up  {m['start-up']:.2f} s a film before its first frame (scene, renderer, "
           "first frame), not in render-only")
     print(f"ratios    film / render-only: twin {m['twin'] / m['render-only']:.2f}, analytic "

@@ -321,12 +321,21 @@ def test_staged_frames_equal_the_sequential_ones_bit_for_bit(twin_video, scenari
     sequential, _ = read_video(one)
     assert staged.shape == sequential.shape == (round(DURATION * FPS), H, W, 3)
     np.testing.assert_array_equal(staged, sequential)
+    times = {}
     for threads in (True, False):
-        _on_a_fresh_thread(lambda threads=threads: render.render_trajectory(
+        _on_a_fresh_thread(lambda threads=threads: times.setdefault(threads, render.render_trajectory(
             scenario, ghosts, tmp_path / f"a{threads}.mp4", config=config, ghosts=ghosts,
-            threads=threads))
+            threads=threads)["stages"]))
     np.testing.assert_array_equal(read_video(tmp_path / "aTrue.mp4")[0],
                                   read_video(tmp_path / "aFalse.mp4")[0])
+    # Each stage's CPU is counted, on its thread or all on the caller's; only the staged
+    # film waits on queues (the caller for room, the render and encode stages for work).
+    staged, alone = times[True], times[False]
+    for st in (staged, alone):
+        assert set(st.cpu) == {"render", "encode"} and all(v > 0 for v in st.cpu.values())
+    assert set(staged.waiting) == {"pose", "render", "encode"}
+    assert all(v >= 0 for v in staged.waiting.values())
+    assert alone.waiting == {}
 
 
 def test_a_simulation_error_midway_leaves_no_file_and_no_thread(tmp_path, scenario, config):

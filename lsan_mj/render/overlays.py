@@ -25,9 +25,12 @@ from lsan_mj.render.scene import (
 )
 
 # Trail vertex spacing: this many object sizes, and at least TRAIL_MIN_SPACING of the
-# surface's largest extent. Line geoms are cheap to add but not to rasterize in software
-# (measured on llvmpipe: 1700 segments a frame tripled mjr_render's time).
-TRAIL_SPACING = 2.0
+# surface's largest extent. Each segment is a draw call with its own GL state (line width,
+# lighting off and on again): measured on llvmpipe (S(5,6) at 640x480, trails filled at
+# 30 fps as a film fills them, one process), 4 sizes instead of 2 halved the segments
+# (t = 3 s: 146 against 265; t = 20 s: 262 against 551) and the draw's thread CPU at
+# t = 20 s (32.7 ms against 45.6), the paths the same to the eye (docs/videos.md).
+TRAIL_SPACING = 4.0
 TRAIL_MIN_SPACING = 0.01
 TRAIL_MAX_POINTS = 120  # per object (bounds the user geoms drawn per frame)
 

@@ -19,9 +19,11 @@ ended when the call returns (and the switch interval is the process's own again)
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import queue
 import sys
 import threading
+import time
 from collections.abc import Callable
 
 import numpy as np
@@ -42,6 +44,19 @@ twin 10.4-13.7 against 15.0-23.4), the one-thread render-only baseline unchanged
 
 _POLL_S = 0.05  # a blocked hand-over looks this often whether the other side has stopped
 _END = object()  # no more items
+
+
+@dataclasses.dataclass
+class StageTimes:
+    """Where a film's time went, per stage (seconds; `FramePipeline.times`). Each stage's
+    ``cpu`` is its thread's own (`time.thread_time`: Mesa's rasterizer threads, ffmpeg's
+    process and the caller's work between frames are not in it); ``waiting`` is the time
+    it spent blocked on its queues (``"pose"``: the caller's thread in `FramePipeline.put`,
+    a full queue ahead; ``"render"``/``"encode"``: for the frame before, then for room in
+    the queue ahead). One thread: the stages' CPU all on the caller's, nothing waits."""
+
+    cpu: dict[str, float] = dataclasses.field(default_factory=dict)
+    waiting: dict[str, float] = dataclasses.field(default_factory=dict)
 
 
 class _SwitchInterval:
@@ -100,6 +115,8 @@ class FramePipeline:
         self._frames: queue.Queue = queue.Queue(QUEUE_FRAMES)
         self._renderer: Renderer | None = None
         self._workers: list[threading.Thread] = []
+        self.times = StageTimes()
+        """Each stage's CPU and waiting time (`StageTimes`), complete once finished."""
 
     # -- the caller's side ---------------------------------------------------------------
 
@@ -123,13 +140,17 @@ class FramePipeline:
         self._times.append(t)
         if self.threads:
             self._raise_failure()
-            if not self._hand(self._poses, (t, pose, ghosts), self._workers[0]):
+            if not self._hand(self._poses, (t, pose, ghosts), self._workers[0], "pose"):
                 self._raise_failure()
         else:
             r = self._renderer
+            c0 = time.thread_time()
             r.scene.show(pose)
             frame = r.draw(t, ghosts=ghosts)
+            c1 = time.thread_time()
             self._sink.add(r.caption(frame, t, ghosts_shown=r.has_ghosts))
+            self._count("render", c1 - c0)
+            self._count("encode", time.thread_time() - c1)
             self._written += 1
         self._report()
 
@@ -166,31 +187,34 @@ class FramePipeline:
     # -- the stages ----------------------------------------------------------------------
 
     def _render_stage(self) -> None:
+        c0 = time.thread_time()
         try:
             self._renderer = r = self._make_renderer()
             try:
                 while True:
-                    item = self._poses.get()
+                    item = self._get(self._poses, "render")
                     if item is _END or self._cancel.is_set():
                         break
                     t, pose, ghosts = item
                     r.scene.show(pose)
                     frame = r.draw(t, ghosts=ghosts)
                     if not self._hand(self._frames, (t, frame, r.has_ghosts),
-                                      self._workers[1]):
+                                      self._workers[1], "render"):
                         break
             finally:
                 r.close()  # on this thread: its GL context is current here
         except BaseException as e:  # noqa: BLE001 (raised in the caller's thread)
             self._fail(e)
         finally:
+            self._count("render", time.thread_time() - c0)
             self._drain(self._poses)
             self._hand(self._frames, _END, self._workers[1])
 
     def _encode_stage(self) -> None:
+        c0 = time.thread_time()
         try:
             while True:
-                item = self._frames.get()
+                item = self._get(self._frames, "encode")
                 if item is _END or self._cancel.is_set():
                     break
                 t, frame, ghosts_shown = item
@@ -201,23 +225,42 @@ class FramePipeline:
         except BaseException as e:  # noqa: BLE001 (raised in the caller's thread)
             self._fail(e)
         finally:
+            self._count("encode", time.thread_time() - c0)
             self._drain(self._frames)
 
     # -- hand-overs ----------------------------------------------------------------------
 
-    def _hand(self, q: queue.Queue, item, reader: threading.Thread) -> bool:
+    def _hand(self, q: queue.Queue, item, reader: threading.Thread, stage: str = "") -> bool:
         """Put ``item`` on ``q``, which ``reader`` empties; False (not put) once ``reader``
         has ended, or, but for the end marker, once a stage has failed or the film is
-        cancelled: no thread waits on one that has stopped."""
-        while True:
-            if item is not _END and (self._failure is not None or self._cancel.is_set()):
-                return False
-            try:
-                q.put(item, timeout=_POLL_S)
-                return True
-            except queue.Full:
-                if not reader.is_alive():
+        cancelled: no thread waits on one that has stopped. The time blocked counts as
+        ``stage``'s waiting."""
+        t0 = time.perf_counter()
+        try:
+            while True:
+                if item is not _END and (self._failure is not None or self._cancel.is_set()):
                     return False
+                try:
+                    q.put(item, timeout=_POLL_S)
+                    return True
+                except queue.Full:
+                    if not reader.is_alive():
+                        return False
+        finally:
+            if stage:
+                self._wait(stage, time.perf_counter() - t0)
+
+    def _get(self, q: queue.Queue, stage: str):
+        t0 = time.perf_counter()
+        item = q.get()
+        self._wait(stage, time.perf_counter() - t0)
+        return item
+
+    def _count(self, stage: str, cpu: float) -> None:
+        self.times.cpu[stage] = self.times.cpu.get(stage, 0.0) + cpu
+
+    def _wait(self, stage: str, seconds: float) -> None:
+        self.times.waiting[stage] = self.times.waiting.get(stage, 0.0) + seconds
 
     def _drain(self, q: queue.Queue) -> None:
         while True:

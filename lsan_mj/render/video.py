@@ -15,7 +15,7 @@ from lsan_mj.errors import TwinDivergence
 from lsan_mj.render.config import VideoConfig
 from lsan_mj.render.gl import GLInfo, gl_info
 from lsan_mj.render.overlays import Renderer
-from lsan_mj.render.pipeline import FramePipeline
+from lsan_mj.render.pipeline import FramePipeline, StageTimes
 from lsan_mj.render.scene import Scene
 from lsan_mj.scenario import Scenario
 
@@ -188,7 +188,8 @@ def render_trajectory(scenario: Scenario, traj, path: str | Path, *,
       threads: False: pose, draw and encode one after another on this thread (the same
         frames, bit for bit).
     Returns:
-      ``{"frames", "fps", "duration", "path", "gl"}`` (video seconds in ``duration``).
+      ``{"frames", "fps", "duration", "path", "gl", "stages"}`` (video seconds in
+      ``duration``; ``stages``: each stage's CPU and waiting, `pipeline.StageTimes`).
     """
     times = frame_times(float(traj.time[-1]) if len(traj.time) else 0.0, config)
     scene = Scene(scenario, width=config.width, height=config.height,
@@ -204,7 +205,7 @@ def render_trajectory(scenario: Scenario, traj, path: str | Path, *,
                                              interpolate_positions(traj, t))
                 stages.put(float(t), pose, None if ghost is None else ghost(t))
     return {"frames": sink.frames, "fps": config.fps, "duration": sink.frames / config.fps,
-            "path": str(path), "gl": gl_info().describe()}
+            "path": str(path), "gl": gl_info().describe(), "stages": stages.times}
 
 
 @contextlib.contextmanager
@@ -263,6 +264,11 @@ class TwinVideo:
     @property
     def frames(self) -> int:
         return self._sink.frames
+
+    @property
+    def stage_times(self) -> StageTimes:
+        """Each stage's CPU and waiting time so far (`pipeline.StageTimes`)."""
+        return self._stages.times
 
     def __enter__(self) -> TwinVideo:
         self._sink.__enter__()
