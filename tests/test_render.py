@@ -322,10 +322,14 @@ def test_staged_frames_equal_the_sequential_ones_bit_for_bit(twin_video, scenari
     assert staged.shape == sequential.shape == (round(DURATION * FPS), H, W, 3)
     np.testing.assert_array_equal(staged, sequential)
     times = {}
-    for threads in (True, False):
-        _on_a_fresh_thread(lambda threads=threads: times.setdefault(threads, render.render_trajectory(
+
+    def film_analytic(threads):
+        times[threads] = render.render_trajectory(
             scenario, ghosts, tmp_path / f"a{threads}.mp4", config=config, ghosts=ghosts,
-            threads=threads)["stages"]))
+            threads=threads)["stages"]
+
+    for threads in (True, False):
+        _on_a_fresh_thread(lambda threads=threads: film_analytic(threads))
     np.testing.assert_array_equal(read_video(tmp_path / "aTrue.mp4")[0],
                                   read_video(tmp_path / "aFalse.mp4")[0])
     # Each stage's CPU is counted, on its thread or all on the caller's; only the staged
