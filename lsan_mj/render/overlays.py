@@ -217,18 +217,16 @@ class Renderer:
         rgba = np.zeros((len(ends), 4), np.float32)
         rgba[:] = TRAIL_RGBA
         rgba[:, 3] *= fade
-        # A zero-length connector has no frame (NaNs).
+        # A zero-length segment has no direction.
         keep = np.abs(pts3[:, 1, :2] - pts3[:, 0, :2]).sum(1) >= 1e-9
-        line = mujoco.mjtGeom.mjGEOM_LINE
-        zero3, eye = np.zeros(3), np.eye(3).ravel()
-        for (a, b), c in zip(pts3[keep], rgba[keep], strict=True):
-            g = self._add(mscene)
-            if g is None:
-                return
-            # mjv_connector sets type, size, pos and mat only: initialise the rest
-            # (a geom slot left from an earlier frame holds stale material ids).
-            mujoco.mjv_initGeom(g, line, zero3, zero3, eye, c)
-            mujoco.mjv_connector(g, line, width, a, b)
+        start, rgba = pts3[keep, 0], rgba[keep]
+        size, mat = _line_frames(pts3[keep, 1] - start, width)
+        first = mscene.ngeom
+        count = min(len(start), mscene.maxgeom - first)
+        geoms, line = mscene.geoms, mujoco.mjtGeom.mjGEOM_LINE
+        for k in range(count):  # one MuJoCo call a segment, every field set
+            mujoco.mjv_initGeom(geoms[first + k], line, size[k], start[k], mat[k], rgba[k])
+        mscene.ngeom = first + count
 
     def _ghosts(self, mscene, xy: np.ndarray) -> None:
         """Discs flat on the surface, under the objects: an object on its prediction
@@ -255,6 +253,25 @@ class Renderer:
                 return
             mujoco.mjv_initGeom(g, mujoco.mjtGeom.mjGEOM_CYLINDER, size,
                                 p + rk[:, 2] * (2 * h), rk.ravel(), c)
+
+
+def _line_frames(d: np.ndarray, width: float) -> tuple[np.ndarray, np.ndarray]:
+    """Line geoms from their starts along ``d`` ``(S, 3)`` (non-zero), as
+    `mujoco.mjv_connector` makes them: ``size (S, 3)`` (width, width, length) and ``mat
+    (S, 9)``, a right-handed frame whose z axis is along ``d`` (MuJoCo draws a line from
+    the geom's origin to ``size[2]`` along its z; the x and y axes are any pair normal to
+    it). All segments at once: `mjv_connector` is a call a segment, as many again as
+    `mjv_initGeom`'s."""
+    length = np.linalg.norm(d, axis=1)
+    z = d / length[:, None]
+    # x normal to z: the world's x crossed in where z is near the world's z, else z's.
+    helper = np.where(np.abs(z[:, 2:3]) < 0.9, [0.0, 0.0, 1.0], [1.0, 0.0, 0.0])
+    x = np.cross(helper, z)
+    x /= np.linalg.norm(x, axis=1)[:, None]
+    y = np.cross(z, x)
+    mat = np.stack([x, y, z], axis=-1).reshape(-1, 9)  # columns: the geom's axes
+    size = np.column_stack([np.full(len(d), width), np.full(len(d), width), length])
+    return size, mat
 
 
 def _box(draw, xy, *, radius: int, fill) -> None:
