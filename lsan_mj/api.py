@@ -115,7 +115,8 @@ def render_video(result: RunResult, path: str | Path, *, ghosts: RunResult | Non
     ``camera``, ``speed``, ``trail``, ``quality``, ``crf``, ``object_scale``). ``ghosts``:
     another run drawn as ghost markers (e.g. the analytic run under a twin run). Starts
     off-screen GL by itself (EGL, else OSMesa) when ``MUJOCO_GL`` is unset. Returns
-    ``{"frames", "fps", "duration", "path", "gl"}``.
+    ``{"frames", "fps", "duration", "path", "gl", "stages"}`` (``stages``: each film
+    stage's CPU and waiting, `lsan_mj.render.pipeline.StageTimes`).
     """
     from lsan_mj import scenario as sc
     from lsan_mj.render import VideoConfig, render_trajectory
