@@ -47,6 +47,7 @@ from bench_twin import grid_scenario  # noqa: E402
 
 from lsan_mj import controllers, twin  # noqa: E402
 from lsan_mj import scenario as scenario_mod  # noqa: E402
+from lsan_mj.twin import one_cell  # noqa: E402
 from lsan_mj.twin.environment import make_environment  # noqa: E402
 from lsan_mj.twin.model import tip_servos  # noqa: E402
 
@@ -190,25 +191,22 @@ def cross_engine(label: str, s: scenario_mod.Scenario) -> benchlib.Figure:
 
 
 def deviation(quick: bool) -> list[benchlib.Figure]:
-    # The closed-form cases of tests/test_kinematic_surface.py, one run each.
-    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests"))
-    import test_kinematic_surface as cases
-
+    # The closed-form cases (`lsan_mj.twin.one_cell`, tests/test_kinematic_surface.py's).
     out = []
     for shape, mu, tan in (("box", 0.3, 0.5), ("sphere", 0.5, 0.3)):
-        kin, textbook = cases._slide("kinematic", shape, mu, tan)
-        full, _ = cases._slide("full", shape, mu, tan)
+        kin, textbook = one_cell.slide("kinematic", shape, mu, tan)
+        full, _ = one_cell.slide("full", shape, mu, tan)
         out.append(benchlib.Figure(
             f"{shape} on a fixed tilt (tan {tan:g}, mu {mu:g}): kinematic vs textbook",
             100 * abs(kin / textbook - 1), "%", None, False,
             f"full mechanism {100 * abs(full / textbook - 1):.2f} %, kinematic vs full "
             f"{100 * abs(kin / full - 1):.2f} % (distance after 0.8 s)"))
-    sink = {m: -1e3 * cases._lift(m).min() for m in ("kinematic", "full")}
+    sink = {m: -1e3 * one_cell.lift(m).min() for m in ("kinematic", "full")}
+    bare = -1e3 * one_cell.lift("kinematic", False).min()
     out.append(benchlib.Figure("box on a rising panel (0.4 m, 0.5 s lag): deepest sink below "
                                "its resting height, kinematic", sink["kinematic"], "mm", None,
                                False, f"full mechanism {sink['full']:.2f} mm; without the "
-                               f"plates' motion {-1e3 * cases._lift('kinematic', False).min():.1f}"
-                               " mm"))
+                               f"plates' motion {bare:.1f} mm"))
     if quick:
         return out
     t10 = scenario_mod.load("track10").replace(duration=40.0)

@@ -10,11 +10,11 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 import pytest
-from tilted_cell import place_on_tilt, tilt_commands
 
 from lsan_mj import scenario as sc
 from lsan_mj.twin import creep
 from lsan_mj.twin import model as mdl
+from lsan_mj.twin.one_cell import place_on_tilt, tilt_commands
 
 G = 9.81
 

@@ -19,7 +19,6 @@ import dataclasses
 import mujoco
 import numpy as np
 import pytest
-from tilted_cell import place_on_tilt, tilt_commands
 
 from lsan_mj import kinematics, twin
 from lsan_mj import scenario as sc
@@ -29,38 +28,7 @@ from lsan_mj.twin.model import tip_servos
 from lsan_mj.twin.model.params import panel_params
 from lsan_mj.twin.model.surface import _tips
 from lsan_mj.twin.names import Addresses
-
-G = 9.81
-
-
-def _one_cell(surface: str, *, cell: float, stroke: float, objects: str, extra: str = ""):
-    s = sc.parse(f"""
-[surface]
-columns = 1
-rows = 1
-cell = [{cell}, {cell}]
-stroke = {stroke}
-[reference]
-cell = [1, 1]
-[objects]
-{objects}
-[twin]
-surface = "{surface}"
-timestep = 0.0025
-{extra}
-""")
-    m = mdl.build_model(s)
-    d = mujoco.MjData(m)
-    mujoco.mj_resetDataKeyframe(m, d, 0)
-    surf = mdl.KinematicSurface(m, s) if surface == "kinematic" else None
-
-    def step():
-        if surf is None:
-            mujoco.mj_step(m, d)
-        else:
-            surf.step(m, d)
-
-    return s, m, d, surf, step
+from lsan_mj.twin.one_cell import lift, one_cell, slide
 
 
 def _kinematic(columns: int, rows: int, cell: tuple[float, float], sections: str = "",
@@ -225,39 +193,12 @@ def test_plates_lie_on_the_plane_through_the_tips():
             np.testing.assert_allclose(corner, [xy[0, 0], xy[0, 1], z], atol=1e-12)
 
 
-def _lift(surface: str, carry: bool = True, cone: str = "elliptic") -> np.ndarray:
-    """A box resting on one cell whose four tips rise 0.4 m through a 0.5 s lag (their
-    deceleration stays below g: nothing is thrown); its height above the SW tip during the
-    first 0.5 s of the rise, less the resting one, m."""
-    s, m, d, surf, step = _one_cell(surface, cell=1.0, stroke=0.5, objects="""
-positions = [[0.5, 0.5]]
-shape = "box"
-size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
-    if not carry:  # the control: plates posed, their motion not given to the contacts
-        surf.carry = lambda data: None
-    for _ in range(200):  # settle
-        step()
-    obj = m.jnt_qposadr[m.joint("obj_0").id] + 2
-    if surf is None:
-        tip, state, ctrl = m.jnt_qposadr[m.joint("slide_0_0").id], d.qpos, np.arange(m.nu)
-    else:  # the SW tip is layout.actuators[0]
-        tip, state, ctrl = surf.height_adr[0], d.userdata, surf.ctrl_adr
-    rest = d.qpos[obj] - state[tip]
-    (d.ctrl if surf is None else d.userdata)[ctrl] = 0.4
-    gap = []
-    for _ in range(200):
-        step()
-        gap.append(d.qpos[obj] - state[tip] - rest)
-    assert state[tip] > 0.25  # it did rise
-    return np.array(gap)
-
-
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
 def test_compiled_pose_and_carry_give_the_numpy_numbers(cone):
     # A box on a cell tilting as it rises (angular velocity and acceleration nonzero):
     # the numba carry (kernel=, as lsan_mj.kernel picks) changes efc_aref as the numpy
     # oracle does, and the numba pose sets what the numpy one does.
-    s, m, d, _, _ = _one_cell("kinematic", cell=1.0, stroke=0.5, objects="""
+    s, m, d, _, _ = one_cell("kinematic", cell=1.0, stroke=0.5, objects="""
 positions = [[0.5, 0.5]]
 shape = "box"
 size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
@@ -307,43 +248,16 @@ def test_rising_panel_lifts_its_object(cone):
     # mechanism 0.97 and 0.78 mm; without the plates' motion it sinks 27 mm. (Both
     # surfaces then throw it a few mm where the servo's speed overshoots and the tips
     # decelerate faster than g.)
-    sink = -_lift("kinematic", cone=cone).min()
+    sink = -lift("kinematic", cone=cone).min()
     assert sink < 2.5e-3, sink
-    assert -_lift("kinematic", carry=False).min() > 0.01  # the control: the check can fail
-
-
-def _slide(surface: str, shape: str, mu: float, tan_theta: float, y: float = 2.0):
-    """Downhill distance after 0.8 s of an object set at rest on a 4 m cell tilted about y
-    (west high), and the textbook's."""
-    h = 4.0 * tan_theta
-    s, m, d, surf, step = _one_cell(
-        surface, cell=4.0, stroke=max(h, 0.1), objects=f"""
-positions = [[3.5, 2.0]]
-shape = "{shape}"
-size = 0.1
-friction = {mu}
-viscous_friction = 0.0""")
-    tilt_commands(m, d, tan_theta, surf)
-    for _ in range(300):
-        step()
-    start, downhill, theta = place_on_tilt(m, d, shape, 0.1, tan_theta, y)
-    adr = m.jnt_qposadr[m.joint("obj_0").id]
-    n = round(0.8 / m.opt.timestep)
-    for _ in range(n):
-        step()
-    assert d.warning.number.sum() == 0
-    t = n * m.opt.timestep
-    dist = float(np.dot(d.qpos[adr : adr + 3] - start, downhill))
-    if shape == "sphere":
-        return dist, (5.0 / 7.0) * G * np.sin(theta) * t * t / 2
-    return dist, G * (np.sin(theta) - mu * np.cos(theta)) * t * t / 2
+    assert -lift("kinematic", carry=False).min() > 0.01  # the control: the check can fail
 
 
 @pytest.mark.parametrize("shape,mu,tan_theta", [("box", 0.3, 0.5), ("box", 0.0, 0.25),
                                                 ("sphere", 0.5, 0.3)])
 def test_slide_on_a_fixed_tilt_as_on_the_full_twin(shape, mu, tan_theta):
-    kin, expected = _slide("kinematic", shape, mu, tan_theta)
-    full, _ = _slide("full", shape, mu, tan_theta)
+    kin, expected = slide("kinematic", shape, mu, tan_theta)
+    full, _ = slide("full", shape, mu, tan_theta)
     # Textbook within 2 % (the mechanism's own bound), and within 1 % of the mechanism.
     assert kin == pytest.approx(expected, rel=0.02)
     assert kin == pytest.approx(full, rel=0.01)
