@@ -241,6 +241,81 @@ size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
     assert np.abs(ref._wa).max() > 1e-3  # the cell turns: the check can fail
 
 
+@pytest.mark.parametrize("actuators", ["time_constant = 0.1", "time_constant = 0.002",
+                                       "time_constant = 0.1\nforce_limit = 200"])
+def test_compiled_servos_give_the_numpy_numbers(actuators):
+    # The numba servos (kinematic_jit.servos) against tip_servos.step on random states:
+    # commands outside the stroke, tips past both ends (the limit rows), fast ones.
+    from lsan_mj.twin.model import kinematic_jit
+
+    s = _kinematic(4, 3, (1.0, 1.0), f"[objects]\ncount = 1\n[actuators]\n{actuators}")
+    p = tip_servos.tip_servo_params(s)
+    rng = np.random.default_rng(2)
+    n = len(s.layout.actuators)
+    past = 0
+    for _ in range(20):
+        state = np.stack([rng.uniform(-0.1, 0.6, n), rng.uniform(-0.05, 0.55, n),
+                          rng.uniform(-3.0, 3.0, n), rng.uniform(0.0, 0.5, n), np.zeros(n)])
+        past += ((state[1] < 0) | (state[1] > p.stroke)).sum()
+        want = tip_servos.step(p, 0.0025, *state[[1, 2, 3, 0]])
+        out = np.zeros((5, n))
+        kinematic_jit.servos(state, 0.0025, p.kp, p.damping, p.force_limit, p.filter_time,
+                             p.mass, p.armature, p.stroke, out)
+        for got, ref in zip(out, want, strict=True):
+            np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12 * max(1.0, abs(ref).max()))
+    assert past > 20  # the stroke's end stops were exercised
+
+
+def test_compiled_near_gives_the_numpy_cells():
+    # Objects over the surface, on its edges and off it (negative, past the far side):
+    # the same cells from the numba near as from the numpy one.
+    from lsan_mj.twin.model import kinematic_jit
+
+    s = _kinematic(5, 4, (1.0, 1.5), "[objects]\ncount = 6")
+    m = mdl.build_model(s, visual=False)
+    d = mujoco.MjData(m)
+    surf = mdl.KinematicSurface(m, s, kernel="numpy")
+    xy = surf._obj_xy
+    rng = np.random.default_rng(3)
+    sizes = []
+    for _ in range(50):
+        d.qpos[xy] = rng.uniform([-1.0, -1.0], [6.0, 7.0], xy.shape)
+        want = surf.near(d)
+        got = kinematic_jit.near(d.qpos, xy, surf._reach, surf._cell_wl, surf._bounds,
+                                 surf._cell_index, len(s.layout.cells))
+        np.testing.assert_array_equal(got, want)
+        sizes.append(len(want))
+    assert 0 < min(sizes) and max(sizes) < len(s.layout.cells)  # neither empty nor all
+
+
+def test_compiled_step_follows_the_numpy_step():
+    # S(3,3) with four boxes under random commands, 300 steps (0.75 s), the numba
+    # prepare and carry against the numpy ones: the tips' state and the collision mask
+    # equal (the servos are the same floating-point steps), the objects within 1e-10 m
+    # (numba's arctan differs from numpy's in the last bit, as in the pose above, and the
+    # contacts amplify it over the steps; measured 2.0e-12 m).
+    s = _kinematic(3, 3, (1.0, 1.0), "[objects]\npositions = [[0.5, 0.5], [1.4, 1.6], "
+                   "[2.5, 0.7], [1.0, 2.4]]\nshape = \"box\"\nsize = 0.1")
+    out = []
+    for kernel in ("numpy", "numba"):
+        m = mdl.build_model(s, visual=False)
+        d = mujoco.MjData(m)
+        mujoco.mj_resetDataKeyframe(m, d, 0)
+        surf = mdl.KinematicSurface(m, s, kernel=kernel)
+        rng = np.random.default_rng(4)
+        for k in range(300):
+            if k % 40 == 0:
+                d.userdata[surf.ctrl_adr] = rng.uniform(0.0, 0.3, len(surf.ctrl_adr))
+            surf.step(m, d)
+        out.append((d.qpos.copy(), d.userdata.copy(), m.body_conaffinity.copy()))
+    (q0, u0, a0), (q1, u1, a1) = out
+    np.testing.assert_array_equal(u1, u0)
+    np.testing.assert_array_equal(a1, a0)
+    np.testing.assert_allclose(q1, q0, rtol=0, atol=1e-10)
+    moved = np.hypot(*(q0 - m.key_qpos[0])[surf._obj_xy].T)
+    assert moved.min() > 0.05, moved  # every box slid on the tilting panels
+
+
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
 def test_rising_panel_lifts_its_object(cone):
     # Measured (docs/twin.md "Kinematic surface"): the box sinks 0.85 mm (elliptic) and

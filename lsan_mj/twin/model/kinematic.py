@@ -128,8 +128,8 @@ poses the plates every step (ours: twice what the object can touch)."""
 
 
 class KinematicSurface:
-    """Steps a kinematic-surface model: the tips' servos (numpy, `tip_servos`), the
-    plates posed from them, the objects (MuJoCo).
+    """Steps a kinematic-surface model: the tips' servos (`tip_servos`), the plates posed
+    from them (`prepare`), the objects (MuJoCo).
 
     Every cell's mocap body sits at its SW tip (P1) with the cell's rotation; for the
     corner seam designs its plates at P2, P3, P4 move (``model.geom_pos``, in the body
@@ -145,14 +145,14 @@ class KinematicSurface:
         ``[twin] surface = "kinematic"`` (or dm_control's wrapper around one); its
         ``geom_pos`` is changed by `pose`.
       scenario: the scenario it was built for (its layout and actuators).
-      kernel: `pose` and `carry` compiled (`lsan_mj.twin.model.kinematic_jit`) or numpy, as
+      kernel: `prepare` and `carry` compiled (`lsan_mj.twin.model.kinematic_jit`) or numpy, as
         `lsan_mj.kernel.compiles` picks (one of `lsan_mj.kernel.ENGINES`; ``"auto"``:
         numba where it imports, unless env ``LSAN_KERNEL=numpy``).
     """
 
     def __init__(self, model: mujoco.MjModel, scenario: Scenario, kernel: str = "auto"):
         m = self.model = getattr(model, "ptr", model)
-        self._jit = None  # the compiled pose and carry (kinematic_jit), where picked
+        self._jit = None  # the compiled prepare and carry (kinematic_jit), where picked
         if _kernel.compiles(kernel):
             from lsan_mj.twin.model import kinematic_jit
 
@@ -241,6 +241,7 @@ class KinematicSurface:
         self._panel_bodies = body
         self._affinity = m.body_conaffinity[body].copy()
         self._posed = False
+        self._out = np.zeros((len(TIP_STATE), n_act))  # `kinematic_jit.prepare`'s scratch
 
     def near(self, data: mujoco.MjData) -> np.ndarray:
         """Indices (into ``layout.cells``) of the cells an object can touch this step:
@@ -369,23 +370,47 @@ class KinematicSurface:
         rows = (first + np.arange(4))[use]
         data.efc_aref[rows] -= data.efc_KBIP[rows, 1] * dv_edge[use] + da_edge[use]
 
-    def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """One physics step: the tips' servos (`tip_servos.step`), `pose` from them (every
-        cell on the first step, then the cells `near` the objects, the only ones left to
-        collide), ``mj_step1``, `carry`, ``mj_step2``; then the tips' new state."""
+    def prepare(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+        """Everything of `step` before ``mj_step1``: the tips' servos (`tip_servos.step`),
+        `pose` from them (every cell on the first step, then the cells `near` the objects,
+        the only ones left to collide: the others' ``body_conaffinity`` 0), then the tips'
+        new state into ``data.userdata`` (nothing in MuJoCo's step reads it; `carry` reads
+        the plates' motion `pose` stored). Compiled in one call where the kernel is
+        (`kinematic_jit.prepare`). Returns the posed cells (indices into
+        ``layout.cells``)."""
         u = data.userdata
+        first, self._posed = not self._posed, True
+        if self._jit is not None:
+            if self._tip_mocap is not None:
+                data.mocap_pos[self._tip_mocap, 2] = u[self.height_adr]
+            p, w, l_ = self.servos, *self.layout.cell_size
+            return self._jit.prepare(
+                first, u.reshape(self._out.shape), self._out, model.opt.timestep, p.kp,
+                p.damping, p.force_limit, p.filter_time, p.mass, p.armature, p.stroke,
+                data.qpos, self._obj_xy, self._reach, self._cell_wl, self._bounds,
+                self._cell_index, self._corner_tips, self._xy, self._plane, self._offset,
+                self._geoms, self._corner_of, self._mocap, w, l_, data.mocap_pos,
+                data.mocap_quat, self.model.geom_pos, self._origin, self._wa, self._vz,
+                self._az, model.body_conaffinity, self._panel_bodies, self._affinity)
         q1, v1, act1, force, acc = tip_servos.step(
             self.servos, model.opt.timestep, u[self.height_adr], u[self._vel_adr],
             u[self._act_adr], u[self.ctrl_adr])
-        cells = self.near(data) if self._posed else None
+        cells = None if first else self.near(data)
         self.pose(data, cells, acc)
-        if cells is not None:
+        if cells is None:
+            cells = np.arange(len(self._ci))
+        else:
             affinity = model.body_conaffinity
             affinity[self._panel_bodies] = 0
             affinity[self._panel_bodies[cells]] = self._affinity[cells]
-        self._posed = True
+        u[self.height_adr], u[self._vel_adr], u[self._act_adr] = q1, v1, act1
+        u[self.force_adr] = force
+        return cells
+
+    def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """One physics step: `prepare` (the tips' servos, the plates posed from them),
+        ``mj_step1``, `carry`, ``mj_step2``."""
+        self.prepare(model, data)
         mujoco.mj_step1(model, data)
         self.carry(data)
         mujoco.mj_step2(model, data)
-        u[self.height_adr], u[self._vel_adr], u[self._act_adr] = q1, v1, act1
-        u[self.force_adr] = force

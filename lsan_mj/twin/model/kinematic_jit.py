@@ -1,13 +1,20 @@
-"""The numba-compiled `KinematicSurface.pose` and ``carry`` (imported only where numba is
-installed; picked as `lsan_mj.kernel` picks its kernel, ``kernel=`` and env
-``LSAN_KERNEL``): the same numbers, cell by cell and contact by contact, in one loop
-instead of some forty numpy calls each; the numpy ones are the oracle
-(tests/test_kinematic_surface.py: equal to 1e-12)."""
+"""The numba-compiled kinematic surface (imported only where numba is installed; picked as
+`lsan_mj.kernel` picks its kernel, ``kernel=`` and env ``LSAN_KERNEL``): `prepare` (the
+tips' `servos`, the cells `near` the objects, their `pose`, the collision mask, the tips'
+new state: all of `KinematicSurface.prepare` in one call) and `carry`. The same numbers,
+tip by tip, cell by cell and contact by contact, in loops instead of some hundred numpy
+calls a step; the numpy ones are the oracle (tests/test_kinematic_surface.py: equal to
+1e-12)."""
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
+
+from lsan_mj.twin.model.tip_servos import _MINVAL as MINVAL
+from lsan_mj.twin.model.tip_servos import LIMIT_SOLIMP, LIMIT_SOLREF
 
 
 @numba.njit(cache=True, nogil=True)
@@ -122,3 +129,84 @@ def pose(cells, h, vel, acc, corner_tips, xy, plane, offset, geoms, corner_of, m
                 wa[1, c, 0] = (wx - wa[0, c, 0]) / dt
                 wa[1, c, 1] = (wy - wa[0, c, 1]) / dt
                 wa[1, c, 2] = (wz - wa[0, c, 2]) / dt
+
+
+@numba.njit(cache=True, nogil=True)
+def servos(state, dt, kp, damping, force_limit, filter_time, mass, armature, stroke, out):
+    """`tip_servos.step` of every tip: ``state`` ``(5, A)`` the tips' state in
+    `kinematic.TIP_STATE` order (commands, heights, velocities, filter states, forces);
+    ``out`` ``(5, A)`` gets the heights, velocities and filter states after the step, the
+    servo forces and the accelerations, in that order."""
+    dmin, dmax, width, mid, power = LIMIT_SOLIMP
+    timeconst = max(LIMIT_SOLREF[0], 2.0 * dt)  # MuJoCo's refsafe: >= 2 dt
+    b = 2.0 / (dmax * timeconst)
+    k = 1.0 / (dmax * dmax * timeconst * timeconst * LIMIT_SOLREF[1] ** 2)
+    decay = 1.0 - math.exp(-dt / filter_time) if filter_time > 0 else 1.0
+    for t in range(state.shape[1]):
+        u = min(max(state[0, t], 0.0), stroke)
+        q, v, act = state[1, t], state[2, t], state[3, t]
+        act1 = act + (u - act) / filter_time * filter_time * decay if filter_time > 0 else u
+        force = min(max(kp * act1 - kp * q, -force_limit), force_limit)
+        smooth = force - damping * v
+        inertia = mass[t] + armature
+        if q < 0.0 or q > stroke:  # past an end of the stroke: `tip_servos.limit_force`
+            jac = 1.0 if q < 0.0 else -1.0
+            r = q if jac > 0 else stroke - q
+            x = min(abs(r) / width, 1.0)
+            y = (x**power / mid ** (power - 1) if x <= mid
+                 else 1.0 - (1.0 - x) ** power / (1.0 - mid) ** (power - 1))
+            imp = dmax if x >= 1.0 else dmin + y * (dmax - dmin)
+            aref = -b * (jac * v) - k * imp * r
+            reg = max(MINVAL, (1.0 - imp) / imp / mass[t])
+            smooth = smooth + jac * max(0.0, (aref - jac * (smooth / inertia))
+                                        / (1.0 / inertia + reg))
+        acc = smooth / (inertia + dt * damping)
+        v1 = v + dt * acc
+        out[0, t], out[1, t], out[2, t], out[3, t], out[4, t] = q + dt * v1, v1, act1, force, acc
+
+
+@numba.njit(cache=True, nogil=True)
+def near(qpos, obj_xy, reach, cell_wl, bounds, cell_index, n_cells):
+    """`KinematicSurface.near`: the ascending indices of the cells under each object's
+    bounding square (``cell_index`` ``(n + 2, m + 2)``, -1 off the mask)."""
+    mark = np.zeros(n_cells + 1, np.bool_)  # the last: off the mask (index -1)
+    lo = np.empty(2, np.int64)
+    hi = np.empty(2, np.int64)
+    for o in range(obj_xy.shape[0]):
+        for a in range(2):
+            x = qpos[obj_xy[o, a]]
+            lo[a] = min(max(int(np.floor((x + reach[0]) / cell_wl[a, 0])) + 1, 0), bounds[a, 0])
+            hi[a] = min(max(int(np.floor((x + reach[1]) / cell_wl[a, 0])) + 1, 0), bounds[a, 0])
+        mark[cell_index[lo[0], lo[1]]] = True
+        mark[cell_index[lo[0], hi[1]]] = True
+        mark[cell_index[hi[0], lo[1]]] = True
+        mark[cell_index[hi[0], hi[1]]] = True
+    return np.flatnonzero(mark[:n_cells])
+
+
+@numba.njit(cache=True, nogil=True)
+def prepare(first, state, out, dt, kp, damping, force_limit, filter_time, mass, armature,
+            stroke, qpos, obj_xy, reach, cell_wl, bounds, cell_index, corner_tips, xy, plane,
+            offset, geoms, corner_of, mocap, w, l_, mocap_pos, mocap_quat, geom_pos, origin,
+            wa, vz, az, affinity, panel_bodies, affinity0):
+    """`KinematicSurface.prepare`: the tips' `servos` (``state`` ``(5, A)``, ``out`` its
+    scratch), `pose` of every cell (``first``) or of those `near` the objects, which alone
+    keep their conaffinity ``affinity0`` (the others 0, in ``affinity``, the model's
+    ``body_conaffinity``), then the tips' new state into ``state``. Returns the posed cells."""
+    servos(state, dt, kp, damping, force_limit, filter_time, mass, armature, stroke, out)
+    n_cells = corner_tips.shape[0]
+    if first:
+        cells = np.arange(n_cells)
+    else:
+        cells = near(qpos, obj_xy, reach, cell_wl, bounds, cell_index, n_cells)
+    pose(cells, state[1], state[2], out[4], corner_tips, xy, plane, offset, geoms, corner_of,
+         mocap, dt, w, l_, mocap_pos, mocap_quat, geom_pos, origin, wa, vz, az)
+    if not first:
+        for c in range(n_cells):
+            affinity[panel_bodies[c]] = 0
+        for c in cells:
+            affinity[panel_bodies[c]] = affinity0[c]
+    for t in range(state.shape[1]):  # heights, velocities, filter states, forces
+        for row in range(4):
+            state[row + 1, t] = out[row, t]
+    return cells
