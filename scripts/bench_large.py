@@ -1,8 +1,8 @@
 """Benchmark of the kinematic surface (issue 15, item 1: large surfaces). Not a test.
 
 ``[twin] surface = "kinematic"`` (`lsan_mj.twin.model.kinematic`) poses the panels from
-the actuator model each step (the tips' servos integrated in numpy,
-`lsan_mj.twin.model.tip_servos`), so only the objects are solved. This script prices it
+the actuator model each step (the tips' servos, `lsan_mj.twin.model.tip_servos`,
+compiled with the posing where numba imports), so only the objects are solved. This script prices it
 against the full mechanism and measures how far it moves the results:
 
 1. ``speed``: the closed loop (the law at every control instant, `make_environment`'s
@@ -11,9 +11,9 @@ against the full mechanism and measures how far it moves the results:
    (context), and the kinematic / full speed-up on the paper's S(5,6) with 20 objects.
    Best of N interleaved repeats (kinematic, full, kinematic, ...), so both modes see the
    same machine load. Then where one kinematic S(32,32) step goes (``breakdown``: the
-   step's parts, ``mj_step1``, ``mj_step2``, `pose` of the cells near the objects,
-   `carry`, the servos, timed in one loop in the step's order; best of 5 x 100 steps on
-   the loop's state).
+   step's parts, ``prepare`` (the servos, `pose` of the cells near the objects),
+   ``mj_step1``, `carry`, ``mj_step2``, timed in one loop in the step's order, best of 5 x
+   100 steps on the loop's state; then MuJoCo's timers of its stages).
 2. ``deviation``: kinematic against full on the closed-form cases (a box and a rolling
    sphere set on a fixed tilt, against g (sin - mu cos) t^2 / 2 and (5/7) g sin t^2 / 2;
    a box on a rising panel) and the cross-engine cases (arrival times on track10 with
@@ -49,7 +49,6 @@ from lsan_mj import controllers, twin  # noqa: E402
 from lsan_mj import scenario as scenario_mod  # noqa: E402
 from lsan_mj.twin import one_cell  # noqa: E402
 from lsan_mj.twin.environment import make_environment  # noqa: E402
-from lsan_mj.twin.model import tip_servos  # noqa: E402
 
 LARGE_OBJECTS = 100  # issue 15: S(32,32) with 100 objects
 
@@ -94,49 +93,43 @@ def real_time_factors(s: scenario_mod.Scenario, steps: dict[str, int], repeats: 
     return {mode: steps[mode] * period / best[mode] for mode in steps}, loops
 
 
+TIMERS = ("POS_KINEMATICS", "POS_INERTIA", "COL_BROAD", "COL_NARROW", "POS_MAKE", "POS_PROJECT",
+          "VELOCITY", "ACTUATION", "CONSTRAINT", "ADVANCE")
+"""MuJoCo's timers (``mujoco.mjtTimer.mjTIMER_*``) that `breakdown` reports: the stages of
+``mj_step1`` and ``mj_step2`` (MuJoCo docs, "Simulation pipeline")."""
+
+
 def breakdown(loop: Loop, steps: int = 100, repeats: int = 5) -> list[benchlib.Figure]:
     """Where one physics step of a kinematic loop goes, microseconds: `KinematicSurface.step`'s
-    parts timed in the step's own order, in one loop, best of ``repeats`` x ``steps`` steps
-    (timed apart, each part repeated on one state, `pose`, `carry` and `near` ran 1.4-1.7x
-    faster than inside the step, from warm caches, and the parts fell short of the step)."""
+    parts (``prepare``: the servos, the cells near the objects posed, the collision mask;
+    ``mj_step1``, ``carry``, ``mj_step2``) timed in the step's own order, in one loop, best
+    of ``repeats`` x ``steps`` steps (timed apart, each part repeated on one state, the
+    parts ran 1.4-1.7x faster than inside the step, from warm caches); then MuJoCo's own
+    timers (`TIMERS`) over ``steps`` more steps."""
     physics = loop.env.physics
     m, d, surf = physics.model.ptr, physics.data.ptr, physics.surface
-    u, clock = d.userdata, time.perf_counter
-    affinity = m.body_conaffinity
-    names = ["the tips' servos (numpy)", "near", "pose", "conaffinity", "mj_step1", "carry",
-             "mj_step2", "the tips' state stored"]
+    clock = time.perf_counter
+    names = ["prepare (servos, near, pose, collision mask)", "mj_step1", "carry", "mj_step2"]
     best, total, cells = np.full(len(names), np.inf), np.inf, 0
     for _ in range(repeats):
         t = np.zeros(len(names) + 1)
         for _ in range(steps):
             # KinematicSurface.step, a clock reading after each of its parts.
             t0 = clock()
-            q1, v1, act1, force, acc = tip_servos.step(
-                surf.servos, m.opt.timestep, u[surf.height_adr], u[surf._vel_adr],
-                u[surf._act_adr], u[surf.ctrl_adr])
+            cells = len(surf.prepare(m, d))
             t1 = clock()
-            near = surf.near(d)
-            t2 = clock()
-            surf.pose(d, near, acc)
-            t3 = clock()
-            affinity[surf._panel_bodies] = 0
-            affinity[surf._panel_bodies[near]] = surf._affinity[near]
-            t4 = clock()
             mujoco.mj_step1(m, d)
-            t5 = clock()
+            t2 = clock()
             surf.carry(d)
-            t6 = clock()
+            t3 = clock()
             mujoco.mj_step2(m, d)
-            t7 = clock()
-            u[surf.height_adr], u[surf._vel_adr], u[surf._act_adr] = q1, v1, act1
-            u[surf.force_adr] = force
-            t8 = clock()
-            t += np.diff([t0, t1, t2, t3, t4, t5, t6, t7, t8], prepend=t0)
+            t4 = clock()
+            t += np.diff([t0, t1, t2, t3, t4], prepend=t0)
         total = min(total, t.sum() / steps)
         best = np.minimum(best, t[1:] / steps)
-        cells = len(near)
-    names[2] = f"pose ({cells} cells near the objects)"
-    names[5] = f"carry ({d.ncon} contacts)"
+    kernel = "compiled" if surf._jit is not None else "numpy"
+    names[0] = f"prepare ({kernel}: servos, near, pose of {cells} cells, collision mask)"
+    names[2] = f"carry ({kernel}, {d.ncon} contacts)"
     note = f"best of {repeats} x {steps} steps on the loop's state, the parts timed in one loop"
     out = [benchlib.Figure("S(32,32), 100 objects, kinematic: one physics step", 1e6 * total,
                            "us", None, False, f"real-time factor of the step alone "
@@ -144,6 +137,22 @@ def breakdown(loop: Loop, steps: int = 100, repeats: int = 5) -> list[benchlib.F
     out += [benchlib.Figure(f"  of which {what}", 1e6 * t, "us", None, False,
                             f"{100 * t / total:.0f} % of the step")
             for what, t in zip(names, best, strict=True)]
+    # MuJoCo's timers: they count only with a clock callback (seconds -> us).
+    timers = [getattr(mujoco.mjtTimer, f"mjTIMER_{n}") for n in TIMERS]
+    for tm in timers:
+        d.timer[tm].duration, d.timer[tm].number = 0.0, 0
+    mujoco.set_mjcb_time(lambda: 1e6 * clock())
+    try:
+        t0 = clock()
+        for _ in range(steps):
+            surf.step(m, d)
+        timed = (clock() - t0) / steps
+    finally:
+        mujoco.set_mjcb_time(None)
+    out += [benchlib.Figure(f"  MuJoCo's {name}", d.timer[tm].duration / steps, "us", None,
+                            False, f"{100 * d.timer[tm].duration / steps / (1e6 * timed):.0f} % "
+                            f"of the step (timers on, {steps} steps)")
+            for name, tm in zip(TIMERS, timers, strict=True)]
     return out
 
 

@@ -74,13 +74,16 @@ def pose(cells, h, vel, acc, corner_tips, xy, plane, offset, geoms, corner_of, m
     zva = np.empty((3, 3))
     theta = np.empty(3)
     phi = np.empty(3)
+    z = np.empty(3)
+    # Scratch allocated once: allocated per cell they were three quarters of the time
+    # (150 against 37 us for 122 cells, measured).
+    rot = np.empty((3, 3))
     for c in cells:
         for j in range(3):
             t = corner_tips[c, j]
             zva[0, j], zva[1, j], zva[2, j] = h[t], vel[t], acc[t]
         # The tilt now, after dt at v, after a further dt at v + dt acc (`kinematics.tilt`).
         for lvl in range(3):
-            z = np.empty(3)
             for j in range(3):
                 z1 = zva[0, j] + dt * zva[1, j]
                 z[j] = zva[0, j] if lvl == 0 else (z1 if lvl == 1 else
@@ -110,7 +113,9 @@ def pose(cells, h, vel, acc, corner_tips, xy, plane, offset, geoms, corner_of, m
         mocap_quat[mocap[c], 3] = -st * sp
         if k > 1:  # R = Ry(theta) Rx(phi), `kinematics.rotation`; local = R^T d
             ct, st, cp, sp = np.cos(theta[0]), np.sin(theta[0]), np.cos(phi[0]), np.sin(phi[0])
-            rot = np.array([[ct, st * sp, cp * st], [0.0, cp, -sp], [-st, ct * sp, ct * cp]])
+            rot[0, 0], rot[0, 1], rot[0, 2] = ct, st * sp, cp * st
+            rot[1, 0], rot[1, 1], rot[1, 2] = 0.0, cp, -sp
+            rot[2, 0], rot[2, 1], rot[2, 2] = -st, ct * sp, ct * cp
             for g in range(geoms.shape[1]):
                 kk = corner_of[g]
                 for col in range(3):
