@@ -4,8 +4,9 @@ model every physics step, only the objects solved.
 The model holds no actuator: each tip's slide and position servo (the mechanism's
 ``tip_*``, ``slide_*``, ``act_*``: first-order lag, speed and force limits,
 `actuator_params`; each tip moving its share of the panels' and shoes' inertia, weight
-compensated) is integrated in numpy (`lsan_mj.twin.model.tip_servos`: MuJoCo's own step
-of those tips, to 1e-9 m), its state in ``data.userdata`` (`KinematicSurface`: commands,
+compensated) is integrated outside MuJoCo (`lsan_mj.twin.model.tip_servos`: MuJoCo's own
+step of those tips, to 1e-9 m; compiled with the posing, `kinematic_jit`, where numba
+imports), its state in ``data.userdata`` (`KinematicSurface`: commands,
 heights, velocities, filter states, forces), so it is reset, copied and saved with the
 ``MjData``. Each cell is one mocap body ``cell_{i}_{j}`` at its SW tip instead of hinges,
 shoes and corner equalities, holding the full model's plates (geoms ``cell_{i}_{j}`` and,
