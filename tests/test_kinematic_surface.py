@@ -23,7 +23,7 @@ import pytest
 from lsan_mj import kinematics, twin
 from lsan_mj import scenario as sc
 from lsan_mj.twin import model as mdl
-from lsan_mj.twin.environment import make_physics
+from lsan_mj.twin.environment import make_environment, make_physics
 from lsan_mj.twin.model import tip_servos
 from lsan_mj.twin.model.params import panel_params
 from lsan_mj.twin.model.surface import _tips
@@ -314,6 +314,41 @@ def test_compiled_step_follows_the_numpy_step():
     np.testing.assert_allclose(q1, q0, rtol=0, atol=1e-10)
     moved = np.hypot(*(q0 - m.key_qpos[0])[surf._obj_xy].T)
     assert moved.min() > 0.05, moved  # every box slid on the tilting panels
+
+
+@pytest.mark.parametrize("kernel", ["numpy", "numba"])
+def test_a_pool_of_proxies_steps_as_one_body_per_cell(kernel):
+    # S(8,8) of 0.5 m cells, three balls rolling east down a tilt: the twin's model holds
+    # 4 N = 12 collision proxies (`pool_size`) bound to the cells near the balls each
+    # step, the videos' copy one body per cell. Measured: the same trajectory bit for bit
+    # (the contacts come in the same order: the near cells take the proxies in order).
+    s = _kinematic(8, 8, (0.5, 0.5), "[objects]\npositions = [[0.74, 0.5], [2.0, 2.26], "
+                   "[3.2, 1.1]]\nshape = \"sphere\"\nsize = 0.1")
+    assert mdl.kinematic.pool_size(s, visual=False) == 12
+    assert mdl.kinematic.pool_size(s, visual=True) is None
+    out, bound = [], set()
+    for visual in (True, False):
+        m = mdl.build_model(s, visual=visual)
+        d = mujoco.MjData(m)
+        mujoco.mj_resetDataKeyframe(m, d, 0)
+        surf = mdl.KinematicSurface(m, s, kernel=kernel)
+        assert surf._pooled == (not visual)
+        d.userdata[surf.ctrl_adr] = 0.05 * (8 - s.layout.actuators[:, 0])  # m: tan 0.1
+        for _ in range(400):
+            if not visual:
+                bound.add(tuple(surf.near(d)))
+            surf.step(m, d)
+        out.append(d.qpos.copy())
+    assert m.nmocap == 12  # the pooled model's bodies: the proxies and the objects
+    np.testing.assert_array_equal(out[1], out[0])
+    assert len(bound) > 3  # the balls rolled onto other cells: the proxies were rebound
+    # The environment finds the proxies' plates: every ball is on the surface.
+    env = make_environment(s.replace(duration=1.0))
+    env.reset()
+    for _ in range(5):
+        env.step(np.zeros(len(s.layout.actuators)))
+    assert env.physics.surface._pooled
+    assert env.task.on_surface(env.physics).all()
 
 
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])

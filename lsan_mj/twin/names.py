@@ -106,8 +106,15 @@ class Addresses:
     @cached_property
     def plate_geoms(self) -> np.ndarray:
         """Ids of the panels' collision plates: geoms ``cell_{i}_{j}`` and, where the seam
-        design has them, ``shoe_{i}_{j}_{c}`` (`lsan_mj.twin.model.params.panel_params`)."""
+        design has them, ``shoe_{i}_{j}_{c}`` (`lsan_mj.twin.model.params.panel_params`);
+        in a kinematic twin's model with a pool of collision proxies, theirs."""
         geom = mujoco.mjtObj.mjOBJ_GEOM
+        # The kinematic twin's pool of collision proxies (`lsan_mj.twin.model.kinematic.
+        # pool_size`), where the model has one: their plates ``plates_{p}_{c}``.
+        proxies = [self.model.geom(g).name for g in range(self.model.ngeom)
+                   if self.model.geom(g).name.startswith("plates_")]
+        if proxies:
+            return self._ids(geom, proxies)
         panels = self._ids(geom, [name("cell", i, j) for i, j in self.layout.cells])
         shoes = [mujoco.mj_name2id(self.model, geom, name("shoe", i, j, c))
                  for i, j in self.layout.cells for c in (1, 2, 3)]

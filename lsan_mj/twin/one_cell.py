@@ -13,7 +13,9 @@ import mujoco
 import numpy as np
 
 from lsan_mj import scenario as sc
+from lsan_mj.layout import Layout
 from lsan_mj.twin import model as mdl
+from lsan_mj.twin.names import Addresses
 
 __all__ = ["CELL", "G", "one_cell", "tilt_commands", "place_on_tilt", "slide", "lift"]
 
@@ -21,6 +23,9 @@ CELL = 4.0
 """The side of `slide`'s cell, m (`tilt_commands`, `place_on_tilt`)."""
 G = 9.81
 """Gravity of the scenarios (the default ``[surface] gravity``), m/s^2."""
+_ONE = Layout.grid(1, 1, cell_size=(CELL, CELL), stroke=1.0)
+"""S(1,1)'s layout, for its element names (`tilt_commands`, `place_on_tilt`: one cell, one
+object, whatever its size)."""
 
 
 def one_cell(surface: str, *, cell: float, stroke: float, objects: str, extra: str = ""
@@ -64,12 +69,10 @@ def tilt_commands(m: mujoco.MjModel, d: mujoco.MjData, tan_theta: float,
     """Command a `CELL` m cell's west actuators to ``CELL tan_theta`` and the east ones to
     0 (the kinematic ``surface``'s commands in ``d.userdata``)."""
     h = CELL * tan_theta
-    for (ia, ja), z in (((0, 0), h), ((0, 1), h), ((1, 0), 0.0), ((1, 1), 0.0)):
-        if surface is None:
-            d.ctrl[m.actuator(f"act_{ia}_{ja}").id] = z
-        else:
-            k = [tuple(a) for a in surface.layout.actuators].index((ia, ja))
-            d.userdata[surface.ctrl_adr[k]] = z
+    tips = [tuple(a) for a in _ONE.actuators]
+    adr = surface.ctrl_adr if surface is not None else Addresses(m, _ONE).actuators
+    for tip, z in (((0, 0), h), ((0, 1), h), ((1, 0), 0.0), ((1, 1), 0.0)):
+        (d.ctrl if surface is None else d.userdata)[adr[tips.index(tip)]] = z
 
 
 def place_on_tilt(m: mujoco.MjModel, d: mujoco.MjData, shape: str, size: float,
@@ -81,14 +84,15 @@ def place_on_tilt(m: mujoco.MjModel, d: mujoco.MjData, shape: str, size: float,
     normal = np.array([np.sin(theta), 0.0, np.cos(theta)])
     downhill = np.array([np.cos(theta), 0.0, -np.sin(theta)])
     start = np.array([0.0, y, CELL * tan_theta]) + downhill + rest * normal
-    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    names = Addresses(m, _ONE, 1)
+    adr = names.object_qpos[0]
     d.qpos[adr : adr + 3] = start
     quat = np.zeros(4)
     mujoco.mju_axisAngle2Quat(quat, [0.0, 1.0, 0.0], theta)
     d.qpos[adr + 3 : adr + 7] = quat
-    sp = m.jnt_qposadr[m.joint("obj_0_spin").id]
+    sp = names.object_spin_qpos[0]
     d.qpos[sp : sp + 4] = [1, 0, 0, 0]
-    d.qvel[m.jnt_dofadr[m.joint("obj_0").id] :] = 0.0
+    d.qvel[names.object_qvel[0] :] = 0.0
     return start, downhill, theta
 
 
@@ -108,7 +112,7 @@ viscous_friction = 0.0""")
     for _ in range(300):
         step()
     start, downhill, theta = place_on_tilt(m, d, shape, 0.1, tan_theta, y)
-    adr = m.jnt_qposadr[m.joint("obj_0").id]
+    adr = Addresses(m, s.layout, 1).object_qpos[0]
     n = round(0.8 / m.opt.timestep)
     for _ in range(n):
         step()
@@ -134,10 +138,11 @@ size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
         surf.carry = lambda data: None
     for _ in range(200):  # settle
         step()
-    obj = m.jnt_qposadr[m.joint("obj_0").id] + 2
-    if surf is None:
-        tip, state, ctrl = m.jnt_qposadr[m.joint("slide_0_0").id], d.qpos, np.arange(m.nu)
-    else:  # the SW tip is layout.actuators[0]
+    names = Addresses(m, s.layout, 1)
+    obj = names.object_qpos[0] + 2  # its height
+    if surf is None:  # the SW tip is layout.actuators[0]
+        tip, state, ctrl = names.slide_qpos[0], d.qpos, names.actuators
+    else:
         tip, state, ctrl = surf.height_adr[0], d.userdata, surf.ctrl_adr
     rest = d.qpos[obj] - state[tip]
     (d.ctrl if surf is None else d.userdata)[ctrl] = 0.4

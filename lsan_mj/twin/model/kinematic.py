@@ -48,7 +48,7 @@ from lsan_mj.twin.model.surface import _plates, _rod
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
 
-__all__ = ["KinematicSurface", "is_kinematic"]
+__all__ = ["KinematicSurface", "is_kinematic", "pool_size"]
 
 
 def is_kinematic(scenario: Scenario) -> bool:
@@ -78,11 +78,35 @@ def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, 
         _rod(spec, tip, scenario, pp)
     vis = spec.find_default("visual") if visual else None
     col = spec.find_default("panel")
-    for i, j in layout.cells:
+    pool = pool_size(scenario, visual=visual)
+    for p, (i, j) in enumerate(layout.cells[:pool]):
+        # A cell's body, or (a pool) a proxy, first at the level pose of the cell of its
+        # number; `KinematicSurface` moves it to the cells near the objects every step.
         panel = world.add_body(name=_name("cell", i, j), pos=[i * w, j * l_, 0.0], mocap=True)
         # The corner plates at the level cell's corners; `KinematicSurface.pose` moves
         # them to the tilted cell's corners every step.
         _plates(panel, pp, w, l_, i, j, vis, col, all_corners=True)
+        if pool is not None:  # a proxy serves every cell: its own names
+            panel.name = _name(PROXY, p)
+            for c, geom in enumerate(panel.geoms):
+                geom.name = _name(PROXY, p, c)
+
+
+PROXY = "plates"
+"""Name of the kinematic twin's collision proxies (`pool_size`): bodies ``plates_{p}`` and
+their plates ``plates_{p}_{c}`` (c = 0 SW, 1 SE, 2 NE, 3 NW; one plate ``plates_{p}_0``
+for the seam designs without corner plates)."""
+
+
+def pool_size(scenario: Scenario, *, visual: bool) -> int | None:
+    """How many collision proxies the kinematic twin's model holds instead of one body per
+    cell: ``4 N`` (each object's bounding square, `NEAR_REACH`, touches at most 2 x 2
+    cells, and only those collide), where that is fewer than the cells and the model is
+    the twin's own (not ``visual``: the videos' copy shows every cell). None: one body per
+    cell. On S(32,32) with 100 objects the far cells' bodies and plates cost a quarter of
+    MuJoCo's step (kinematics, broad phase; docs/benchmarks.md, "Kinematic surface")."""
+    count = 4 * scenario.n_objects
+    return None if visual or count >= len(scenario.layout.cells) else count
 
 
 def tilt_quaternion(theta: np.ndarray, phi: np.ndarray, out: np.ndarray | None = None
@@ -172,7 +196,15 @@ class KinematicSurface:
         self._no_acc = np.zeros(n_act)  # `pose` without accelerations, compiled
         self._ia, self._ja = layout.actuators[:, 0], layout.actuators[:, 1]
         self._ci, self._cj = layout.cells[:, 0], layout.cells[:, 1]
-        body = adr.panel_bodies
+        # A pool of collision proxies (`pool_size`), where the model has one, else the
+        # cells' bodies: `prepare` binds the cells near the objects to the proxies.
+        pool = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, _name(PROXY, p))
+                for p in range(len(layout.cells))]
+        pool = np.array(pool[:pool.index(-1)] if -1 in pool else pool, int)
+        self._pooled = len(pool) > 0
+        self._proxy_mocap = np.zeros(0, np.int32)  # (P,) and (P, per K) where pooled
+        self._proxy_geoms = np.zeros((0, 1), np.int64)
+        body = pool if self._pooled else adr.panel_bodies
         self._mocap = m.body_mocapid[body]
         if (self._mocap < 0).any():
             raise ValueError("the model's panels are not mocap bodies: it was not built "
@@ -184,7 +216,7 @@ class KinematicSurface:
         # Each cell's geoms: a collision plate per corner for the corner designs (in
         # corner order SW, SE, NE, NW), one otherwise, each followed by its visual copy
         # when the model has them.
-        first = _name("shoe", *layout.cells[0], 1)
+        first = _name(PROXY, 0, 1) if self._pooled else _name("shoe", *layout.cells[0], 1)
         k = self._k = 4 if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, first) >= 0 else 1
         n_geom = m.body_geomnum[body]
         if not (n_geom == n_geom[0]).all() or n_geom[0] not in (k, 2 * k):
@@ -197,18 +229,28 @@ class KinematicSurface:
         di = np.array([CORNERS[c][0] for c in range(k)])
         dj = np.array([CORNERS[c][1] for c in range(k)])
         self._level = np.stack([di * w, dj * l_, np.zeros(k)], -1)  # (K, 3) in the cell
-        self._geoms = geoms
         # Body-frame offset of each geom from its corner (the plate's shape, fixed).
-        self._offset = m.geom_pos[geoms] - self._level[self._corner_of]
+        offset = m.geom_pos[geoms] - self._level[self._corner_of]
+        c = len(layout.cells)
+        if self._pooled:
+            # The proxies' mocap ids and geoms; each cell's (C,), (C, per K), where
+            # `prepare` binds it to a proxy (the proxies start at the first cells).
+            self._proxy_mocap, self._proxy_geoms = self._mocap, geoms
+            self._mocap = np.full(c, self._mocap[0])
+            self._mocap[:len(pool)] = self._proxy_mocap
+            geoms = np.tile(geoms[:1], (c, 1))
+            geoms[:len(pool)] = self._proxy_geoms
+            offset = np.tile(offset[:1], (c, 1, 1))  # the proxies' plates are the same
+        self._geoms, self._offset = geoms, offset
         self._xy = np.stack([(self._ci[:, None] + di) * w,
                              (self._cj[:, None] + dj) * l_], -1)  # (C, K, 2) corners, m
         # Geom -> plate slot (cell * K + corner) for the contact velocities; -1 elsewhere.
         self._slot_of_geom = np.full(m.ngeom, -1)
-        self._slot_of_geom[geoms] = (np.arange(len(body))[:, None] * k + self._corner_of)
+        bound = self._proxy_geoms if self._pooled else geoms
+        self._slot_of_geom[bound] = np.arange(len(bound))[:, None] * k + self._corner_of
         # Per step (`pose`), per plate (C, K): its corner (m, world), vertical velocity
         # (m/s) and acceleration (m/s^2); the cell's angular velocity (rad/s) and
         # acceleration (rad/s^2), world frame.
-        c = len(body)
         self._origin = np.zeros((c, k, 3))
         self._wa = np.zeros((2, c, 3))
         self._w, self._alpha = self._wa  # views
@@ -237,8 +279,8 @@ class KinematicSurface:
         self._plane = np.array([[1.0, 0.0, -1.0, 0.0], [0.0, 1.0, 1.0, 0.0],
                                 [0.0, 0.0, 1.0, 1.0]])[:, :k]  # (3, K): P1, P2, P4 -> corners
         # `step` lets only the cells `near` an object collide (the others are not posed):
-        # their bodies' conaffinity, the rest 0, so the broadphase skips them (a third of
-        # the collision time on S(32,32) with 100 objects).
+        # their bodies' (or proxies') conaffinity, the rest 0, so the broadphase skips
+        # them (a third of the collision time on S(32,32) with 100 objects).
         self._panel_bodies = body
         self._affinity = m.body_conaffinity[body].copy()
         self._posed = False
@@ -392,18 +434,27 @@ class KinematicSurface:
                 self._cell_index, self._corner_tips, self._xy, self._plane, self._offset,
                 self._geoms, self._corner_of, self._mocap, w, l_, data.mocap_pos,
                 data.mocap_quat, self.model.geom_pos, self._origin, self._wa, self._vz,
-                self._az, model.body_conaffinity, self._panel_bodies, self._affinity)
+                self._az, model.body_conaffinity, self._panel_bodies, self._affinity,
+                self._pooled, self._proxy_mocap, self._proxy_geoms, self._slot_of_geom,
+                self._k)
         q1, v1, act1, force, acc = tip_servos.step(
             self.servos, model.opt.timestep, u[self.height_adr], u[self._vel_adr],
             u[self._act_adr], u[self.ctrl_adr])
-        cells = None if first else self.near(data)
+        cells = None if first and not self._pooled else self.near(data)
+        if self._pooled:  # the cells near the objects onto the first proxies, in order
+            n = len(cells)
+            self._mocap[cells] = self._proxy_mocap[:n]
+            self._geoms[cells] = self._proxy_geoms[:n]
+            self._slot_of_geom[self._proxy_geoms[:n]] = (cells[:, None] * self._k
+                                                         + self._corner_of)
         self.pose(data, cells, acc)
         if cells is None:
             cells = np.arange(len(self._ci))
         else:
             affinity = model.body_conaffinity
             affinity[self._panel_bodies] = 0
-            affinity[self._panel_bodies[cells]] = self._affinity[cells]
+            on = np.arange(len(cells)) if self._pooled else cells
+            affinity[self._panel_bodies[on]] = self._affinity[on]
         u[self.height_adr], u[self._vel_adr], u[self._act_adr] = q1, v1, act1
         u[self.force_adr] = force
         return cells

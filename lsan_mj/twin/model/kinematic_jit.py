@@ -193,24 +193,36 @@ def near(qpos, obj_xy, reach, cell_wl, bounds, cell_index, n_cells):
 def prepare(first, state, out, dt, kp, damping, force_limit, filter_time, mass, armature,
             stroke, qpos, obj_xy, reach, cell_wl, bounds, cell_index, corner_tips, xy, plane,
             offset, geoms, corner_of, mocap, w, l_, mocap_pos, mocap_quat, geom_pos, origin,
-            wa, vz, az, affinity, panel_bodies, affinity0):
+            wa, vz, az, affinity, panel_bodies, affinity0, pooled, proxy_mocap, proxy_geoms,
+            slot_of_geom, k):
     """`KinematicSurface.prepare`: the tips' `servos` (``state`` ``(5, A)``, ``out`` its
-    scratch), `pose` of every cell (``first``) or of those `near` the objects, which alone
-    keep their conaffinity ``affinity0`` (the others 0, in ``affinity``, the model's
+    scratch), `pose` of every cell (``first``, without a pool) or of those `near` the
+    objects (``pooled``: bound in order to the proxies, ``proxy_mocap`` ``(P,)``,
+    ``proxy_geoms`` ``(P, per K)``, into each cell's ``mocap``, ``geoms`` and the plates'
+    ``slot_of_geom``), whose ``panel_bodies`` (cells' or proxies') alone keep their
+    conaffinity ``affinity0`` (the others 0, in ``affinity``, the model's
     ``body_conaffinity``), then the tips' new state into ``state``. Returns the posed cells."""
     servos(state, dt, kp, damping, force_limit, filter_time, mass, armature, stroke, out)
     n_cells = corner_tips.shape[0]
-    if first:
+    if first and not pooled:
         cells = np.arange(n_cells)
     else:
         cells = near(qpos, obj_xy, reach, cell_wl, bounds, cell_index, n_cells)
+    if pooled:  # the cells near the objects onto the first proxies, in order
+        for r in range(cells.shape[0]):
+            c = cells[r]
+            mocap[c] = proxy_mocap[r]
+            for g in range(geoms.shape[1]):
+                geoms[c, g] = proxy_geoms[r, g]
+                slot_of_geom[proxy_geoms[r, g]] = c * k + corner_of[g]
     pose(cells, state[1], state[2], out[4], corner_tips, xy, plane, offset, geoms, corner_of,
          mocap, dt, w, l_, mocap_pos, mocap_quat, geom_pos, origin, wa, vz, az)
-    if not first:
-        for c in range(n_cells):
-            affinity[panel_bodies[c]] = 0
-        for c in cells:
-            affinity[panel_bodies[c]] = affinity0[c]
+    if pooled or not first:  # only the posed plates collide
+        for b in range(panel_bodies.shape[0]):
+            affinity[panel_bodies[b]] = 0
+        for r in range(cells.shape[0]):
+            b = r if pooled else cells[r]
+            affinity[panel_bodies[b]] = affinity0[b]
     for t in range(state.shape[1]):  # heights, velocities, filter states, forces
         for row in range(4):
             state[row + 1, t] = out[row, t]
