@@ -106,7 +106,7 @@ def pool_size(scenario: Scenario, *, visual: bool) -> int | None:
     cell. On S(32,32) with 100 objects the far cells' bodies and plates cost a quarter of
     MuJoCo's step (kinematics, broad phase; docs/benchmarks.md, "Kinematic surface")."""
     count = 4 * scenario.n_objects
-    return None if visual or count >= len(scenario.layout.cells) else count
+    return None if visual or not 0 < count < len(scenario.layout.cells) else count
 
 
 def tilt_quaternion(theta: np.ndarray, phi: np.ndarray, out: np.ndarray | None = None
