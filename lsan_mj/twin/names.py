@@ -18,6 +18,12 @@ from lsan_mj.layout import Layout
 
 __all__ = ["name", "Addresses"]
 
+PROXY = "plates"
+"""The kinematic twin's collision proxies (`lsan_mj.twin.model.kinematic.pool_size`): bodies
+``plates_{p}``, their plates ``plates_{p}_{c}`` (c = 0 SW, 1 SE, 2 NE, 3 NW; one plate
+``plates_{p}_0`` for the seam designs without corner plates)."""
+
+
 def name(*parts) -> str:
     """``name("tip", 1, 2) == "tip_1_2"``: the model's element names join their parts."""
     return "_".join(str(p) for p in parts)
@@ -111,10 +117,9 @@ class Addresses:
         geom = mujoco.mjtObj.mjOBJ_GEOM
         # The kinematic twin's pool of collision proxies (`lsan_mj.twin.model.kinematic.
         # pool_size`), where the model has one: their plates ``plates_{p}_{c}``.
-        proxies = [self.model.geom(g).name for g in range(self.model.ngeom)
-                   if self.model.geom(g).name.startswith("plates_")]
-        if proxies:
-            return self._ids(geom, proxies)
+        if mujoco.mj_name2id(self.model, geom, name(PROXY, 0, 0)) >= 0:
+            return np.array([g for g in range(self.model.ngeom)
+                             if self.model.geom(g).name.startswith(PROXY + "_")], int)
         panels = self._ids(geom, [name("cell", i, j) for i, j in self.layout.cells])
         shoes = [mujoco.mj_name2id(self.model, geom, name("shoe", i, j, c))
                  for i, j in self.layout.cells for c in (1, 2, 3)]

@@ -12,6 +12,10 @@ heights, velocities, filter states, forces), so it is reset, copied and saved wi
 shoes and corner equalities, holding the full model's plates (geoms ``cell_{i}_{j}`` and,
 for the corner seam designs, ``shoe_{i}_{j}_{c}`` at its other three corners); with
 ``visual`` each tip is a mocap body ``tip_{ia}_{ja}`` holding its rod (the videos' copy).
+The twin's own model (not ``visual``) holds, where fewer than the cells, a pool of ``4 N``
+such bodies instead (`pool_size`: ``plates_{p}``, plates ``plates_{p}_{c}``), bound every
+step to the cells near the objects, the only ones that collide (the same trajectory bit
+for bit, a quarter less of MuJoCo's step on S(32,32) with 100 objects).
 `KinematicSurface` poses them before every step from the tips' heights with the paper's
 kinematics (a cell is the plane through P1, P2, P4, rotated by ``R = Ry(theta) Rx(phi)``,
 eqs. ``kinematic_1``, ``kinematic_2``, ``rotation_matrix_euler``:
@@ -45,7 +49,7 @@ from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model import tip_servos
 from lsan_mj.twin.model.params import PanelParams
 from lsan_mj.twin.model.surface import _plates, _rod
-from lsan_mj.twin.names import Addresses
+from lsan_mj.twin.names import PROXY, Addresses
 from lsan_mj.twin.names import name as _name
 
 __all__ = ["KinematicSurface", "is_kinematic", "pool_size"]
@@ -90,12 +94,6 @@ def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, 
             panel.name = _name(PROXY, p)
             for c, geom in enumerate(panel.geoms):
                 geom.name = _name(PROXY, p, c)
-
-
-PROXY = "plates"
-"""Name of the kinematic twin's collision proxies (`pool_size`): bodies ``plates_{p}`` and
-their plates ``plates_{p}_{c}`` (c = 0 SW, 1 SE, 2 NE, 3 NW; one plate ``plates_{p}_0``
-for the seam designs without corner plates)."""
 
 
 def pool_size(scenario: Scenario, *, visual: bool) -> int | None:
