@@ -339,7 +339,9 @@ def test_a_pool_of_proxies_steps_as_one_body_per_cell(kernel):
                 bound.add(tuple(surf.near(d)))
             surf.step(m, d)
         out.append(d.qpos.copy())
-    assert m.nmocap == 12  # the pooled model's bodies: the proxies and the objects
+    assert m.nmocap == 12  # the pooled model's mocap bodies: the proxies
+    with pytest.raises(ValueError, match="pool of collision proxies"):
+        surf.pose(d)  # every cell: more than the proxies
     np.testing.assert_array_equal(out[1], out[0])
     assert len(bound) > 3  # the balls rolled onto other cells: the proxies were rebound
     # The environment finds the proxies' plates: every ball is on the surface.

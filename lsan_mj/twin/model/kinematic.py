@@ -15,7 +15,7 @@ for the corner seam designs, ``shoe_{i}_{j}_{c}`` at its other three corners); w
 The twin's own model (not ``visual``) holds, where fewer than the cells, a pool of ``4 N``
 such bodies instead (`pool_size`: ``plates_{p}``, plates ``plates_{p}_{c}``), bound every
 step to the cells near the objects, the only ones that collide (the same trajectory bit
-for bit, a quarter less of MuJoCo's step on S(32,32) with 100 objects).
+for bit; 15-20 % less of MuJoCo's step on S(32,32) with 100 objects, measured).
 `KinematicSurface` poses them before every step from the tips' heights with the paper's
 kinematics (a cell is the plane through P1, P2, P4, rotated by ``R = Ry(theta) Rx(phi)``,
 eqs. ``kinematic_1``, ``kinematic_2``, ``rotation_matrix_euler``:
@@ -101,8 +101,8 @@ def pool_size(scenario: Scenario, *, visual: bool) -> int | None:
     cell: ``4 N`` (each object's bounding square, `NEAR_REACH`, touches at most 2 x 2
     cells, and only those collide), where that is fewer than the cells and the model is
     the twin's own (not ``visual``: the videos' copy shows every cell). None: one body per
-    cell. On S(32,32) with 100 objects the far cells' bodies and plates cost a quarter of
-    MuJoCo's step (kinematics, broad phase; docs/benchmarks.md, "Kinematic surface")."""
+    cell. On S(32,32) with 100 objects the 400 proxies save 15-20 % of MuJoCo's step
+    (kinematics, broad phase; docs/benchmarks.md, "Kinematic surface")."""
     count = 4 * scenario.n_objects
     return None if visual or not 0 < count < len(scenario.layout.cells) else count
 
@@ -301,13 +301,16 @@ class KinematicSurface:
     def pose(self, data: mujoco.MjData, cells: np.ndarray | None = None,
              acc: np.ndarray | None = None) -> None:
         """Set the mocap poses and plates of ``cells`` (indices into ``layout.cells``;
-        None: every cell) from the tips' heights (``data.userdata``), and the plates'
-        motion over the coming step for `carry`.
+        None: every cell, not with a pool of proxies) from the tips' heights
+        (``data.userdata``), and the plates' motion over the coming step for `carry`.
 
         The plates move with the tips: at their velocity at the step's start, with their
         acceleration ``acc`` ``(A,)`` m/s^2 over the step (`step` passes the servos'; None:
         at rest), as the semi-implicit Euler step moves them, ``dt (v + dt acc)``.
         """
+        if cells is None and self._pooled:
+            raise ValueError("a pool of collision proxies holds only the cells near the "
+                             "objects: `prepare` binds and poses them")
         a = np.arange(len(self._ci)) if cells is None else np.asarray(cells, int)
         dt = self.model.opt.timestep
         u = data.userdata
@@ -414,7 +417,9 @@ class KinematicSurface:
     def prepare(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
         """Everything of `step` before ``mj_step1``: the tips' servos (`tip_servos.step`),
         `pose` from them (every cell on the first step, then the cells `near` the objects,
-        the only ones left to collide: the others' ``body_conaffinity`` 0), then the tips'
+        the only ones left to collide: the others' ``body_conaffinity`` 0; with a pool of
+        proxies, `pool_size`, those cells from the first step, bound to the proxies in
+        order), then the tips'
         new state into ``data.userdata`` (nothing in MuJoCo's step reads it; `carry` reads
         the plates' motion `pose` stored). Compiled in one call where the kernel is
         (`kinematic_jit.prepare`). Returns the posed cells (indices into
