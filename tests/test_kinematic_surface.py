@@ -19,48 +19,16 @@ import dataclasses
 import mujoco
 import numpy as np
 import pytest
-from tilted_cell import place_on_tilt, tilt_commands
 
 from lsan_mj import kinematics, twin
 from lsan_mj import scenario as sc
 from lsan_mj.twin import model as mdl
-from lsan_mj.twin.environment import make_physics
+from lsan_mj.twin.environment import make_environment, make_physics
 from lsan_mj.twin.model import tip_servos
 from lsan_mj.twin.model.params import panel_params
 from lsan_mj.twin.model.surface import _tips
 from lsan_mj.twin.names import Addresses
-
-G = 9.81
-
-
-def _one_cell(surface: str, *, cell: float, stroke: float, objects: str, extra: str = ""):
-    s = sc.parse(f"""
-[surface]
-columns = 1
-rows = 1
-cell = [{cell}, {cell}]
-stroke = {stroke}
-[reference]
-cell = [1, 1]
-[objects]
-{objects}
-[twin]
-surface = "{surface}"
-timestep = 0.0025
-{extra}
-""")
-    m = mdl.build_model(s)
-    d = mujoco.MjData(m)
-    mujoco.mj_resetDataKeyframe(m, d, 0)
-    surf = mdl.KinematicSurface(m, s) if surface == "kinematic" else None
-
-    def step():
-        if surf is None:
-            mujoco.mj_step(m, d)
-        else:
-            surf.step(m, d)
-
-    return s, m, d, surf, step
+from lsan_mj.twin.one_cell import lift, one_cell, slide
 
 
 def _kinematic(columns: int, rows: int, cell: tuple[float, float], sections: str = "",
@@ -225,39 +193,12 @@ def test_plates_lie_on_the_plane_through_the_tips():
             np.testing.assert_allclose(corner, [xy[0, 0], xy[0, 1], z], atol=1e-12)
 
 
-def _lift(surface: str, carry: bool = True, cone: str = "elliptic") -> np.ndarray:
-    """A box resting on one cell whose four tips rise 0.4 m through a 0.5 s lag (their
-    deceleration stays below g: nothing is thrown); its height above the SW tip during the
-    first 0.5 s of the rise, less the resting one, m."""
-    s, m, d, surf, step = _one_cell(surface, cell=1.0, stroke=0.5, objects="""
-positions = [[0.5, 0.5]]
-shape = "box"
-size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
-    if not carry:  # the control: plates posed, their motion not given to the contacts
-        surf.carry = lambda data: None
-    for _ in range(200):  # settle
-        step()
-    obj = m.jnt_qposadr[m.joint("obj_0").id] + 2
-    if surf is None:
-        tip, state, ctrl = m.jnt_qposadr[m.joint("slide_0_0").id], d.qpos, np.arange(m.nu)
-    else:  # the SW tip is layout.actuators[0]
-        tip, state, ctrl = surf.height_adr[0], d.userdata, surf.ctrl_adr
-    rest = d.qpos[obj] - state[tip]
-    (d.ctrl if surf is None else d.userdata)[ctrl] = 0.4
-    gap = []
-    for _ in range(200):
-        step()
-        gap.append(d.qpos[obj] - state[tip] - rest)
-    assert state[tip] > 0.25  # it did rise
-    return np.array(gap)
-
-
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
 def test_compiled_pose_and_carry_give_the_numpy_numbers(cone):
     # A box on a cell tilting as it rises (angular velocity and acceleration nonzero):
     # the numba carry (kernel=, as lsan_mj.kernel picks) changes efc_aref as the numpy
     # oracle does, and the numba pose sets what the numpy one does.
-    s, m, d, _, _ = _one_cell("kinematic", cell=1.0, stroke=0.5, objects="""
+    s, m, d, _, _ = one_cell("kinematic", cell=1.0, stroke=0.5, objects="""
 positions = [[0.5, 0.5]]
 shape = "box"
 size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
@@ -300,6 +241,118 @@ size = 0.1""", extra=f"cone = \"{cone}\"\n[actuators]\ntime_constant = 0.5")
     assert np.abs(ref._wa).max() > 1e-3  # the cell turns: the check can fail
 
 
+@pytest.mark.parametrize("actuators", ["time_constant = 0.1", "time_constant = 0.002",
+                                       "time_constant = 0.1\nforce_limit = 200"])
+def test_compiled_servos_give_the_numpy_numbers(actuators):
+    # The numba servos (kinematic_jit.servos) against tip_servos.step on random states:
+    # commands outside the stroke, tips past both ends (the limit rows), fast ones.
+    from lsan_mj.twin.model import kinematic_jit
+
+    s = _kinematic(4, 3, (1.0, 1.0), f"[objects]\ncount = 1\n[actuators]\n{actuators}")
+    p = tip_servos.tip_servo_params(s)
+    rng = np.random.default_rng(2)
+    n = len(s.layout.actuators)
+    past = 0
+    for _ in range(20):
+        state = np.stack([rng.uniform(-0.1, 0.6, n), rng.uniform(-0.05, 0.55, n),
+                          rng.uniform(-3.0, 3.0, n), rng.uniform(0.0, 0.5, n), np.zeros(n)])
+        past += ((state[1] < 0) | (state[1] > p.stroke)).sum()
+        want = tip_servos.step(p, 0.0025, *state[[1, 2, 3, 0]])
+        out = np.zeros((5, n))
+        kinematic_jit.servos(state, 0.0025, p.kp, p.damping, p.force_limit, p.filter_time,
+                             p.mass, p.armature, p.stroke, out)
+        for got, ref in zip(out, want, strict=True):
+            np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12 * max(1.0, abs(ref).max()))
+    assert past > 20  # the stroke's end stops were exercised
+
+
+def test_compiled_near_gives_the_numpy_cells():
+    # Objects over the surface, on its edges and off it (negative, past the far side):
+    # the same cells from the numba near as from the numpy one.
+    from lsan_mj.twin.model import kinematic_jit
+
+    s = _kinematic(5, 4, (1.0, 1.5), "[objects]\ncount = 6")
+    m = mdl.build_model(s, visual=False)
+    d = mujoco.MjData(m)
+    surf = mdl.KinematicSurface(m, s, kernel="numpy")
+    xy = surf._obj_xy
+    rng = np.random.default_rng(3)
+    sizes = []
+    for _ in range(50):
+        d.qpos[xy] = rng.uniform([-1.0, -1.0], [6.0, 7.0], xy.shape)
+        want = surf.near(d)
+        got = kinematic_jit.near(d.qpos, xy, surf._reach, surf._cell_wl, surf._bounds,
+                                 surf._cell_index, len(s.layout.cells))
+        np.testing.assert_array_equal(got, want)
+        sizes.append(len(want))
+    assert 0 < min(sizes) and max(sizes) < len(s.layout.cells)  # neither empty nor all
+
+
+def test_compiled_step_follows_the_numpy_step():
+    # S(3,3) with four boxes under random commands, 300 steps (0.75 s), the numba
+    # prepare and carry against the numpy ones: the tips' state and the collision mask
+    # equal (the servos are the same floating-point steps), the objects within 1e-10 m
+    # (numba's arctan differs from numpy's in the last bit, as in the pose above, and the
+    # contacts amplify it over the steps; measured 2.0e-12 m).
+    s = _kinematic(3, 3, (1.0, 1.0), "[objects]\npositions = [[0.5, 0.5], [1.4, 1.6], "
+                   "[2.5, 0.7], [1.0, 2.4]]\nshape = \"box\"\nsize = 0.1")
+    out = []
+    for kernel in ("numpy", "numba"):
+        m = mdl.build_model(s, visual=False)
+        d = mujoco.MjData(m)
+        mujoco.mj_resetDataKeyframe(m, d, 0)
+        surf = mdl.KinematicSurface(m, s, kernel=kernel)
+        rng = np.random.default_rng(4)
+        for k in range(300):
+            if k % 40 == 0:
+                d.userdata[surf.ctrl_adr] = rng.uniform(0.0, 0.3, len(surf.ctrl_adr))
+            surf.step(m, d)
+        out.append((d.qpos.copy(), d.userdata.copy(), m.body_conaffinity.copy()))
+    (q0, u0, a0), (q1, u1, a1) = out
+    np.testing.assert_array_equal(u1, u0)
+    np.testing.assert_array_equal(a1, a0)
+    np.testing.assert_allclose(q1, q0, rtol=0, atol=1e-10)
+    moved = np.hypot(*(q0 - m.key_qpos[0])[surf._obj_xy].T)
+    assert moved.min() > 0.05, moved  # every box slid on the tilting panels
+
+
+@pytest.mark.parametrize("kernel", ["numpy", "numba"])
+def test_a_pool_of_proxies_steps_as_one_body_per_cell(kernel):
+    # S(8,8) of 0.5 m cells, three balls rolling east down a tilt: the twin's model holds
+    # 4 N = 12 collision proxies (`pool_size`) bound to the cells near the balls each
+    # step, the videos' copy one body per cell. Measured: the same trajectory bit for bit
+    # (the contacts come in the same order: the near cells take the proxies in order).
+    s = _kinematic(8, 8, (0.5, 0.5), "[objects]\npositions = [[0.74, 0.5], [2.0, 2.26], "
+                   "[3.2, 1.1]]\nshape = \"sphere\"\nsize = 0.1")
+    assert mdl.kinematic.pool_size(s, visual=False) == 12
+    assert mdl.kinematic.pool_size(s, visual=True) is None
+    out, bound = [], set()
+    for visual in (True, False):
+        m = mdl.build_model(s, visual=visual)
+        d = mujoco.MjData(m)
+        mujoco.mj_resetDataKeyframe(m, d, 0)
+        surf = mdl.KinematicSurface(m, s, kernel=kernel)
+        assert surf._pooled == (not visual)
+        d.userdata[surf.ctrl_adr] = 0.05 * (8 - s.layout.actuators[:, 0])  # m: tan 0.1
+        for _ in range(400):
+            if not visual:
+                bound.add(tuple(surf.near(d)))
+            surf.step(m, d)
+        out.append(d.qpos.copy())
+    assert m.nmocap == 12  # the pooled model's mocap bodies: the proxies
+    with pytest.raises(ValueError, match="pool of collision proxies"):
+        surf.pose(d)  # every cell: more than the proxies
+    np.testing.assert_array_equal(out[1], out[0])
+    assert len(bound) > 3  # the balls rolled onto other cells: the proxies were rebound
+    # The environment finds the proxies' plates: every ball is on the surface.
+    env = make_environment(s.replace(duration=1.0))
+    env.reset()
+    for _ in range(5):
+        env.step(np.zeros(len(s.layout.actuators)))
+    assert env.physics.surface._pooled
+    assert env.task.on_surface(env.physics).all()
+
+
 @pytest.mark.parametrize("cone", ["elliptic", "pyramidal"])
 def test_rising_panel_lifts_its_object(cone):
     # Measured (docs/twin.md "Kinematic surface"): the box sinks 0.85 mm (elliptic) and
@@ -307,43 +360,16 @@ def test_rising_panel_lifts_its_object(cone):
     # mechanism 0.97 and 0.78 mm; without the plates' motion it sinks 27 mm. (Both
     # surfaces then throw it a few mm where the servo's speed overshoots and the tips
     # decelerate faster than g.)
-    sink = -_lift("kinematic", cone=cone).min()
+    sink = -lift("kinematic", cone=cone).min()
     assert sink < 2.5e-3, sink
-    assert -_lift("kinematic", carry=False).min() > 0.01  # the control: the check can fail
-
-
-def _slide(surface: str, shape: str, mu: float, tan_theta: float, y: float = 2.0):
-    """Downhill distance after 0.8 s of an object set at rest on a 4 m cell tilted about y
-    (west high), and the textbook's."""
-    h = 4.0 * tan_theta
-    s, m, d, surf, step = _one_cell(
-        surface, cell=4.0, stroke=max(h, 0.1), objects=f"""
-positions = [[3.5, 2.0]]
-shape = "{shape}"
-size = 0.1
-friction = {mu}
-viscous_friction = 0.0""")
-    tilt_commands(m, d, tan_theta, surf)
-    for _ in range(300):
-        step()
-    start, downhill, theta = place_on_tilt(m, d, shape, 0.1, tan_theta, y)
-    adr = m.jnt_qposadr[m.joint("obj_0").id]
-    n = round(0.8 / m.opt.timestep)
-    for _ in range(n):
-        step()
-    assert d.warning.number.sum() == 0
-    t = n * m.opt.timestep
-    dist = float(np.dot(d.qpos[adr : adr + 3] - start, downhill))
-    if shape == "sphere":
-        return dist, (5.0 / 7.0) * G * np.sin(theta) * t * t / 2
-    return dist, G * (np.sin(theta) - mu * np.cos(theta)) * t * t / 2
+    assert -lift("kinematic", carry=False).min() > 0.01  # the control: the check can fail
 
 
 @pytest.mark.parametrize("shape,mu,tan_theta", [("box", 0.3, 0.5), ("box", 0.0, 0.25),
                                                 ("sphere", 0.5, 0.3)])
 def test_slide_on_a_fixed_tilt_as_on_the_full_twin(shape, mu, tan_theta):
-    kin, expected = _slide("kinematic", shape, mu, tan_theta)
-    full, _ = _slide("full", shape, mu, tan_theta)
+    kin, expected = slide("kinematic", shape, mu, tan_theta)
+    full, _ = slide("full", shape, mu, tan_theta)
     # Textbook within 2 % (the mechanism's own bound), and within 1 % of the mechanism.
     assert kin == pytest.approx(expected, rel=0.02)
     assert kin == pytest.approx(full, rel=0.01)

@@ -4,13 +4,18 @@ model every physics step, only the objects solved.
 The model holds no actuator: each tip's slide and position servo (the mechanism's
 ``tip_*``, ``slide_*``, ``act_*``: first-order lag, speed and force limits,
 `actuator_params`; each tip moving its share of the panels' and shoes' inertia, weight
-compensated) is integrated in numpy (`lsan_mj.twin.model.tip_servos`: MuJoCo's own step
-of those tips, to 1e-9 m), its state in ``data.userdata`` (`KinematicSurface`: commands,
+compensated) is integrated outside MuJoCo (`lsan_mj.twin.model.tip_servos`: MuJoCo's own
+step of those tips, to 1e-9 m; compiled with the posing, `kinematic_jit`, where numba
+imports), its state in ``data.userdata`` (`KinematicSurface`: commands,
 heights, velocities, filter states, forces), so it is reset, copied and saved with the
 ``MjData``. Each cell is one mocap body ``cell_{i}_{j}`` at its SW tip instead of hinges,
 shoes and corner equalities, holding the full model's plates (geoms ``cell_{i}_{j}`` and,
 for the corner seam designs, ``shoe_{i}_{j}_{c}`` at its other three corners); with
 ``visual`` each tip is a mocap body ``tip_{ia}_{ja}`` holding its rod (the videos' copy).
+The twin's own model (not ``visual``) holds, where fewer than the cells, a pool of ``4 N``
+such bodies instead (`pool_size`: ``plates_{p}``, plates ``plates_{p}_{c}``), bound every
+step to the cells near the objects, the only ones that collide (the same trajectory bit
+for bit; 15-20 % less of MuJoCo's step on S(32,32) with 100 objects, measured).
 `KinematicSurface` poses them before every step from the tips' heights with the paper's
 kinematics (a cell is the plane through P1, P2, P4, rotated by ``R = Ry(theta) Rx(phi)``,
 eqs. ``kinematic_1``, ``kinematic_2``, ``rotation_matrix_euler``:
@@ -44,10 +49,10 @@ from lsan_mj.scenario import Scenario
 from lsan_mj.twin.model import tip_servos
 from lsan_mj.twin.model.params import PanelParams
 from lsan_mj.twin.model.surface import _plates, _rod
-from lsan_mj.twin.names import Addresses
+from lsan_mj.twin.names import PROXY, Addresses
 from lsan_mj.twin.names import name as _name
 
-__all__ = ["KinematicSurface", "is_kinematic"]
+__all__ = ["KinematicSurface", "is_kinematic", "pool_size"]
 
 
 def is_kinematic(scenario: Scenario) -> bool:
@@ -77,11 +82,29 @@ def _kinematic_panels(spec: mujoco.MjSpec, scenario: Scenario, pp: PanelParams, 
         _rod(spec, tip, scenario, pp)
     vis = spec.find_default("visual") if visual else None
     col = spec.find_default("panel")
-    for i, j in layout.cells:
+    pool = pool_size(scenario, visual=visual)
+    for p, (i, j) in enumerate(layout.cells[:pool]):
+        # A cell's body, or (a pool) a proxy, first at the level pose of the cell of its
+        # number; `KinematicSurface` moves it to the cells near the objects every step.
         panel = world.add_body(name=_name("cell", i, j), pos=[i * w, j * l_, 0.0], mocap=True)
         # The corner plates at the level cell's corners; `KinematicSurface.pose` moves
         # them to the tilted cell's corners every step.
         _plates(panel, pp, w, l_, i, j, vis, col, all_corners=True)
+        if pool is not None:  # a proxy serves every cell: its own names
+            panel.name = _name(PROXY, p)
+            for c, geom in enumerate(panel.geoms):
+                geom.name = _name(PROXY, p, c)
+
+
+def pool_size(scenario: Scenario, *, visual: bool) -> int | None:
+    """How many collision proxies the kinematic twin's model holds instead of one body per
+    cell: ``4 N`` (each object's bounding square, `NEAR_REACH`, touches at most 2 x 2
+    cells, and only those collide), where that is fewer than the cells and the model is
+    the twin's own (not ``visual``: the videos' copy shows every cell). None: one body per
+    cell. On S(32,32) with 100 objects the 400 proxies save 15-20 % of MuJoCo's step
+    (kinematics, broad phase; docs/benchmarks.md, "Kinematic surface")."""
+    count = 4 * scenario.n_objects
+    return None if visual or not 0 < count < len(scenario.layout.cells) else count
 
 
 def tilt_quaternion(theta: np.ndarray, phi: np.ndarray, out: np.ndarray | None = None
@@ -128,8 +151,8 @@ poses the plates every step (ours: twice what the object can touch)."""
 
 
 class KinematicSurface:
-    """Steps a kinematic-surface model: the tips' servos (numpy, `tip_servos`), the
-    plates posed from them, the objects (MuJoCo).
+    """Steps a kinematic-surface model: the tips' servos (`tip_servos`), the plates posed
+    from them (`prepare`), the objects (MuJoCo).
 
     Every cell's mocap body sits at its SW tip (P1) with the cell's rotation; for the
     corner seam designs its plates at P2, P3, P4 move (``model.geom_pos``, in the body
@@ -145,14 +168,14 @@ class KinematicSurface:
         ``[twin] surface = "kinematic"`` (or dm_control's wrapper around one); its
         ``geom_pos`` is changed by `pose`.
       scenario: the scenario it was built for (its layout and actuators).
-      kernel: `pose` and `carry` compiled (`lsan_mj.twin.model.kinematic_jit`) or numpy, as
+      kernel: `prepare` and `carry` compiled (`lsan_mj.twin.model.kinematic_jit`) or numpy, as
         `lsan_mj.kernel.compiles` picks (one of `lsan_mj.kernel.ENGINES`; ``"auto"``:
         numba where it imports, unless env ``LSAN_KERNEL=numpy``).
     """
 
     def __init__(self, model: mujoco.MjModel, scenario: Scenario, kernel: str = "auto"):
         m = self.model = getattr(model, "ptr", model)
-        self._jit = None  # the compiled pose and carry (kinematic_jit), where picked
+        self._jit = None  # the compiled prepare and carry (kinematic_jit), where picked
         if _kernel.compiles(kernel):
             from lsan_mj.twin.model import kinematic_jit
 
@@ -171,7 +194,15 @@ class KinematicSurface:
         self._no_acc = np.zeros(n_act)  # `pose` without accelerations, compiled
         self._ia, self._ja = layout.actuators[:, 0], layout.actuators[:, 1]
         self._ci, self._cj = layout.cells[:, 0], layout.cells[:, 1]
-        body = adr.panel_bodies
+        # A pool of collision proxies (`pool_size`), where the model has one, else the
+        # cells' bodies: `prepare` binds the cells near the objects to the proxies.
+        pool = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, _name(PROXY, p))
+                for p in range(len(layout.cells))]
+        pool = np.array(pool[:pool.index(-1)] if -1 in pool else pool, int)
+        self._pooled = len(pool) > 0
+        self._proxy_mocap = np.zeros(0, np.int32)  # (P,) and (P, per K) where pooled
+        self._proxy_geoms = np.zeros((0, 1), np.int64)
+        body = pool if self._pooled else adr.panel_bodies
         self._mocap = m.body_mocapid[body]
         if (self._mocap < 0).any():
             raise ValueError("the model's panels are not mocap bodies: it was not built "
@@ -183,7 +214,7 @@ class KinematicSurface:
         # Each cell's geoms: a collision plate per corner for the corner designs (in
         # corner order SW, SE, NE, NW), one otherwise, each followed by its visual copy
         # when the model has them.
-        first = _name("shoe", *layout.cells[0], 1)
+        first = _name(PROXY, 0, 1) if self._pooled else _name("shoe", *layout.cells[0], 1)
         k = self._k = 4 if mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, first) >= 0 else 1
         n_geom = m.body_geomnum[body]
         if not (n_geom == n_geom[0]).all() or n_geom[0] not in (k, 2 * k):
@@ -196,18 +227,28 @@ class KinematicSurface:
         di = np.array([CORNERS[c][0] for c in range(k)])
         dj = np.array([CORNERS[c][1] for c in range(k)])
         self._level = np.stack([di * w, dj * l_, np.zeros(k)], -1)  # (K, 3) in the cell
-        self._geoms = geoms
         # Body-frame offset of each geom from its corner (the plate's shape, fixed).
-        self._offset = m.geom_pos[geoms] - self._level[self._corner_of]
+        offset = m.geom_pos[geoms] - self._level[self._corner_of]
+        c = len(layout.cells)
+        if self._pooled:
+            # The proxies' mocap ids and geoms; each cell's (C,), (C, per K), where
+            # `prepare` binds it to a proxy (the proxies start at the first cells).
+            self._proxy_mocap, self._proxy_geoms = self._mocap, geoms
+            self._mocap = np.full(c, self._mocap[0])
+            self._mocap[:len(pool)] = self._proxy_mocap
+            geoms = np.tile(geoms[:1], (c, 1))
+            geoms[:len(pool)] = self._proxy_geoms
+            offset = np.tile(offset[:1], (c, 1, 1))  # the proxies' plates are the same
+        self._geoms, self._offset = geoms, offset
         self._xy = np.stack([(self._ci[:, None] + di) * w,
                              (self._cj[:, None] + dj) * l_], -1)  # (C, K, 2) corners, m
         # Geom -> plate slot (cell * K + corner) for the contact velocities; -1 elsewhere.
         self._slot_of_geom = np.full(m.ngeom, -1)
-        self._slot_of_geom[geoms] = (np.arange(len(body))[:, None] * k + self._corner_of)
+        bound = self._proxy_geoms if self._pooled else geoms
+        self._slot_of_geom[bound] = np.arange(len(bound))[:, None] * k + self._corner_of
         # Per step (`pose`), per plate (C, K): its corner (m, world), vertical velocity
         # (m/s) and acceleration (m/s^2); the cell's angular velocity (rad/s) and
         # acceleration (rad/s^2), world frame.
-        c = len(body)
         self._origin = np.zeros((c, k, 3))
         self._wa = np.zeros((2, c, 3))
         self._w, self._alpha = self._wa  # views
@@ -236,11 +277,12 @@ class KinematicSurface:
         self._plane = np.array([[1.0, 0.0, -1.0, 0.0], [0.0, 1.0, 1.0, 0.0],
                                 [0.0, 0.0, 1.0, 1.0]])[:, :k]  # (3, K): P1, P2, P4 -> corners
         # `step` lets only the cells `near` an object collide (the others are not posed):
-        # their bodies' conaffinity, the rest 0, so the broadphase skips them (a third of
-        # the collision time on S(32,32) with 100 objects).
+        # their bodies' (or proxies') conaffinity, the rest 0, so the broadphase skips
+        # them (a third of the collision time on S(32,32) with 100 objects).
         self._panel_bodies = body
         self._affinity = m.body_conaffinity[body].copy()
         self._posed = False
+        self._out = np.zeros((len(TIP_STATE), n_act))  # `kinematic_jit.prepare`'s scratch
 
     def near(self, data: mujoco.MjData) -> np.ndarray:
         """Indices (into ``layout.cells``) of the cells an object can touch this step:
@@ -259,13 +301,16 @@ class KinematicSurface:
     def pose(self, data: mujoco.MjData, cells: np.ndarray | None = None,
              acc: np.ndarray | None = None) -> None:
         """Set the mocap poses and plates of ``cells`` (indices into ``layout.cells``;
-        None: every cell) from the tips' heights (``data.userdata``), and the plates'
-        motion over the coming step for `carry`.
+        None: every cell, not with a pool of proxies) from the tips' heights
+        (``data.userdata``), and the plates' motion over the coming step for `carry`.
 
         The plates move with the tips: at their velocity at the step's start, with their
         acceleration ``acc`` ``(A,)`` m/s^2 over the step (`step` passes the servos'; None:
         at rest), as the semi-implicit Euler step moves them, ``dt (v + dt acc)``.
         """
+        if cells is None and self._pooled:
+            raise ValueError("a pool of collision proxies holds only the cells near the "
+                             "objects: `prepare` binds and poses them")
         a = np.arange(len(self._ci)) if cells is None else np.asarray(cells, int)
         dt = self.model.opt.timestep
         u = data.userdata
@@ -369,23 +414,58 @@ class KinematicSurface:
         rows = (first + np.arange(4))[use]
         data.efc_aref[rows] -= data.efc_KBIP[rows, 1] * dv_edge[use] + da_edge[use]
 
-    def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
-        """One physics step: the tips' servos (`tip_servos.step`), `pose` from them (every
-        cell on the first step, then the cells `near` the objects, the only ones left to
-        collide), ``mj_step1``, `carry`, ``mj_step2``; then the tips' new state."""
+    def prepare(self, model: mujoco.MjModel, data: mujoco.MjData) -> np.ndarray:
+        """Everything of `step` before ``mj_step1``: the tips' servos (`tip_servos.step`),
+        `pose` from them (every cell on the first step, then the cells `near` the objects,
+        the only ones left to collide: the others' ``body_conaffinity`` 0; with a pool of
+        proxies, `pool_size`, those cells from the first step, bound to the proxies in
+        order), then the tips'
+        new state into ``data.userdata`` (nothing in MuJoCo's step reads it; `carry` reads
+        the plates' motion `pose` stored). Compiled in one call where the kernel is
+        (`kinematic_jit.prepare`). Returns the posed cells (indices into
+        ``layout.cells``)."""
         u = data.userdata
+        first, self._posed = not self._posed, True
+        if self._jit is not None:
+            if self._tip_mocap is not None:
+                data.mocap_pos[self._tip_mocap, 2] = u[self.height_adr]
+            p, w, l_ = self.servos, *self.layout.cell_size
+            return self._jit.prepare(
+                first, u.reshape(self._out.shape), self._out, model.opt.timestep, p.kp,
+                p.damping, p.force_limit, p.filter_time, p.mass, p.armature, p.stroke,
+                data.qpos, self._obj_xy, self._reach, self._cell_wl, self._bounds,
+                self._cell_index, self._corner_tips, self._xy, self._plane, self._offset,
+                self._geoms, self._corner_of, self._mocap, w, l_, data.mocap_pos,
+                data.mocap_quat, self.model.geom_pos, self._origin, self._wa, self._vz,
+                self._az, model.body_conaffinity, self._panel_bodies, self._affinity,
+                self._pooled, self._proxy_mocap, self._proxy_geoms, self._slot_of_geom,
+                self._k)
         q1, v1, act1, force, acc = tip_servos.step(
             self.servos, model.opt.timestep, u[self.height_adr], u[self._vel_adr],
             u[self._act_adr], u[self.ctrl_adr])
-        cells = self.near(data) if self._posed else None
+        cells = None if first and not self._pooled else self.near(data)
+        if self._pooled:  # the cells near the objects onto the first proxies, in order
+            n = len(cells)
+            self._mocap[cells] = self._proxy_mocap[:n]
+            self._geoms[cells] = self._proxy_geoms[:n]
+            self._slot_of_geom[self._proxy_geoms[:n]] = (cells[:, None] * self._k
+                                                         + self._corner_of)
         self.pose(data, cells, acc)
-        if cells is not None:
+        if cells is None:
+            cells = np.arange(len(self._ci))
+        else:
             affinity = model.body_conaffinity
             affinity[self._panel_bodies] = 0
-            affinity[self._panel_bodies[cells]] = self._affinity[cells]
-        self._posed = True
+            on = np.arange(len(cells)) if self._pooled else cells
+            affinity[self._panel_bodies[on]] = self._affinity[on]
+        u[self.height_adr], u[self._vel_adr], u[self._act_adr] = q1, v1, act1
+        u[self.force_adr] = force
+        return cells
+
+    def step(self, model: mujoco.MjModel, data: mujoco.MjData) -> None:
+        """One physics step: `prepare` (the tips' servos, the plates posed from them),
+        ``mj_step1``, `carry`, ``mj_step2``."""
+        self.prepare(model, data)
         mujoco.mj_step1(model, data)
         self.carry(data)
         mujoco.mj_step2(model, data)
-        u[self.height_adr], u[self._vel_adr], u[self._act_adr] = q1, v1, act1
-        u[self.force_adr] = force
