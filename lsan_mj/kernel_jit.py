@@ -209,8 +209,11 @@ def position(xa, va, aa, b, s):
 
 
 @_njit
-def root(xa, va, aa, b, bound, up, lo_s, hi_s):
-    # closed_form.root, one element.
+def root(xa, va, aa, b, bound, up, lo_s, hi_s, word):
+    # closed_form.root, one element. word (1,) scratch: np.spacing(a) of a >= 0 (or NaN)
+    # as the float whose bits follow a's (nextafter(a, inf) - a exactly, a tenth the cost
+    # of np.nextafter here).
+    bits = word.view(np.int64)
     sign = 1.0 if up else -1.0
     s = 0.5 * (lo_s + hi_s)
     for _ in range(NEWTON_ITERATIONS):
@@ -225,15 +228,18 @@ def root(xa, va, aa, b, bound, up, lo_s, hi_s):
         ok = newton > lo_s and newton < hi_s
         new = newton if ok else 0.5 * (lo_s + hi_s)
         a = abs(s)
-        if not (f != 0 and abs(new - s) > 2 * (np.nextafter(a, np.inf) - a)):
+        word[0] = a
+        bits[0] += 1
+        if not (f != 0 and abs(new - s) > 2 * (word[0] - a)):
             break
         s = new
     return s
 
 
 @_njit
-def first_exit(F, k, s0, s1, w0, w1):
-    # closed_form.first_exit, one object: (s, axis, side), s inf if it stays.
+def first_exit(F, k, s0, s1, w0, w1, word):
+    # closed_form.first_exit, one object: (s, axis, side), s inf if it stays; word (1,)
+    # scratch of `root`.
     b = F[k, B]
     best, best_ax, best_side = np.inf, 0, 0
     f1, f2, _ = kern(b, s1)  # the kernels at s1, both axes' (the same numbers once)
@@ -241,9 +247,11 @@ def first_exit(F, k, s0, s1, w0, w1):
         xa, va, aa = F[k, XA + ax], F[k, VA + ax], F[k, AA + ax]
         lo, hi = F[k, LO + ax], F[k, HI + ax]
         r = -va / aa
-        s_turn = math.log1p(b * r) / b if b > 0 else r
-        if not (r > 0 and math.isfinite(s_turn)):
-            s_turn = np.inf
+        s_turn = np.inf  # unless r > 0: then the closed form's, if finite
+        if r > 0:
+            s_turn = math.log1p(b * r) / b if b > 0 else r
+            if not math.isfinite(s_turn):
+                s_turn = np.inf
         ahead = s_turn > s0
         sm = min(s_turn, s1) if ahead else s1
         x2 = xa + va * f1 + aa * f2  # position(xa, va, aa, b, s1)
@@ -258,7 +266,7 @@ def first_exit(F, k, s0, s1, w0, w1):
             before = ahead and out1
             piece_lo = max(0.0 if (before or not math.isfinite(s_turn)) else s_turn, w0)
             piece_hi = min(s_turn if before else np.inf, w1)
-            s_hit = root(xa, va, aa, b, bound, sd == 1, piece_lo, piece_hi)
+            s_hit = root(xa, va, aa, b, bound, sd == 1, piece_lo, piece_hi, word)
         if ax == 0 or s_hit < best:  # argmin: the first axis on a tie
             best, best_ax, best_side = s_hit, ax, sd
     return best, best_ax, best_side
@@ -299,7 +307,7 @@ def is_in(N, P, k):
 
 @_njit
 def events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1, t_end, coulomb, a, vv, xq,
-           vq):
+           vq, word):
     # Stepper._events, one object. Returns (whether it crossed the reference cell's edge,
     # the events located, 1 if it ran out of them): no shared counter, so objects may run
     # on several threads (`advance`).
@@ -311,7 +319,7 @@ def events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1, t_end, coulomb,
         reanchor(F, N, C, opn, P, k, tc, coulomb, a, vv)
         ta = F[k, TA]
         s_hit, ax, sd = first_exit(F, k, tc - ta, t1 - ta, (t_end - period) - ta,
-                                   t_end - ta)
+                                   t_end - ta, word)
         rests = False
         if coulomb:  # coming to rest is an event too
             s_stop = stop_time(F, k) - ta
@@ -373,9 +381,9 @@ def events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1, t_end, coulomb,
 @_njit
 def advance_run(F, N, C, stale, crossed, opn, valley, P, entered, k0, k1, t0, t1, t_end,
                 coulomb, scratch):
-    # `advance` for objects k0..k1 (one run's), in order; scratch (4, 2). Returns (1 if
+    # `advance` for objects k0..k1 (one run's), in order; scratch (5, 2). Returns (1 if
     # some object crossed the reference cell's edge, events, overflows).
-    a, vv, xq, vq = scratch[0], scratch[1], scratch[2], scratch[3]
+    a, vv, xq, vq, word = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4, :1]
     if coulomb:
         # CoulombStepper.advance: bands moved under a changed surface; sliding objects
         # re-freeze their friction's direction at every piece.
@@ -417,7 +425,7 @@ def advance_run(F, N, C, stale, crossed, opn, valley, P, entered, k0, k1, t0, t1
             F[k, X], F[k, X + 1], F[k, V], F[k, V + 1] = xq[0], xq[1], vq[0], vq[1]
             continue
         crossed_ref, n, over = events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1,
-                                      t_end, coulomb, a, vv, xq, vq)
+                                      t_end, coulomb, a, vv, xq, vq, word)
         transition |= crossed_ref
         located += n
         overflows += over
@@ -439,9 +447,9 @@ def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coul
     if runs == 1:
         transition, located, overflows = advance_run(
             F, N, C, stale, crossed, opn, valley, P, entered, 0, K, t0, t1, t_end, coulomb,
-            np.empty((4, 2)))
+            np.empty((5, 2)))
     else:
-        scratch = np.empty((runs, 4, 2))
+        scratch = np.empty((runs, 5, 2))
         for r in numba.prange(runs):
             tr, n, over = advance_run(F, N, C, stale, crossed, opn, valley, P, entered,
                                       r * nobj, (r + 1) * nobj, t0, t1, t_end, coulomb,
