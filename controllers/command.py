@@ -3,13 +3,18 @@
 from __future__ import annotations
 
 import dataclasses
+import fractions
 import functools
+import math
 
 import numpy as np
 
 from lsan_mj.kinematics import length_update
 from lsan_mj.layout import Layout
 
+FLOOR_DIVIDE_BELOW = 2048
+"""Positions (x and y counted apart) below which `MultiCellLaw.cells` floor-divides (fewer
+numpy calls: one run's law) instead of rounding and correcting (a batch's)."""
 BREAK_MARGIN = 0.05
 """Break-away mode: the slope a cell must keep is ``tan = mu_s (1 + BREAK_MARGIN)``. The
 twin's measured break-away lies within 2 % of mu for flat objects (README, "Break-away");
@@ -149,15 +154,35 @@ class MultiCellLaw:
 
     def cells(self, positions: np.ndarray) -> np.ndarray:
         """`columns_rows` as one ``(B, 2, N)`` int array (columns, then rows)."""
+        # The objects along the last axis: reductions over them run contiguous.
+        return self._cells(np.ascontiguousarray(positions.transpose(0, 2, 1)))
+
+    def cells_by_object(self, positions: np.ndarray) -> np.ndarray:
+        """`cells` as ``(N, 2, B)``: a batch's reductions over the objects (axis 0) then
+        run over whole rows of ``B`` (`lsan_mj.controllers.wave`: 6x faster than along
+        the last axis for 550 runs)."""
+        return self._cells(np.ascontiguousarray(positions.transpose(1, 2, 0)))
+
+    def _cells(self, p: np.ndarray) -> np.ndarray:
+        """The cells of positions ``p`` (``(..., 2, ...)``: x then y on axis 1), ints of
+        its shape. Objects out of play (positions not finite: delivered through an exit)
+        count as in the reference cell, whose column and row every law ignores. Both axes
+        in one pass of each step (a law is called on 20 objects: numpy's per-call cost
+        rules)."""
         grid = self._grid
-        # Objects out of play (positions not finite: delivered through an exit) count as
-        # in the reference cell, whose column and row every law ignores. Both axes in one
-        # pass of each step (a law is called on 20 objects: numpy's per-call cost rules),
-        # the objects along the last axis (a batch's reductions over them run contiguous).
-        p = np.ascontiguousarray(positions.transpose(0, 2, 1))
         finite = np.isfinite(p)
         every = np.count_nonzero(finite) == finite.size  # ndarray.all, 3x cheaper here
-        ij = ((p if every else np.where(finite, p, 0.0)) // grid.size).astype(int)
+        if not every:
+            p = np.where(finite, p, 0.0)
+        if p.size < FLOOR_DIVIDE_BELOW:
+            ij = (p // grid.size).astype(int)
+        else:
+            # p // size without numpy's float floor_divide (an fmod per element, most of
+            # a batch's law): the quotient rounded, then one lower where p lies below the
+            # cell's first float (`_edges`): the same integers in a fifth of the time.
+            ij = (p / grid.size).astype(int)
+            np.minimum(np.maximum(ij, 0, out=ij), grid.top + 1, out=ij)
+            ij -= p < grid.edges[ij + grid.offset]
         np.minimum(np.maximum(ij, 0, out=ij), grid.top, out=ij)  # np.clip(ij, 0, top)
         if every:
             return ij
@@ -168,8 +193,12 @@ class MultiCellLaw:
     def _grid(self) -> _Grid:
         """The layout's constants the laws read at every call, made once."""
         lay = self.layout
+        edges = np.full((2, max(lay.n, lay.m) + 1), np.inf)
+        edges[0, :lay.n + 1], edges[1, :lay.m + 1] = (_edges(size, k) for size, k in
+                                                      zip(lay.cell_size, (lay.n, lay.m)))
         return _Grid(size=np.array(lay.cell_size, float)[:, None],
                      top=np.array([[lay.n - 1], [lay.m - 1]]), k=np.array([[lay.n], [lay.m]]),
+                     edges=edges.ravel(), offset=np.array([[0], [edges.shape[1]]]),
                      ref=np.array(self.reference)[:, None], n=lay.n, m=lay.m,
                      full=lay.is_full, actuators=lay.actuator_mask)
 
@@ -200,10 +229,25 @@ class _Grid:
     top: np.ndarray  # (2, 1) the last column and row (n - 1, m - 1)
     k: np.ndarray  # (2, 1) the columns and rows (n, m)
     ref: np.ndarray  # (2, 1) the reference cell (ir, jr)
+    edges: np.ndarray  # (2 K,) per axis (K apart, `offset`): `_edges` of its columns or rows
+    offset: np.ndarray  # (2, 1) each axis' first entry in edges (0, K)
     n: int
     m: int
     full: bool  # Layout.is_full
     actuators: np.ndarray  # (n+1, m+1) bool, Layout.actuator_mask
+
+
+def _edges(size: float, k: int) -> np.ndarray:
+    """``(k + 1,)``: -inf, then for ``q = 1..k`` the least float ``x`` with ``x // size >= q``
+    (the first float at or past ``q size`` in exact arithmetic, where numpy's floor division,
+    fmod-exact, turns), so ``p // size`` is ``q - (p < edges[q])`` for ``q = int(p / size)``
+    (a rounded quotient is the exact floor or one above it)."""
+    out = [-math.inf]
+    for q in range(1, k + 1):
+        exact = fractions.Fraction(q) * fractions.Fraction(size)
+        x = float(exact)
+        out.append(x if fractions.Fraction(x) >= exact else math.nextafter(x, math.inf))
+    return np.array(out)
 
 
 def sides(k: int, r: int) -> tuple[np.ndarray, np.ndarray]:

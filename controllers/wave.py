@@ -33,13 +33,19 @@ class Wave(MultiCellLaw):
         waves = self._waves
         if self.static_friction is not None or waves is None:
             return super().surface(positions)
-        ij, grid = self.cells(positions), self._grid
+        grid = self._grid
         ref = grid.ref
-        # (B, 2): min(C_l), min(R_d) (n, m: none); max(C_r), max(R_u) (-1: none, slot k + 1)
-        first = np.minimum.reduce(np.where(ij < ref, ij, grid.k), axis=-1)
-        last = np.maximum.reduce(np.where(ij > ref, ij, -1), axis=-1)
-        x = waves[0][first[:, 0], last[:, 0]]  # (B, 2n + 1): dz1, then the columns' heights
-        y = waves[1][first[:, 1], last[:, 1]]
+        # A batch's objects on axis 0 (`cells_by_object`), one run's on the last.
+        batch = len(positions) >= BY_OBJECT_FROM
+        ij = self.cells_by_object(positions) if batch else self.cells(positions)
+        axis = 0 if batch else -1
+        # (2, B): min(C_l), min(R_d) (n, m: none); max(C_r), max(R_u) (-1: none, slot k + 1)
+        first = np.minimum.reduce(np.where(ij < ref, ij, grid.k), axis=axis)
+        last = np.maximum.reduce(np.where(ij > ref, ij, -1), axis=axis)
+        if not batch:
+            first, last = first.T, last.T
+        x = waves[0][first[0], last[0]]  # (B, 2n + 1): dz1, then the columns' heights
+        y = waves[1][first[1], last[1]]
         n, m = grid.n, grid.m
         return x[:, :n], y[:, :m], x[:, n:, None] + y[:, None, m:]
 
@@ -65,6 +71,9 @@ class Wave(MultiCellLaw):
         return out[0], out[1]
 
 
+BY_OBJECT_FROM = 8
+"""Runs from which `Wave.surface` reduces over the objects on axis 0 (fewer, longer numpy
+loops); below, one run's few objects stay on the last axis (fewer strides per call)."""
 TABLE_LIMIT = 2_000_000
 """Entries of one `Wave._waves` table at most (16 MB): past it (a line of some 100 cells)
 the law takes the general path."""

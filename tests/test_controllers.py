@@ -149,3 +149,27 @@ def test_the_wave_tables_give_the_general_path_bit_for_bit(text, cell, ref):
         for u, v in zip(law.columns_rows(x), _columns_rows_by_the_formula(law, x),
                         strict=True):
             np.testing.assert_array_equal(u, v)
+
+
+@pytest.mark.parametrize("cell", [(0.3, 0.7), (2.0, 2.0), (0.1, 1 / 3)])
+def test_cells_are_the_floor_division_on_every_edge_float(cell):
+    """`cells` and `cells_by_object` on one run's few objects (numpy's floor division) and
+    on a batch past `FLOOR_DIVIDE_BELOW` (the rounded quotient, corrected at each cell's
+    first float): ``clip(p // size, 0, top)`` at every cell edge as the engines compute
+    it (``k size``) and two floats either side, the margins and beyond them."""
+    from lsan_mj.controllers.command import FLOOR_DIVIDE_BELOW
+
+    lay = Layout.from_text("#####\n#####\n#####\n#####", cell_size=cell, stroke=0.1)
+    law = controllers.Wave(layout=lay, reference=(1, 2))
+    edges = [np.arange(-1, k + 2) * s for k, s in ((lay.n, cell[0]), (lay.m, cell[1]))]
+    near = [np.concatenate([np.nextafter(e, d * np.inf) if d else e for d in (-1, 0, 1)]
+                           + [np.nextafter(np.nextafter(e, d * np.inf), d * np.inf)
+                              for d in (-1, 1)]) for e in edges]
+    count = max(len(near[0]), len(near[1]))
+    x = np.stack([np.resize(near[0], count), np.resize(near[1][::-1], count)], -1)
+    for runs in (1, FLOOR_DIVIDE_BELOW // count + 1):
+        pos = np.broadcast_to(x, (runs, count, 2)).copy()
+        expect = np.stack([np.clip((pos[..., a] // cell[a]).astype(int), 0, k - 1)
+                           for a, k in enumerate((lay.n, lay.m))], 1)  # (B, 2, N)
+        np.testing.assert_array_equal(law.cells(pos), expect)
+        np.testing.assert_array_equal(law.cells_by_object(pos), expect.transpose(2, 1, 0))
