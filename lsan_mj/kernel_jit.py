@@ -54,7 +54,6 @@ from lsan_mj.packed import (
 # error_model="numpy": a division by zero gives inf / nan, as in the numpy oracle.
 _jit = numba.njit(cache=True, nogil=True, error_model="numpy")  # the entry points
 _njit = numba.njit(cache=True, error_model="numpy")  # the steps, called from the entry points
-_jitp = numba.njit(cache=True, nogil=True, error_model="numpy", parallel=True)  # `advance`
 
 
 
@@ -306,13 +305,11 @@ def is_in(N, P, k):
 
 
 @_njit
-def events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1, t_end, coulomb, a, vv, xq,
-           vq, word):
-    # Stepper._events, one object. Returns (whether it crossed the reference cell's edge,
-    # the events located, 1 if it ran out of them): no shared counter, so objects may run
-    # on several threads (`advance`).
+def events(F, N, C, crossed, opn, valley, P, counts, entered, k, t0, t1, t_end,
+           coulomb, a, vv, xq, vq, word):
+    # Stepper._events, one object. Returns whether it crossed the reference cell's edge.
+    # word (1,): `root`'s scratch.
     tc = t0
-    located = 0
     period = P[P_PERIOD]
     transition = False
     for _ in range(int(P[P_MAX_EVENTS])):
@@ -329,7 +326,7 @@ def events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1, t_end, coulomb,
         if not math.isfinite(s_hit):
             state(F, k, t1, xq, vq)
             F[k, X], F[k, X + 1], F[k, V], F[k, V + 1] = xq[0], xq[1], vq[0], vq[1]
-            return transition, located, 0
+            return transition
         t_ev = ta + s_hit
         state(F, k, t_ev, xq, vq)
         wall = not rests
@@ -345,7 +342,8 @@ def events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1, t_end, coulomb,
                 F[k, X + q], F[k, V + q] = np.nan, 0.0
                 F[k, XA + q], F[k, VA + q], F[k, AA + q] = np.nan, 0.0, 0.0
             crossed[N[k, RUN]] = True
-            return transition, located + 1, 0
+            counts[0] += 1
+            return transition
         was_in = is_in(N, P, k)
         if wall and not crossing and edge:
             reflect(C, cell(N, P, k), ax, vq)
@@ -366,45 +364,48 @@ def events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1, t_end, coulomb,
         if crossing:
             crossed[N[k, RUN]] = True
         F[k, AA], F[k, AA + 1] = np.nan, np.nan  # re-anchor at the event
-        located += 1
+        counts[0] += 1
         tc = t_ev
     # Out of events: keep the rest of the interval inside the cell.
+    counts[1] += 1
     reanchor(F, N, C, opn, P, k, tc, coulomb, a, vv)
     state(F, k, t1, xq, vq)
     for q in range(2):
         size = P[P_SIZE0 + q]
         F[k, X + q] = min(max(xq[q], N[k, IJ + q] * size), (N[k, IJ + q] + 1) * size)
         F[k, V + q] = vq[q]
-    return transition, located, 1
+    return transition
 
 
-@_njit
-def advance_run(F, N, C, stale, crossed, opn, valley, P, entered, k0, k1, t0, t1, t_end,
-                coulomb, scratch):
-    # `advance` for objects k0..k1 (one run's), in order; scratch (5, 2). Returns (1 if
-    # some object crossed the reference cell's edge, events, overflows).
+@_jit
+def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb):
+    # counts (2 + 2K,): events, overflows, then entered (K,) and inside (K,) as 0/1, set
+    # when the return value is True (some object crossed the reference cell's edge).
+    K = F.shape[0]
+    scratch = np.empty((5, 2))
     a, vv, xq, vq, word = scratch[0], scratch[1], scratch[2], scratch[3], scratch[4, :1]
     if coulomb:
         # CoulombStepper.advance: bands moved under a changed surface; sliding objects
         # re-freeze their friction's direction at every piece.
         if P[P_R] > 0:
-            for k in range(k0, k1):
+            for k in range(K):
                 if stale[k]:
                     set_bounds(F, N, C, valley, P, k, coulomb)
                     F[k, AA], F[k, AA + 1] = np.nan, np.nan
-        for k in range(k0, k1):
+        for k in range(K):
             if F[k, V] != 0 or F[k, V + 1] != 0:
                 stale[k] = True
-    for k in range(k0, k1):
+    for k in range(K):
         if stale[k]:
             c = cell(N, P, k)
             if C[c, ACCEL] != F[k, AA] or C[c, ACCEL + 1] != F[k, AA + 1]:
                 reanchor(F, N, C, opn, P, k, t0, coulomb, a, vv)
             stale[k] = False
-    transition, located, overflows = 0, 0, 0
+    transition = False
+    entered = counts[2:2 + K]
+    cleared = False
     last_b, last_s, e1, e2, decay = np.nan, np.nan, 0.0, 0.0, 0.0
-    for k in range(k0, k1):
-        entered[k] = 0
+    for k in range(K):
         # Objects anchored together (a run's, after its surface changed) share b and the
         # time since the anchor: their kernels once (the same numbers, not recomputed).
         s = t1 - F[k, TA]
@@ -424,46 +425,17 @@ def advance_run(F, N, C, stale, crossed, opn, valley, P, entered, k0, k1, t0, t1
         if not suspect:
             F[k, X], F[k, X + 1], F[k, V], F[k, V + 1] = xq[0], xq[1], vq[0], vq[1]
             continue
-        crossed_ref, n, over = events(F, N, C, crossed, opn, valley, P, entered, k, t0, t1,
-                                      t_end, coulomb, a, vv, xq, vq, word)
-        transition |= crossed_ref
-        located += n
-        overflows += over
-    return transition, located, overflows
-
-
-@_jitp
-def advance(F, N, C, stale, crossed, opn, valley, P, counts, t0, t1, t_end, coulomb):
-    # counts (2 + 2K,): events, overflows, then entered (K,) and inside (K,) as 0/1, set
-    # when the return value is True (some object crossed the reference cell's edge).
-    # A batch's runs on numba's threads (`prange`), each run's objects in order on one:
-    # the runs share nothing an object's arithmetic reads, so every number is the same at
-    # any thread count (the counts are sums of integers). One run: no thread is woken.
-    K = F.shape[0]
-    runs = N[K - 1, RUN] + 1
-    nobj = K // runs
-    entered = counts[2:2 + K]
-    transition, located, overflows = 0, 0, 0
-    if runs == 1:
-        transition, located, overflows = advance_run(
-            F, N, C, stale, crossed, opn, valley, P, entered, 0, K, t0, t1, t_end, coulomb,
-            np.empty((5, 2)))
-    else:
-        scratch = np.empty((runs, 5, 2))
-        for r in numba.prange(runs):
-            tr, n, over = advance_run(F, N, C, stale, crossed, opn, valley, P, entered,
-                                      r * nobj, (r + 1) * nobj, t0, t1, t_end, coulomb,
-                                      scratch[r])
-            transition += tr
-            located += n
-            overflows += over
-    counts[0] += located
-    counts[1] += overflows
+        if not cleared:
+            entered[:] = 0
+            cleared = True
+        if events(F, N, C, crossed, opn, valley, P, counts, entered, k, t0, t1, t_end,
+                  coulomb, a, vv, xq, vq, word):
+            transition = True
     if transition:
         inside = counts[2 + K:2 + 2 * K]
         for k in range(K):
             inside[k] = is_in(N, P, k)
-    return transition > 0
+    return transition
 
 
 

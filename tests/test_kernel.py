@@ -140,42 +140,6 @@ def test_auto_picks_the_compiled_kernel_and_a_bad_kernel_is_refused(monkeypatch)
         compiled()
 
 
-_THREADS = """
-import json, hashlib, numba
-import numpy as np
-from lsan_mj import analytic, controllers, scenario as sc
-from lsan_mj.scenario import random_positions
-scn = sc.load("paper_s56").replace(duration=3.0)
-rng = np.random.default_rng(7)
-x = np.stack([random_positions(scn.layout, 20, rng) for _ in range(6)])
-out = {}
-for threads in (1, 2):
-    numba.set_num_threads(threads)
-    r = analytic.simulate(scn.layout, controllers.make(scn), x, reference=scn.reference,
-                          duration=3.0, period=0.05, kernel="numba")
-    digest = hashlib.sha1()
-    for a in (r.positions, r.velocities, r.final_positions, r.arrivals.last_entry):
-        digest.update(a.tobytes())
-    out[threads] = {"sha1": digest.hexdigest(), "events": r.events,
-                    "threads": numba.get_num_threads()}
-print(json.dumps(out))
-"""
-
-
-def test_a_batch_is_bit_identical_on_one_thread_and_on_two():
-    """The compiled kernel runs a batch's runs on numba's threads (`prange`): six runs of
-    paper_s56, 3 s, give every position, velocity and entry time bit for bit the same on
-    one thread and on two (its own process, NUMBA_NUM_THREADS=2 whatever the cores)."""
-    env = dict(os.environ, NUMBA_NUM_THREADS="2")
-    p = subprocess.run([sys.executable, "-c", _THREADS], capture_output=True, text=True,
-                       env=env, timeout=300)
-    assert p.returncode == 0, p.stderr
-    one, two = json.loads(p.stdout)["1"], json.loads(p.stdout)["2"]
-    assert (one["threads"], two["threads"]) == (1, 2)
-    assert one["events"] == two["events"] > 0
-    assert one["sha1"] == two["sha1"]
-
-
 _BLOCKED = """
 import json, sys
 sys.modules["numba"] = None  # import numba raises ImportError, as where it is not installed
