@@ -177,9 +177,10 @@ class MultiCellLaw:
         if p.size < FLOOR_DIVIDE_BELOW:
             ij = (p // grid.size).astype(int)
         else:
-            # p // size without numpy's float floor_divide (an fmod per element, most of
-            # a batch's law): the quotient rounded, then one lower where p lies below the
-            # cell's first float (`_edges`): the same integers in a fifth of the time.
+            # p // size without numpy's float floor_divide (an fmod per element: 550 of a
+            # 550-run law's 1,940 us): the quotient rounded, then one lower where p lies
+            # below the cell's first float (`_edges`): the same integers, about half the
+            # cost of the floor division and its cast.
             ij = (p / grid.size).astype(int)
             np.minimum(np.maximum(ij, 0, out=ij), grid.top + 1, out=ij)
             ij -= p < grid.edges[ij + grid.offset]
