@@ -42,14 +42,17 @@ KERNELS = ("numba", "numpy")
 PIECE = 1e-6  # s, max_step of the piece measurement (the issue's case)
 
 
-def _best_of(fns: dict, repeat: int) -> dict:
-    """Best wall time of each of ``fns`` (name -> callable), the calls interleaved."""
+def _best_of(fns: dict, repeat: int, cpu: dict | None = None) -> dict:
+    """Best wall time of each of ``fns`` (name -> callable), the calls interleaved; the
+    best CPU time (`time.process_time`) of each into ``cpu`` when given."""
     best = dict.fromkeys(fns, np.inf)
     for _ in range(repeat):
         for name, fn in fns.items():
-            t = time.perf_counter()
+            c, t = time.process_time(), time.perf_counter()
             fn()
             best[name] = min(best[name], time.perf_counter() - t)
+            if cpu is not None:
+                cpu[name] = min(cpu.get(name, np.inf), time.process_time() - c)
     return best
 
 
@@ -109,12 +112,17 @@ def _cases(batch: int, law: str, quick: bool):
 
 def _compiled_once(batch: int, law: str, quick: bool) -> dict:
     """Seconds of ``long``, ``short`` (best of 5: it is short) and ``batch`` on the compiled
-    path (what `_baseline` asks of the baseline's tree, in its own process)."""
+    path, wall clock, and under ``"cpu"`` the same on the CPU clock (what `_baseline` asks
+    of the baseline's tree, in its own process)."""
     sim, x0, xb, durations, _, _ = _cases(batch, law, quick)
     kernel.warm_up()
-    return {key: _best_of({"t": sim(x, d, "numba")}, rep)["t"]
-            for key, x, d, rep in zip(("long", "short", "batch"), (x0, x0, xb), durations,
-                                      (1, 5, 1), strict=True)}
+    out, cpu = {}, {}
+    for key, x, d, rep in zip(("long", "short", "batch"), (x0, x0, xb), durations, (1, 5, 1),
+                              strict=True):
+        one = {}
+        out[key] = _best_of({"t": sim(x, d, "numba")}, rep, one)["t"]
+        cpu[key] = one["t"]
+    return dict(out, cpu=cpu)
 
 
 _BASELINE = """
@@ -131,19 +139,23 @@ def _baseline(tree: str, *, batch: int, law: str, quick: bool) -> dict:
     against this one's, interleaved: each round one run of each case in a fresh process
     on ``tree``'s ``lsan_mj`` (its own numba cache, filled once), then here; the best of
     the rounds. Returns ``{"source", "long", "short", "batch"}`` of the baseline and
-    ``"here"`` (the same keys), in steps/s (object-steps/s for the batch)."""
+    ``"here"`` (the same keys), in steps/s (object-steps/s for the batch), and
+    ``"cpu_ratio"``: this tree's CPU time over the baseline's, inverted (the speed-up on
+    the CPU clock, which a shared machine's load moves less than the wall clock)."""
     _, x0, xb, durations, _, period = _cases(batch, law, quick)
     cache = os.path.join(tempfile.gettempdir(), "lsan_mj-bench-baseline-cache")
     env = dict(os.environ, PYTHONPATH=os.path.abspath(tree), NUMBA_CACHE_DIR=cache)
     code = _BASELINE.format(scripts=str(Path(__file__).resolve().parent), batch=batch,
                             law=law, quick=quick)
-    best = {"there": {}, "here": {}}
+    best = {"there": {}, "here": {}, "cpu_there": {}, "cpu_here": {}}
     for _ in range(1 if quick else 2):
         p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                            env=env, check=True, cwd=tree)  # cwd: `-c` puts it on sys.path
         there = json.loads(p.stdout.strip().splitlines()[-1])
         best["source"] = there.pop("source")
         for side, times in (("there", there), ("here", _compiled_once(batch, law, quick))):
+            for key, t in times.pop("cpu").items():
+                best["cpu_" + side][key] = min(best["cpu_" + side].get(key, np.inf), t)
             for key, t in times.items():
                 best[side][key] = min(best[side].get(key, np.inf), t)
     per = {"long": 1, "short": 1, "batch": xb.shape[0] * xb.shape[1]}
@@ -151,7 +163,10 @@ def _baseline(tree: str, *, batch: int, law: str, quick: bool) -> dict:
                      (round(d / period) for d in durations), strict=True))
     speed = {side: {k: steps[k] * per[k] / t for k, t in best[side].items()}
              for side in ("there", "here")}
-    return {"source": best["source"], **speed["there"], "here": speed["here"]}
+    cpu_ratio = {k: best["cpu_there"][k] / t for k, t in best["cpu_here"].items()
+                 if k in best["cpu_there"]}
+    return {"source": best["source"], **speed["there"], "here": speed["here"],
+            "cpu_ratio": cpu_ratio}
 
 
 def measure(*, batch: int = 1000, law: str = "wave", quick: bool = False,
@@ -230,10 +245,13 @@ def _baseline_figures(m: dict, head: str) -> list[benchlib.Figure]:
     cases = (("long", f"one scenario, {m['long']['duration']:.0f} s", "steps/s"),
              ("short", f"one scenario, first {m['short']['duration']:.0f} s", "steps/s"),
              ("batch", f"batch of {m['batch_size']}", "object-steps/s"))
+    cpu = bl.get("cpu_ratio", {})
     return [benchlib.Figure(
         f"{head}, {what}: this tree over the baseline ({src})", bl["here"][key] / bl[key],
         "x", None, True, f"{bl['here'][key]:,.0f} against {bl[key]:,.0f} {unit}, best of "
-        "rounds interleaved, each in its own process") for key, what, unit in cases]
+        "rounds interleaved, each in its own process"
+        + (f"; on the CPU clock {cpu[key]:.3f} x" if key in cpu else ""))
+        for key, what, unit in cases]
 
 
 def main() -> None:
