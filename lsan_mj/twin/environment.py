@@ -209,8 +209,8 @@ class ConveyorTask(control.Task):
         # [twin] sleep (`lsan_mj.twin.model.build._allow_sleep`): the slide DOF of each
         # actuator, where a new command wakes its sleeping tree (`before_step`).
         self._sleep = bool(m.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
-        self._wake_dof = (m.jnt_dofadr[m.actuator_trnid[adr.actuators, 0]]
-                          if self._sleep and surf is None and m.nu else np.zeros(0, int))
+        self._wake_dof = (adr.slide_dofs if self._sleep and surf is None and m.nu
+                          else np.zeros(0, int))
         self._waking = False
         self._object_trees = m.body_treeid[m.geom_bodyid[self._object_geoms]]
         self._touching = np.zeros(scenario.n_objects, bool)  # `on_surface` while asleep

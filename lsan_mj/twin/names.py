@@ -71,6 +71,12 @@ class Addresses:
         return self._joint_qpos([name("slide", ia, ja) for ia, ja in self.layout.actuators])
 
     @cached_property
+    def slide_dofs(self) -> np.ndarray:
+        """``(A,)`` DOF addresses of the tips' slide joints ``slide_{ia}_{ja}``."""
+        return self.model.jnt_dofadr[self._ids(
+            mujoco.mjtObj.mjOBJ_JOINT, [name("slide", ia, ja) for ia, ja in self.layout.actuators])]
+
+    @cached_property
     def tip_bodies(self) -> np.ndarray:
         """``(A,)`` ids of the tip bodies ``tip_{ia}_{ja}``."""
         return self._ids(mujoco.mjtObj.mjOBJ_BODY,
