@@ -454,6 +454,12 @@ def _wait_for_frames(p, frames: int = 5, quiet_s: float = 120.0) -> str:
     return seen
 
 
+def _as_in_a_terminal():
+    # A foreground command's signals: a background job of a non-interactive shell (a CI
+    # step, `cmd &`) inherits SIGINT ignored, which the CLI keeps, as Python does.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 @pytest.mark.parametrize("sig,code", [(signal.SIGINT, 130), (signal.SIGTERM, 143)],
                          ids=["SIGINT", "SIGTERM"])
 def test_a_signal_midway_leaves_a_playable_video(tmp_path, sig, code):
@@ -466,7 +472,7 @@ def test_a_signal_midway_leaves_a_playable_video(tmp_path, sig, code):
                           "mujoco", "--video", str(out), "--fps", "10", "--size", "160x120",
                           "--out", str(result), "--trajectory", str(traj)],
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                         start_new_session=True)
+                         start_new_session=True, preexec_fn=_as_in_a_terminal)
     seen = _wait_for_frames(p)
     os.killpg(p.pid, sig)
     _, rest = p.communicate(timeout=60)
