@@ -1,8 +1,8 @@
 """``[twin] sleep``: MuJoCo's sleeping islands in the twin (docs/twin.md "Sleeping islands").
 
 The surface's trees may sleep with the objects once everything is still; a new command
-wakes them (`ConveyorTask._wake`), and while every tree sleeps the twin only advances the
-time. Checked here: nothing changes while anything moves (bit for bit), a step of a
+wakes them (`lsan_mj.twin.sleep.Sleep.command`), and while every tree sleeps the twin only
+advances the time. Checked here: nothing changes while anything moves (bit for bit), a step of a
 sleeping model only advances the time, a woken surface continues the same physics, the
 closed loop and the stall detector give the same answers, and bad settings are refused.
 """

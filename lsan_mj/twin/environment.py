@@ -45,6 +45,7 @@ from lsan_mj.scenario import Scenario, ScenarioError
 from lsan_mj.tracker import Tracker
 from lsan_mj.twin.names import Addresses
 from lsan_mj.twin.names import name as _name
+from lsan_mj.twin.sleep import Sleep, equality_rows
 from lsan_mj.twin.steplog import StepLog
 
 __all__ = [
@@ -205,15 +206,10 @@ class ConveyorTask(control.Task):
         self._lost_box = np.array([-scenario.objects.size, *layout.extent])
         self._lost_box[1:] += scenario.objects.size
         self._lost_drop = max(scenario.objects.size, LOST_DROP)
-        self._ne = _equality_rows(m)
-        # [twin] sleep (`lsan_mj.twin.model.build._allow_sleep`): the slide DOF of each
-        # actuator, where a new command wakes its sleeping tree (`before_step`).
-        self._sleep = bool(m.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
-        self._wake_dof = (adr.slide_dofs if self._sleep and surf is None and m.nu
-                          else np.zeros(0, int))
-        self._waking = False
-        self._object_trees = m.body_treeid[m.geom_bodyid[self._object_geoms]]
-        self._touching = np.zeros(scenario.n_objects, bool)  # `on_surface` while asleep
+        self._ne = equality_rows(m)
+        # [twin] sleep (`lsan_mj.twin.sleep`; the kinematic surface cannot sleep).
+        asleep = bool(m.opt.enableflags & mujoco.mjtEnableBit.mjENBL_SLEEP)
+        self._sleep = Sleep(m, adr, self._object_geoms) if asleep else None
         self.bind(physics)
         physics.stepper = self._steps
 
@@ -289,13 +285,7 @@ class ConveyorTask(control.Task):
             # An object geom on one side, a plate on the other (-1: no object).
             hit = np.concatenate([obj[plate[:, 1], 0], obj[plate[:, 0], 1]])
             touching[hit[hit >= 0]] = True
-        if self._sleep:
-            # A sleeping tree's contacts are not made: it touches what it touched when it
-            # fell asleep (it has not moved since).
-            asleep = ~d.tree_awake[self._object_trees].astype(bool)
-            touching[asleep] = self._touching[asleep]
-            self._touching = touching
-        return touching
+        return touching if self._sleep is None else self._sleep.touching(d, touching)
 
     def inside_reference(self, xy: np.ndarray) -> np.ndarray:
         """``(N,)`` bool, points inside the reference cell (`Layout.in_cell`)."""
@@ -325,7 +315,8 @@ class ConveyorTask(control.Task):
             pending[:, None], np.nan, self.object_xyz(physics)[:, :2]))
         self.lost_ever = np.zeros(self.scenario.n_objects, bool)
         self.lost_at = {}
-        self._touching[:] = False
+        if self._sleep is not None:
+            self._sleep.reset()
         self._held()
 
     def before_step(self, action, physics) -> None:
@@ -338,20 +329,9 @@ class ConveyorTask(control.Task):
                              f"the grid {self.layout.actuator_mask.shape}")
         field, index = self._ctrl
         data = getattr(physics.data, field)
-        if self._sleep:
-            self._wake(data[index] != action)
+        if self._sleep is not None:
+            self._sleep.command(self._d, data[index] != action)
         data[index] = action
-
-    def _wake(self, changed: np.ndarray) -> None:
-        """Wake the sleeping trees whose command changed (``(A,)`` bool). MuJoCo wakes a
-        tree with a non-zero velocity or applied force, not on a new ctrl (MuJoCo docs,
-        "Sleeping islands"); -0.0 N on its slide is a force whose bytes are not zero (the
-        test MuJoCo makes) and adds nothing, so the woken step is the physics of a tree
-        that never slept. `_steps` clears it after the first step."""
-        d = self._d
-        if d.ntree_awake < self._physics.model.ptr.ntree and changed.any():
-            d.qfrc_applied[self._wake_dof[changed]] = -0.0
-            self._waking = True
 
     def after_step(self, physics) -> None:
         lost = self.lost(physics)
@@ -375,7 +355,7 @@ class ConveyorTask(control.Task):
         step = mujoco.mj_step if physics.surface is None else physics.surface.step
         # Per step only copies (the state, forces, the equality rows); the indexing and
         # reductions run once per block (`StepLog`). d.ne is every equality's rows (no
-        # equality is switched during a run) but while trees sleep (`_equality_rows`).
+        # equality is switched during a run) but while trees sleep (`equality_rows`).
         log, ne = self._log, self._ne
         edits = self.exit is not None or self._feeding
         log.start(nstep, ne)
@@ -384,20 +364,15 @@ class ConveyorTask(control.Task):
         t, qbuf, fbuf, ebuf = log._time, log._qpos, log._force, log._efc
         qpos, force = d.qpos, getattr(d, self._force[0])
         warned = physics.data.warning.number
-        if nstep and self._sleep and not edits and not self._waking and not d.ntree_awake:
-            # Every tree asleep and nothing to wake one: a step would only advance the
-            # time, one timestep at a time as mj_step does (tests/test_sleep.py).
-            t[:nstep] = np.add.accumulate(np.r_[d.time, np.full(nstep, m.opt.timestep)])[1:]
-            d.time = t[nstep - 1]
-            qbuf[:nstep], fbuf[:nstep], ebuf[:nstep] = qpos, force, 0.0
-            log.k = nstep
-            nstep = 0
-        waking = self._waking
+        sleep = self._sleep
+        if sleep is not None and not edits and sleep.skip(log, m, d, nstep, force):
+            nstep = 0  # every tree asleep: the time advanced (tests/test_sleep.py)
+        waking = sleep is not None and sleep.waking
         for i in range(nstep):
             step(m, d)
-            if waking:  # the wake's -0.0 N (`_wake`) has done its work
-                d.qfrc_applied[self._wake_dof] = 0.0
-                waking = self._waking = False
+            if waking:  # the wake's -0.0 N (`Sleep.command`) has done its work
+                sleep.woken(d)
+                waking = False
             if edits:
                 self._edit(i)
             t[i] = d.time
@@ -537,18 +512,6 @@ class ConveyorTask(control.Task):
 
     def get_termination(self, physics) -> float | None:
         return 0.0 if self.lost_ever.all() else None
-
-
-_EQ_ROWS = {mujoco.mjtEq.mjEQ_CONNECT: 3, mujoco.mjtEq.mjEQ_WELD: 6,
-            mujoco.mjtEq.mjEQ_JOINT: 1, mujoco.mjtEq.mjEQ_TENDON: 1}
-
-
-def _equality_rows(m) -> int:
-    """The equality rows (``d.ne``) of ``m`` with every tree awake: fewer while trees
-    sleep (``[twin] sleep``), whose equalities MuJoCo leaves out of the solve."""
-    m = getattr(m, "ptr", m)
-    return sum(_EQ_ROWS.get(mujoco.mjtEq(t), 0)
-               for t, on in zip(m.eq_type, m.eq_active0, strict=True) if on)
 
 
 def _raw(data):
