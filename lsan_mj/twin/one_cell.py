@@ -17,12 +17,10 @@ from lsan_mj.layout import Layout
 from lsan_mj.twin import model as mdl
 from lsan_mj.twin.names import Addresses
 
-__all__ = ["CELL", "G", "one_cell", "tilt_commands", "place_on_tilt", "slide", "lift"]
+__all__ = ["CELL", "one_cell", "tilt_commands", "place_on_tilt", "slide", "lift"]
 
 CELL = 4.0
 """The side of `slide`'s cell, m (`tilt_commands`, `place_on_tilt`)."""
-G = 9.81
-"""Gravity of the scenarios (the default ``[surface] gravity``), m/s^2."""
 _ONE = Layout.grid(1, 1, cell_size=(CELL, CELL), stroke=1.0)
 """S(1,1)'s layout, for its element names (`tilt_commands`, `place_on_tilt`: one cell, one
 object, whatever its size)."""
@@ -118,11 +116,11 @@ viscous_friction = 0.0""")
         step()
     if d.warning.number.sum():
         raise RuntimeError(f"MuJoCo warnings on the tilt: {d.warning.number}")
-    t = n * m.opt.timestep
+    t, g = n * m.opt.timestep, -m.opt.gravity[2]  # m/s^2, the model's (the scenario's)
     dist = float(np.dot(d.qpos[adr : adr + 3] - start, downhill))
     if shape == "sphere":
-        return dist, (5.0 / 7.0) * G * np.sin(theta) * t * t / 2
-    return dist, G * (np.sin(theta) - mu * np.cos(theta)) * t * t / 2
+        return dist, (5.0 / 7.0) * g * np.sin(theta) * t * t / 2
+    return dist, g * (np.sin(theta) - mu * np.cos(theta)) * t * t / 2
 
 
 def lift(surface: str, carry: bool = True, cone: str = "elliptic") -> np.ndarray:
