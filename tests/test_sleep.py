@@ -108,7 +108,8 @@ def test_a_new_command_wakes_the_surface_and_continues_the_same_physics():
         start = env.task.object_xyz(env.physics)[:, :2].copy()
         env.step(_tilt(sc))
         assert d.ntree_awake == env.physics.model.ptr.ntree  # the command woke them
-        assert not d.qfrc_applied.any()  # the wake's -0.0 N is cleared
+        # The wake's -0.0 N is cleared (-0.0 == 0, so its sign bit is what tells).
+        assert not np.signbit(d.qfrc_applied).any()
         for _ in range(39):
             env.step(_tilt(sc))
         runs[sleep] = start, env.task.object_xyz(env.physics)[:, :2].copy()
