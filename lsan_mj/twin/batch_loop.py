@@ -205,9 +205,7 @@ class _RunPhysics:
     s with them, 0.4 s without), and the batch reads none of them."""
 
     surface = None  # the kinematic surface's runs go one by one (`run_batch`)
-    stepper = None
     end_time = np.inf
-    legacy_step = False
 
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData):
         from dm_control.mujoco import wrapper
